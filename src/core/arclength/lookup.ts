@@ -1,0 +1,90 @@
+/**
+ * Looking a normalized arc length s up in a sample table, and the lecture's two ways to turn it into a point.
+ *
+ *   locate:  the rows i, i+1 with normalized[i] ≤ s < normalized[i+1], and the inverse lerp
+ *            f = lerp⁻¹(v0, v1, s) = (s − v0) / (v1 − v0)
+ *   Method 1 (pointAtLerp):   p = lerp(sample_i, sample_(i+1), f) — the curve as a chain of chords
+ *   Method 2 (paramAt):       t′ = lerp(t_i, t_(i+1), f) on row i's segment, then
+ *            (pointAtSpline): p = curve.point(segment, t′) — back on the real spline
+ * Rows of zero length (coincident keyframes) are stepped over, so the inverse lerp never divides by zero.
+ */
+import type { Curve, MutablePoint, SegmentParam } from '../types.js';
+import { clampUnit, show } from '../validate.js';
+import type { SampleTable } from './sampleTable.js';
+
+export interface Location {
+  /** Row i: the lower of the two rows that enclose s. */
+  index: number;
+  /** Where s lies between rows i and i+1, from 0 to 1: the inverse lerp. */
+  fraction: number;
+}
+
+export function locate(table: SampleTable, s: number): Location {
+  const ss = clampUnit('locate', 's', s);
+  const index = findRow(table, ss);
+  return { index, fraction: fractionAt(table, index, ss) };
+}
+
+/** The lower enclosing row of s, through the bucket index (O(1) on average). Trusts s ∈ [0, 1]. */
+export function findRow(table: SampleTable, s: number): number {
+  const rows = table.rows;
+  if (s >= 1) return rows - 2;
+  const norm = table.normalized;
+  let i = table.buckets[Math.floor(s * rows)]!;
+  while (i < rows - 2 && norm[i + 1]! <= s) i++;
+  return i;
+}
+
+/** lerp⁻¹(normalized[i], normalized[i+1], s), clamped to [0, 1]; 0 across a zero-length row. */
+export function fractionAt(table: SampleTable, i: number, s: number): number {
+  const v0 = table.normalized[i]!;
+  const v1 = table.normalized[i + 1]!;
+  if (s >= 1) return 1;
+  if (!(v1 > v0)) return 0;
+  const f = (s - v0) / (v1 - v0);
+  return f < 0 ? 0 : f > 1 ? 1 : f;
+}
+
+/** Method 1: the point at normalized arc length s, lerped between the two enclosing samples. */
+export function pointAtLerp<O extends MutablePoint = number[]>(table: SampleTable, s: number, out?: O): O {
+  const ss = clampUnit('pointAtLerp', 's', s);
+  const i = findRow(table, ss);
+  const f = fractionAt(table, i, ss);
+  const dim = table.dimension;
+  const o = (out ?? new Array<number>(dim)) as O;
+  const a = i * dim, b = a + dim, smp = table.samples;
+  for (let d = 0; d < dim; d++) o[d] = smp[a + d]! + f * (smp[b + d]! - smp[a + d]!);
+  return o;
+}
+
+/**
+ * Method 2's t′: the segment of row i and t′ = lerp(t_i, t_(i+1), f). A table without segment ends has
+ * rows (c, 0.75) → (c+1, 0), which count as (c, 0.75) → (c, 1).
+ */
+export function paramAt(table: SampleTable, s: number): SegmentParam {
+  const ss = clampUnit('paramAt', 's', s);
+  const i = findRow(table, ss);
+  return paramAtRow(table, i, fractionAt(table, i, ss));
+}
+
+export function paramAtRow(table: SampleTable, i: number, f: number): SegmentParam {
+  const segment = table.segment[i]!;
+  const t0 = table.t[i]!;
+  const t1 = table.t[i + 1]! + (table.segment[i + 1]! - segment);
+  const t = t0 + f * (t1 - t0);
+  return t > 1 ? { segment: segment + 1, t: Math.min(1, t - 1) } : { segment, t };
+}
+
+/** Method 2: the point at normalized arc length s, by evaluating the curve at t′ on its segment. */
+export function pointAtSpline<O extends MutablePoint = number[]>(curve: Curve, table: SampleTable, s: number, out?: O): O {
+  checkMatch('pointAtSpline', curve, table);
+  const { segment, t } = paramAt(table, s);
+  return curve.point(segment, t, out);
+}
+
+export function checkMatch(fn: string, curve: Curve, table: SampleTable): void {
+  if (!curve || typeof curve.point !== 'function') throw new TypeError(`${fn}: curve must be a Curve, got ${show(curve)}`);
+  if (curve.dimension !== table.dimension || curve.segmentCount < table.segmentCount) {
+    throw new RangeError(`${fn}: the table (${table.segmentCount} segments, dimension ${table.dimension}) was not built from this curve (${curve.segmentCount} segments, dimension ${curve.dimension})`);
+  }
+}

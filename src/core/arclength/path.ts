@@ -1,0 +1,172 @@
+/**
+ * An arc-length parameterized path: s ∈ [0, 1] (normalized distance along the curve) → point.
+ *
+ *   'lerp'   Method 1 of the lecture: chords between table samples.
+ *   'spline' Method 2 of the lecture: t′ from the table, then the spline itself.
+ *   'exact'  The table holds true arc lengths (adaptive Gauss–Kronrod, Guenter & Parent 1990); t′ is then
+ *            refined by Newton's method on L(t) − s·length = 0, whose derivative is the speed |C'(t)|, kept
+ *            inside the table's bracket by bisection when a step would leave it (Eberly, "Moving Along a
+ *            Curve with Specified Speed", 2008). Each Newton step integrates only from the previous iterate,
+ *            so the steps after the first cost a five-point Gauss rule.
+ */
+import { DEFAULTS } from '../defaults.js';
+import type { Curve, MutablePoint, SegmentParam } from '../types.js';
+import { checkInteger, checkOptions, clampUnit, show } from '../validate.js';
+import { findRow, fractionAt, paramAtRow } from './lookup.js';
+import { gauss5, integrateSpeed, speedOf, type SpeedFn } from './quadrature.js';
+import { buildSampleTable, checkCurve, rebuildSegments, type SampleTable } from './sampleTable.js';
+
+export type Method = 'lerp' | 'spline' | 'exact';
+
+export interface ArcLengthPathOptions {
+  /** 'exact' (default), 'spline' (Method 2) or 'lerp' (Method 1). */
+  method?: Method;
+  /** Rows per segment of the table, default 16. */
+  samplesPerSegment?: number;
+}
+
+export interface ArcLengthPath {
+  readonly curve: Curve;
+  readonly method: Method;
+  /** Length of the curve: exact for 'exact', the sum of chords for the lecture's methods. */
+  readonly length: number;
+  readonly table: SampleTable;
+  /** Normalized arc length at the start of each segment (keyframe), and 1 at the end: segmentCount + 1 values. */
+  readonly segmentStarts: Float64Array;
+  /** The point at normalized arc length s (clamped to [0, 1]). */
+  pointAt<O extends MutablePoint = number[]>(s: number, out?: O): O;
+  /** Segment and local t at normalized arc length s. */
+  paramAt(s: number): SegmentParam;
+  /** Unit tangent at s (zero where the curve stands still). */
+  tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O;
+  /** Normalized arc length at (segment, t): the forward map, inverse of paramAt. */
+  sAt(segment: number, t: number): number;
+}
+
+export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): ArcLengthPath {
+  const fn = 'arcLengthPath';
+  checkCurve(fn, curve);
+  const opts = checkOptions(fn, options);
+  const method = (opts.method ?? DEFAULTS.method) as Method;
+  if (method !== 'lerp' && method !== 'spline' && method !== 'exact') {
+    throw new RangeError(`${fn}: options.method must be 'lerp', 'spline' or 'exact', got ${show(method)}`);
+  }
+  const samplesPerSegment = opts.samplesPerSegment === undefined ? DEFAULTS.samplesPerSegment
+    : checkInteger(fn, 'options.samplesPerSegment', opts.samplesPerSegment, 1, DEFAULTS.maxSamplesPerSegment);
+  const table = buildSampleTable(curve, { samplesPerSegment, segmentEnds: true, lengths: method === 'exact' ? 'exact' : 'chords' });
+  return makePath(curve, method, table);
+}
+
+/**
+ * The same path for a curve whose segments first … last changed (a dragged keyframe: curve.segmentsAffectedBy),
+ * resampling only those. first > last wraps round a closed curve.
+ */
+export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: number, last: number): ArcLengthPath {
+  checkCurve('updateArcLengthPath', curve);
+  return makePath(curve, path.method, rebuildSegments(path.table, curve, first, last));
+}
+
+function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPath {
+  const dim = curve.dimension;
+  const per = table.samplesPerSegment + 1;
+  const segmentStarts = new Float64Array(curve.segmentCount + 1);
+  for (let k = 0; k < curve.segmentCount; k++) segmentStarts[k] = table.normalized[k * per]!;
+  segmentStarts[curve.segmentCount] = 1;
+  const speed = speedOf(curve);
+
+  const exactParam = (s: number): SegmentParam => {
+    const i = findRow(table, s);
+    return newton(table, speed, i, s);
+  };
+  const lerpParam = (s: number): SegmentParam => {
+    const i = findRow(table, s);
+    return paramAtRow(table, i, fractionAt(table, i, s));
+  };
+  const param = method === 'exact' ? exactParam : lerpParam;
+
+  const pointAt = <O extends MutablePoint = number[]>(s: number, out?: O): O => {
+    const ss = clampUnit('pointAt', 's', s);
+    if (method === 'lerp') {
+      const i = findRow(table, ss);
+      const f = fractionAt(table, i, ss);
+      const o = (out ?? new Array<number>(dim)) as O;
+      const a = i * dim, smp = table.samples;
+      for (let d = 0; d < dim; d++) o[d] = smp[a + d]! + f * (smp[a + dim + d]! - smp[a + d]!);
+      return o;
+    }
+    const p = param(ss);
+    return curve.point(p.segment, p.t, out);
+  };
+
+  return {
+    curve,
+    method,
+    length: table.totalLength,
+    table,
+    segmentStarts,
+    pointAt,
+    paramAt: (s: number) => param(clampUnit('paramAt', 's', s)),
+    tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
+      const p = param(clampUnit('tangentAt', 's', s));
+      const o = curve.derivative(p.segment, p.t, out);
+      let sum = 0;
+      for (let d = 0; d < dim; d++) sum += o[d]! * o[d]!;
+      const len = Math.sqrt(sum);
+      for (let d = 0; d < dim; d++) o[d] = len > 0 ? o[d]! / len : 0;
+      return o;
+    },
+    sAt(segment: number, t: number): number {
+      if (!Number.isInteger(segment) || segment < 0 || segment >= curve.segmentCount) {
+        throw new RangeError(`sAt: segment must be an integer from 0 to ${curve.segmentCount - 1}, got ${show(segment)}`);
+      }
+      const tt = clampUnit('sAt', 't', t);
+      const j = Math.min(table.samplesPerSegment - 1, Math.floor(tt * table.samplesPerSegment));
+      const r = segment * per + j;
+      const ta = table.t[r]!, tb = table.t[r + 1]!;
+      let within: number;
+      if (method === 'exact') {
+        const tol = (table.arcLength[r + 1]! - table.arcLength[r]!) * DEFAULTS.tolerance;
+        within = integrateSpeed(speed, segment, ta, tt, tol);
+      } else {
+        within = (table.arcLength[r + 1]! - table.arcLength[r]!) * ((tt - ta) / (tb - ta));
+      }
+      const total = table.totalLength;
+      if (!(total > 0)) return segmentStarts[segment]! + (segmentStarts[segment + 1]! - segmentStarts[segment]!) * tt;
+      return Math.min(1, (table.arcLength[r]! + within) / total);
+    },
+  };
+}
+
+/**
+ * Newton's method for t with L(t_i → t) = s·length − arcLength_i inside row i's bracket [t_i, t_(i+1)],
+ * falling back to bisection whenever a step leaves the bracket or the speed vanishes.
+ */
+function newton(table: SampleTable, speed: SpeedFn, i: number, s: number): SegmentParam {
+  const segment = table.segment[i]!;
+  const ta = table.t[i]!, tb = table.t[i + 1]!;
+  const la = table.arcLength[i]!, span = table.arcLength[i + 1]! - la;
+  if (s >= 1) return { segment, t: tb };
+  if (!(span > 0)) return { segment, t: ta };
+  const target = s * table.totalLength - la;
+  if (target <= 0) return { segment, t: ta };
+  if (target >= span) return { segment, t: tb };
+  const tol = span * DEFAULTS.tolerance;
+  let lo = ta, hi = tb;
+  let x = ta + (tb - ta) * (target / span);
+  let g = integrateSpeed(speed, segment, ta, x, tol);
+  for (let iter = 0; iter < 60; iter++) {
+    const f = g - target;
+    if (Math.abs(f) <= tol) break;
+    if (f > 0) hi = x; else lo = x;
+    const v = speed(segment, x);
+    let next = v > 0 ? x - f / v : NaN;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next === x || hi - lo <= 2e-16) break;
+    const step = Math.abs(next - x) < 1e-3 * (tb - ta)
+      ? gauss5(speed, segment, Math.min(x, next), Math.max(x, next))
+      : integrateSpeed(speed, segment, Math.min(x, next), Math.max(x, next), tol);
+    g += next > x ? step : -step;
+    x = next;
+  }
+  return { segment, t: x };
+}

@@ -1,0 +1,101 @@
+/**
+ * Arc length of one segment by adaptive Gauss–Kronrod quadrature of the speed |C'(t)|
+ * (Guenter & Parent 1990 use adaptive Gaussian quadrature for exactly this; the 7/15-point Gauss–Kronrod
+ * pair and its error estimate are QUADPACK's, Piessens et al. 1983).
+ *
+ * A single fixed rule is not enough: where the speed nearly vanishes (a tight turn of a Catmull-Rom segment
+ * on random keyframes), |C'| has a kink-like minimum that a 24-point rule integrates to only ~1e-3 of the
+ * segment. The adaptive rule splits such panels until the embedded 7-point estimate agrees with the
+ * 15-point one to the tolerance.
+ */
+import type { Curve } from '../types.js';
+import { CubicCurve } from '../curves/cubicCurve.js';
+
+/** |C'(t)| of one segment. */
+export type SpeedFn = (segment: number, t: number) => number;
+
+/** The fastest speed function a curve allows: the cubic's own, or one through derivative() into scratch. */
+export function speedOf(curve: Curve): SpeedFn {
+  if (curve instanceof CubicCurve) return (segment, t) => curve.speed(segment, t);
+  const scratch = new Array<number>(curve.dimension).fill(0);
+  return (segment, t) => {
+    curve.derivative(segment, t, scratch);
+    let sum = 0;
+    for (let k = 0; k < scratch.length; k++) sum += scratch[k]! * scratch[k]!;
+    return Math.sqrt(sum);
+  };
+}
+
+const XK = [
+  0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+  0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+  0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+  0.207784955007898467600689403773245,
+];
+const WK = [
+  0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+  0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+  0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+  0.204432940075298892414161999234649,
+];
+const WK0 = 0.209482141084727828012999174891714;
+/** Gauss 7-point weights, at the Kronrod nodes XK[1], XK[3], XK[5] and 0. */
+const WG = [0.129484966168869693270611432679082, 0.279705391489276667901467771423780, 0.381830050505118944950369775488975];
+const WG0 = 0.417959183673469387755102040816327;
+
+let lastError = 0;
+
+/** One 15-point Kronrod panel on [a, b]; the difference from the embedded Gauss rule is left in lastError. */
+function kronrod(speed: SpeedFn, segment: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  const f0 = speed(segment, c);
+  let k = WK0 * f0;
+  let g = WG0 * f0;
+  for (let j = 0; j < 7; j++) {
+    const dx = h * XK[j]!;
+    const fsum = speed(segment, c - dx) + speed(segment, c + dx);
+    k += WK[j]! * fsum;
+    if (j & 1) g += WG[j >> 1]! * fsum;
+  }
+  lastError = Math.abs((k - g) * h);
+  return k * h;
+}
+
+/**
+ * ∫ from a to b of |C'(t)| dt on one segment, to an absolute tolerance `tol` (a ≤ b).
+ * Panels narrower than 1e-15 are accepted as they are, so the recursion always ends.
+ */
+export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: number, tol: number): number {
+  if (!(b > a)) return 0;
+  const whole = kronrod(speed, segment, a, b);
+  if (lastError <= tol) return whole;
+  return refine(speed, segment, a, b, whole, lastError, tol, 0);
+}
+
+function refine(speed: SpeedFn, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
+  if (err <= tol || depth >= 48 || b - a < 1e-15) return whole;
+  const m = 0.5 * (a + b);
+  const left = kronrod(speed, segment, a, m);
+  const errLeft = lastError;
+  const right = kronrod(speed, segment, m, b);
+  const errRight = lastError;
+  if (errLeft + errRight <= tol) return left + right;
+  return refine(speed, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(speed, segment, m, b, right, errRight, tol / 2, depth + 1);
+}
+
+const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
+const G5W = [0.236926885056189087514264040719917, 0.478628670499366468041981970449161];
+const G5W0 = 0.568888888888888888888888888888889;
+
+/** Five-point Gauss–Legendre on [a, b]: exact to ~((b − a)/h)^10 on the short steps of a Newton iteration. */
+export function gauss5(speed: SpeedFn, segment: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let sum = G5W0 * speed(segment, c);
+  for (let j = 0; j < 2; j++) {
+    const dx = h * G5X[j]!;
+    sum += G5W[j]! * (speed(segment, c - dx) + speed(segment, c + dx));
+  }
+  return sum * h;
+}

@@ -1,0 +1,81 @@
+/**
+ * The graph of a function, y = f(x) for x from x0 to x1, as a curve of `segments` equal steps in x:
+ * the lecture's first example, f(x) = cos(x). Segment i covers x(i) … x(i+1) with x = x0 + (i + t)·Δx.
+ * C(t) = (x, f(x)) and C'(t) = (Δx, f'(x)·Δx). f' is the given derivative, or else a fourth-order central
+ * difference (error about h⁴·f⁽⁵⁾/30 with h = 1e-3·Δx).
+ */
+import { checkFinite, checkInteger, checkOptions, show } from '../validate.js';
+import type { Curve, MutablePoint } from '../types.js';
+
+export interface GraphOptions {
+  /** f'(x), when known; otherwise a finite difference is used. */
+  derivative?: (x: number) => number;
+}
+
+export interface GraphCurve extends Curve {
+  /** The x of keyframe (segment start) i, for i = 0 … segmentCount. */
+  x(index: number): number;
+}
+
+export function graph(f: (x: number) => number, x0: number, x1: number, segments: number, options?: GraphOptions): GraphCurve {
+  const fn = 'graph';
+  if (typeof f !== 'function') throw new TypeError(`${fn}: f must be a function of x, got ${show(f)}`);
+  checkFinite(fn, 'x0', x0);
+  checkFinite(fn, 'x1', x1);
+  if (!(x1 > x0)) throw new RangeError(`${fn}: x1 must be greater than x0 (${x0}), got ${show(x1)}`);
+  checkInteger(fn, 'segments', segments, 1, 1 << 20);
+  const opts = checkOptions(fn, options);
+  const df = opts.derivative;
+  if (df !== undefined && typeof df !== 'function') {
+    throw new TypeError(`${fn}: options.derivative must be a function of x, got ${show(df)}`);
+  }
+  const dx = (x1 - x0) / segments;
+  const h = 1e-3 * dx;
+  const value = (x: number): number => {
+    const y = f(x);
+    if (!Number.isFinite(y)) throw new RangeError(`${fn}: f(${x}) must be a finite number, got ${show(y)}`);
+    return y;
+  };
+  // Every keyframe is evaluated once, so a function that fails anywhere fails now, not later.
+  for (let i = 0; i <= segments; i++) value(x0 + i * dx);
+  const slope = df
+    ? (x: number) => {
+        const d = df(x);
+        if (!Number.isFinite(d)) throw new RangeError(`${fn}: derivative(${x}) must be a finite number, got ${show(d)}`);
+        return d;
+      }
+    : (x: number) => (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
+  const xAt = (segment: number, t: number): number => {
+    if (!(segment >= 0 && segment < segments) || (segment | 0) !== segment) {
+      throw new RangeError(`${fn}.point: segment must be an integer from 0 to ${segments - 1}, got ${show(segment)}`);
+    }
+    if (t !== t) throw new RangeError(`${fn}.point: t must be a number, got NaN`);
+    const tt = t < 0 ? 0 : t > 1 ? 1 : t;
+    return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
+  };
+  return {
+    dimension: 2,
+    segmentCount: segments,
+    closed: false,
+    point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
+      const o = (out ?? [0, 0]) as O;
+      const x = xAt(segment, t);
+      o[0] = x;
+      o[1] = value(x);
+      return o;
+    },
+    derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
+      const o = (out ?? [0, 0]) as O;
+      const x = xAt(segment, t);
+      o[0] = dx;
+      o[1] = slope(x) * dx;
+      return o;
+    },
+    segmentsAffectedBy(index: number): [number, number] {
+      return [Math.max(0, index - 1), Math.min(segments - 1, index)];
+    },
+    x(index: number): number {
+      return index >= segments ? x1 : x0 + index * dx;
+    },
+  };
+}

@@ -1,0 +1,28 @@
+/**
+ * arcpace — arc-length reparameterization and speed control on curves.
+ * The public API: explicit named re-exports, nothing else.
+ */
+export type { Curve, MutablePoint, PointLike, SampleRow, SegmentParam, SpeedProfile } from './types.js';
+export { DEFAULTS } from './defaults.js';
+
+export { catmullRom, type CatmullRomOptions } from './curves/catmullRom.js';
+export { hermite, type HermiteOptions } from './curves/hermite.js';
+export { bezier, type BezierOptions } from './curves/bezier.js';
+export { polyline, type PolylineOptions } from './curves/polyline.js';
+export { graph, type GraphCurve, type GraphOptions } from './curves/graph.js';
+export { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
+export type { CubicCurve } from './curves/cubicCurve.js';
+
+export { buildSampleTable, rebuildSegments, sampleTableFromRows, tableRow, type SampleTable, type SampleTableOptions } from './arclength/sampleTable.js';
+export { locate, pointAtLerp, paramAt, pointAtSpline, type Location } from './arclength/lookup.js';
+export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthPathOptions, type Method } from './arclength/path.js';
+export { arcLengthBetween } from './arclength/measure.js';
+
+export { uniform, type UniformProfile } from './profiles/uniform.js';
+export { parabolicEase, type ParabolicEase } from './profiles/parabolicEase.js';
+export { sineEase, type SineEase } from './profiles/sineEase.js';
+export { customProfile, type CustomProfile, type ProfileHandle } from './profiles/customProfile.js';
+export { keyframeTiming, type KeyframeTiming } from './profiles/keyframeTiming.js';
+export { checkProfile, type ProfileCheck } from './profiles/checkProfile.js';
+
+export { motion, segmentWiseMotion, type Motion, type MotionOptions } from './motion.js';

@@ -1,0 +1,15 @@
+/** The uniform profile: distance is time, s(t) = t, v(t) = 1 — constant speed along the whole curve. */
+import type { SpeedProfile } from '../types.js';
+import { clampUnit } from '../validate.js';
+
+export interface UniformProfile extends SpeedProfile {
+  readonly kind: 'uniform';
+}
+
+export function uniform(): UniformProfile {
+  return {
+    kind: 'uniform',
+    distance: (time: number) => clampUnit('uniform.distance', 'time', time),
+    velocity: (time: number) => (clampUnit('uniform.velocity', 'time', time), 1),
+  };
+}
