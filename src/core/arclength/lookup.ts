@@ -29,6 +29,7 @@ export function locate(table: SampleTable, s: number): Location {
 export function findRow(table: SampleTable, s: number): number {
   const rows = table.rows;
   if (s >= 1) return rows - 2;
+  if (s <= 0) return 0;
   const norm = table.normalized;
   let i = table.buckets[Math.floor(s * rows)]!;
   while (i < rows - 2 && norm[i + 1]! <= s) i++;
@@ -52,8 +53,7 @@ export function pointAtLerp<O extends MutablePoint = number[]>(table: SampleTabl
   const f = fractionAt(table, i, ss);
   const dim = table.dimension;
   const o = (out ?? new Array<number>(dim)) as O;
-  const a = i * dim, b = a + dim, smp = table.samples;
-  for (let d = 0; d < dim; d++) o[d] = smp[a + d]! + f * (smp[b + d]! - smp[a + d]!);
+  lerpRows(table.samples, i * dim, dim, f, o);
   return o;
 }
 
@@ -87,4 +87,11 @@ export function checkMatch(fn: string, curve: Curve, table: SampleTable): void {
   if (curve.dimension !== table.dimension || curve.segmentCount < table.segmentCount) {
     throw new RangeError(`${fn}: the table (${table.segmentCount} segments, dimension ${table.dimension}) was not built from this curve (${curve.segmentCount} segments, dimension ${curve.dimension})`);
   }
+}
+
+/** o = lerp(sample at offset a, the next sample, f); the samples themselves at f = 0 and f = 1. */
+export function lerpRows(samples: Float64Array, a: number, dim: number, f: number, o: MutablePoint): void {
+  if (f === 0) for (let d = 0; d < dim; d++) o[d] = samples[a + d]!;
+  else if (f === 1) for (let d = 0; d < dim; d++) o[d] = samples[a + dim + d]!;
+  else for (let d = 0; d < dim; d++) o[d] = samples[a + d]! + f * (samples[a + dim + d]! - samples[a + d]!);
 }

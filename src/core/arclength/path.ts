@@ -12,7 +12,7 @@
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
 import { checkInteger, checkOptions, clampUnit, show } from '../validate.js';
-import { findRow, fractionAt, paramAtRow } from './lookup.js';
+import { findRow, fractionAt, lerpRows, paramAtRow } from './lookup.js';
 import { gauss5, integrateSpeed, speedOf, type SpeedFn } from './quadrature.js';
 import { buildSampleTable, checkCurve, rebuildSegments, type SampleTable } from './sampleTable.js';
 
@@ -90,8 +90,7 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
       const i = findRow(table, ss);
       const f = fractionAt(table, i, ss);
       const o = (out ?? new Array<number>(dim)) as O;
-      const a = i * dim, smp = table.samples;
-      for (let d = 0; d < dim; d++) o[d] = smp[a + d]! + f * (smp[a + dim + d]! - smp[a + d]!);
+      lerpRows(table.samples, i * dim, dim, f, o);
       return o;
     }
     const p = param(ss);

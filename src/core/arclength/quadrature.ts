@@ -64,17 +64,28 @@ function kronrod(speed: SpeedFn, segment: number, a: number, b: number): number 
 
 /**
  * ∫ from a to b of |C'(t)| dt on one segment, to an absolute tolerance `tol` (a ≤ b).
- * Panels narrower than 1e-15 are accepted as they are, so the recursion always ends.
+ * Panels narrower than 1e-15, or whose error estimate is down to rounding, are accepted as they are, so the
+ * recursion always ends.
  */
 export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: number, tol: number): number {
   if (!(b > a)) return 0;
   const whole = kronrod(speed, segment, a, b);
   if (lastError <= tol) return whole;
+  budget = PANEL_BUDGET;
   return refine(speed, segment, a, b, whole, lastError, tol, 0);
 }
 
+/**
+ * Panels one integral may split into. Real segments need a few dozen at most; the budget only bounds the
+ * work on pathological input (coordinates near the limits of floating point), where the estimate stalls.
+ */
+const PANEL_BUDGET = 4096;
+let budget = 0;
+
 function refine(speed: SpeedFn, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
-  if (err <= tol || depth >= 48 || b - a < 1e-15) return whole;
+  // Stop where the estimate is down to rounding (a tolerance below it can never be met) or the panel is tiny.
+  if (err <= tol || err <= 1e-15 * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
+  budget -= 2;
   const m = 0.5 * (a + b);
   const left = kronrod(speed, segment, a, m);
   const errLeft = lastError;

@@ -6,7 +6,7 @@
  * Bézier forms are converted once, when the curve is built:
  *   Hermite (p0, p1, m0, m1):  a = p0, b = m0, c = −3p0 + 3p1 − 2m0 − m1, d = 2p0 − 2p1 + m0 + m1
  *   Bézier  (b0, b1, b2, b3):  a = b0, b = 3(b1 − b0), c = 3(b0 − 2b1 + b2), d = −b0 + 3b1 − 3b2 + b3
- * The end point of each segment is kept as given, so C(1) is the keyframe to the last bit.
+ * The end points of each segment are kept as given, so C(0) and C(1) are the keyframes to the last bit.
  */
 import type { Curve, MutablePoint } from '../types.js';
 import { show } from '../validate.js';
@@ -51,6 +51,10 @@ export class CubicCurve implements Curve {
       return o;
     }
     const base = segment * 4 * dim;
+    if (tt === 0) {
+      for (let k = 0; k < dim; k++) o[k] = c[base + k]!;
+      return o;
+    }
     for (let k = 0; k < dim; k++) {
       const i = base + k;
       o[k] = c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
