@@ -5,7 +5,7 @@
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, SegmentParam } from '../types.js';
 import { checkFinite, show } from '../validate.js';
-import { integrateSpeed, speedOf } from './quadrature.js';
+import { integratorFor } from './quadrature.js';
 import { checkCurve } from './sampleTable.js';
 
 export function arcLengthBetween(curve: Curve, from: SegmentParam = { segment: 0, t: 0 }, to: SegmentParam = { segment: curve.segmentCount - 1, t: 1 }): number {
@@ -14,13 +14,13 @@ export function arcLengthBetween(curve: Curve, from: SegmentParam = { segment: 0
   const a = param(fn, 'from', curve, from);
   const b = param(fn, 'to', curve, to);
   if (a.segment > b.segment || (a.segment === b.segment && a.t > b.t)) return -arcLengthBetween(curve, to, from);
-  const speed = speedOf(curve);
+  const lengths = integratorFor(curve);
   let total = 0;
   for (let k = a.segment; k <= b.segment; k++) {
     const t0 = k === a.segment ? a.t : 0;
     const t1 = k === b.segment ? b.t : 1;
-    const rough = integrateSpeed(speed, k, 0, 1, Infinity);
-    total += integrateSpeed(speed, k, t0, t1, Math.max(rough, 1e-300) * DEFAULTS.tolerance);
+    const rough = lengths.length(k, 0, 1, Infinity);
+    total += lengths.length(k, t0, t1, Math.max(rough, 1e-300) * DEFAULTS.tolerance);
   }
   return total;
 }

@@ -13,7 +13,7 @@ import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
 import { checkInteger, checkOptions, clampUnit, show } from '../validate.js';
 import { findRow, fractionAt, lerpRows, paramAtRow } from './lookup.js';
-import { gauss5, integrateSpeed, speedOf, type SpeedFn } from './quadrature.js';
+import { integratorFor, type Integrator } from './quadrature.js';
 import { buildSampleTable, checkCurve, rebuildSegments, type SampleTable } from './sampleTable.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
@@ -72,11 +72,11 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
   const segmentStarts = new Float64Array(curve.segmentCount + 1);
   for (let k = 0; k < curve.segmentCount; k++) segmentStarts[k] = table.normalized[k * per]!;
   segmentStarts[curve.segmentCount] = 1;
-  const speed = speedOf(curve);
+  const lengths = integratorFor(curve);
 
   const exactParam = (s: number): SegmentParam => {
     const i = findRow(table, s);
-    return newton(table, speed, i, s);
+    return newton(table, lengths, i, s);
   };
   const lerpParam = (s: number): SegmentParam => {
     const i = findRow(table, s);
@@ -125,7 +125,7 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
       let within: number;
       if (method === 'exact') {
         const tol = (table.arcLength[r + 1]! - table.arcLength[r]!) * DEFAULTS.tolerance;
-        within = integrateSpeed(speed, segment, ta, tt, tol);
+        within = lengths.length(segment, ta, tt, tol);
       } else {
         within = (table.arcLength[r + 1]! - table.arcLength[r]!) * ((tt - ta) / (tb - ta));
       }
@@ -140,7 +140,8 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
  * Newton's method for t with L(t_i → t) = s·length − arcLength_i inside row i's bracket [t_i, t_(i+1)],
  * falling back to bisection whenever a step leaves the bracket or the speed vanishes.
  */
-function newton(table: SampleTable, speed: SpeedFn, i: number, s: number): SegmentParam {
+function newton(table: SampleTable, lengths: Integrator, i: number, s: number): SegmentParam {
+  const speed = lengths.speed;
   const segment = table.segment[i]!;
   const ta = table.t[i]!, tb = table.t[i + 1]!;
   const la = table.arcLength[i]!, span = table.arcLength[i + 1]! - la;
@@ -152,7 +153,7 @@ function newton(table: SampleTable, speed: SpeedFn, i: number, s: number): Segme
   const tol = span * DEFAULTS.tolerance;
   let lo = ta, hi = tb;
   let x = ta + (tb - ta) * (target / span);
-  let g = integrateSpeed(speed, segment, ta, x, tol);
+  let g = lengths.length(segment, ta, x, tol);
   for (let iter = 0; iter < 60; iter++) {
     const f = g - target;
     if (Math.abs(f) <= tol) break;
@@ -162,8 +163,8 @@ function newton(table: SampleTable, speed: SpeedFn, i: number, s: number): Segme
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next === x || hi - lo <= 2e-16) break;
     const step = Math.abs(next - x) < 1e-3 * (tb - ta)
-      ? gauss5(speed, segment, Math.min(x, next), Math.max(x, next))
-      : integrateSpeed(speed, segment, Math.min(x, next), Math.max(x, next), tol);
+      ? lengths.step(segment, Math.min(x, next), Math.max(x, next), tol)
+      : lengths.length(segment, Math.min(x, next), Math.max(x, next), tol);
     g += next > x ? step : -step;
     x = next;
   }

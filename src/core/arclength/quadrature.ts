@@ -9,7 +9,7 @@
  * 15-point one to the tolerance.
  */
 import type { Curve } from '../types.js';
-import { CubicCurve } from '../curves/cubicCurve.js';
+import { CubicCurve, speedTurningPoints } from '../curves/cubicCurve.js';
 
 /** |C'(t)| of one segment. */
 export type SpeedFn = (segment: number, t: number) => number;
@@ -95,6 +95,23 @@ function refine(speed: SpeedFn, segment: number, a: number, b: number, whole: nu
   return refine(speed, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(speed, segment, m, b, right, errRight, tol / 2, depth + 1);
 }
 
+/**
+ * ∫ from a to b of |C'(t)| dt with panels split at the given breakpoints (ascending t, `count` of them),
+ * the speed's turning points, so no panel straddles a kink.
+ */
+export function integrateSpeedSplit(speed: SpeedFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
+  let sum = 0;
+  let from = a;
+  for (let i = 0; i < count; i++) {
+    const x = breaks[offset + i]!;
+    if (x <= from) continue;
+    if (x >= b) break;
+    sum += integrateSpeed(speed, segment, from, x, tol);
+    from = x;
+  }
+  return sum + integrateSpeed(speed, segment, from, b, tol);
+}
+
 const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
 const G5W = [0.236926885056189087514264040719917, 0.478628670499366468041981970449161];
 const G5W0 = 0.568888888888888888888888888888889;
@@ -109,4 +126,60 @@ export function gauss5(speed: SpeedFn, segment: number, a: number, b: number): n
     sum += G5W[j]! * (speed(segment, c - dx) + speed(segment, c + dx));
   }
   return sum * h;
+}
+
+/** Arc length of a curve's segments between parameters: the speed, and ∫|C'| split at its turning points. */
+export interface Integrator {
+  readonly speed: SpeedFn;
+  /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
+  length(segment: number, a: number, b: number, tol: number): number;
+  /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
+  step(segment: number, a: number, b: number, tol: number): number;
+}
+
+const integrators = new WeakMap<Curve, Integrator>();
+
+/** The integrator of a curve, made once per curve; turning points are found per segment on first use. */
+export function integratorFor(curve: Curve): Integrator {
+  const known = integrators.get(curve);
+  if (known) return known;
+  const speed = speedOf(curve);
+  let made: Integrator;
+  if (curve instanceof CubicCurve) {
+    const n = curve.segmentCount;
+    const breaks = new Float64Array(n * 3);
+    const counts = new Int8Array(n).fill(-1);
+    const countOf = (segment: number): number => {
+      let c = counts[segment]!;
+      if (c < 0) {
+        c = speedTurningPoints(curve, segment, breaks.subarray(segment * 3, segment * 3 + 3));
+        counts[segment] = c;
+      }
+      return c;
+    };
+    const length = (segment: number, a: number, b: number, tol: number): number => {
+      const c = countOf(segment);
+      return c === 0 ? integrateSpeed(speed, segment, a, b, tol) : integrateSpeedSplit(speed, segment, a, b, tol, breaks, segment * 3, c);
+    };
+    made = {
+      speed,
+      length,
+      step(segment, a, b, tol) {
+        const c = countOf(segment);
+        for (let i = 0; i < c; i++) {
+          const x = breaks[segment * 3 + i]!;
+          if (x > a && x < b) return length(segment, a, b, tol);
+        }
+        return gauss5(speed, segment, a, b);
+      },
+    };
+  } else {
+    made = {
+      speed,
+      length: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
+      step: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
+    };
+  }
+  integrators.set(curve, made);
+  return made;
 }

@@ -12,7 +12,7 @@
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, SampleRow } from '../types.js';
 import { checkBoolean, checkFinite, checkInteger, checkOptions, show } from '../validate.js';
-import { integrateSpeed, speedOf } from './quadrature.js';
+import { integratorFor, type Integrator } from './quadrature.js';
 
 export interface SampleTable {
   /** Number of rows. */
@@ -215,12 +215,12 @@ interface FillContext {
   curve: Curve;
   table: MutableTable;
   scratch: number[];
-  speed: ReturnType<typeof speedOf>;
+  lengths: Integrator;
 }
 
 function context(curve: Curve, table: MutableTable): FillContext {
   return {
-    curve, table, scratch: new Array<number>(curve.dimension).fill(0), speed: speedOf(curve),
+    curve, table, scratch: new Array<number>(curve.dimension).fill(0), lengths: integratorFor(curve),
   };
 }
 
@@ -236,7 +236,7 @@ function segmentRows(table: MutableTable, k: number): [number, number] {
  * segment ends, the length from the segment's last stored row to its end goes to tails[k].
  */
 function fillSegment(ctx: FillContext, k: number): void {
-  const { curve, table, scratch, speed } = ctx;
+  const { curve, table, scratch, lengths } = ctx;
   const n = table.samplesPerSegment;
   const dim = table.dimension;
   const [start, end] = segmentRows(table, k);
@@ -245,7 +245,7 @@ function fillSegment(ctx: FillContext, k: number): void {
   let tolerance = 0;
   if (exact) {
     // Absolute tolerance from a first estimate of the segment's length; a point-like segment gets a floor.
-    const rough = integrateSpeed(speed, k, 0, 1, Infinity);
+    const rough = lengths.length(k, 0, 1, Infinity);
     tolerance = Math.max(rough, 1e-300) * DEFAULTS.tolerance;
   }
   let local = 0;
@@ -254,7 +254,7 @@ function fillSegment(ctx: FillContext, k: number): void {
     const t = j === n ? 1 : j / n;
     curve.point(k, t, scratch);
     if (j > 0) {
-      if (exact) step = integrateSpeed(speed, k, (j - 1) / n, t, tolerance / n);
+      if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
       else {
         const o = (start + j - 1) * dim;
         let sum = 0;

@@ -160,3 +160,55 @@ export function segmentRange(first: number, last: number, count: number, closed:
   }
   return [Math.max(0, first), Math.min(count - 1, last)];
 }
+
+/**
+ * The t in (0, 1) where |C'(t)|² of a cubic segment has a turning point: the roots of
+ *   ½·d/dt |C'|² = Σ_k (b + 2c·t + 3d·t²)(2c + 6d·t) = Σ 2bc + (6bd + 4c²)·t + 18cd·t² + 18d²·t³,
+ * written into out (up to 3, ascending); returns how many. Where the speed dips towards zero (a cusp, or a
+ * 1-D curve turning back) |C'| has a kink there; splitting quadrature panels at these points keeps every
+ * panel smooth, so Gauss–Kronrod's error estimate can be trusted.
+ */
+export function speedTurningPoints(curve: CubicCurve, segment: number, out: Float64Array): number {
+  const dim = curve.dimension;
+  const cf = curve.coefficients;
+  const base = segment * 4 * dim;
+  let p0 = 0, p1 = 0, p2 = 0, p3 = 0;
+  for (let k = 0; k < dim; k++) {
+    const b = cf[base + dim + k]!, c = cf[base + 2 * dim + k]!, d = cf[base + 3 * dim + k]!;
+    p0 += 2 * b * c;
+    p1 += 6 * b * d + 4 * c * c;
+    p2 += 18 * c * d;
+    p3 += 18 * d * d;
+  }
+  const f = (t: number) => p0 + t * (p1 + t * (p2 + t * p3));
+  // The cubic is monotone between the roots of its derivative p1 + 2p2·t + 3p3·t²: bracket there, bisect.
+  const edges = [0];
+  if (p3 !== 0) {
+    const disc = p2 * p2 - 3 * p3 * p1;
+    if (disc > 0) {
+      const r = Math.sqrt(disc);
+      for (const e of [(-p2 - r) / (3 * p3), (-p2 + r) / (3 * p3)].sort((x, y) => x - y)) if (e > 0 && e < 1) edges.push(e);
+    }
+  } else if (p2 !== 0) {
+    const e = -p1 / (2 * p2);
+    if (e > 0 && e < 1) edges.push(e);
+  }
+  edges.push(1);
+  let count = 0;
+  for (let i = 0; i + 1 < edges.length; i++) {
+    let lo = edges[i]!, hi = edges[i + 1]!;
+    let flo = f(lo);
+    const fhi = f(hi);
+    if (flo === 0 && lo > 0) { out[count++] = lo; continue; }
+    if (!(flo * fhi < 0)) continue;
+    for (let it = 0; it < 64 && hi - lo > 1e-16; it++) {
+      const mid = 0.5 * (lo + hi);
+      const fm = f(mid);
+      if (fm === 0) { lo = hi = mid; break; }
+      if ((fm < 0) === (flo < 0)) { lo = mid; flo = fm; } else hi = mid;
+    }
+    const root = 0.5 * (lo + hi);
+    if (root > 0 && root < 1 && (count === 0 || root > out[count - 1]!)) out[count++] = root;
+  }
+  return count;
+}
