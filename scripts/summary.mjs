@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Counts results from the runners' JSON reports in reports/ (type-check, vitest, Playwright).
+// Counts results from the runners' JSON reports in reports/ (type-check, vitest, package check, Playwright).
 // Run directly, it prints the one plain line CI reads: "N passed, N failed[, N skipped]".
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -17,6 +17,9 @@ export function summarize(dir = 'reports') {
     failed += (v.numFailedTests ?? 0) + (v.numFailedTestSuites ?? 0) - countSuiteFailuresWithTests(v);
     skipped += (v.numPendingTests ?? 0) + (v.numTodoTests ?? 0);
   } else failed++;
+  const pkg = read(`${dir}/package-check.json`);
+  if (pkg) for (const c of pkg.checks) c.ok ? passed++ : failed++;
+  else failed++;
   const pw = read(`${dir}/playwright.json`);
   if (pw && pw.stats) {
     passed += (pw.stats.expected ?? 0) + (pw.stats.flaky ?? 0);

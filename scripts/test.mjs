@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// npm test: type-check, vitest, Playwright — each writes a JSON report under reports/, then one plain line
-// "N passed, N failed" is printed from those reports (scripts/summary.mjs). Exits non-zero on any failure.
+// npm test: type-check, vitest, the package check, Playwright — each writes a JSON report under reports/, then
+// one plain line "N passed, N failed" is printed from those reports (scripts/summary.mjs). Exits non-zero on any failure.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { summarize } from './summary.mjs';
@@ -20,6 +20,9 @@ writeFileSync('reports/typecheck.json', JSON.stringify({ checks: checks.map(([na
 console.log('\n== unit tests (vitest) ==');
 const unit = run(npx, ['vitest', 'run', '--reporter=default', '--reporter=json', '--outputFile.json=reports/vitest.json']);
 
+console.log('\n== package (build dist/, publint, attw, the packed tarball in a scratch project, size budget) ==');
+const pack = run(process.execPath, ['scripts/check-package.mjs', '--report', 'reports/package-check.json']);
+
 console.log('\n== end-to-end tests (Playwright, Chromium) ==');
 const browsers = ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser'];
 let e2e = 0;
@@ -37,6 +40,6 @@ if (probe !== 0) {
 }
 
 const { passed, failed, skipped } = summarize();
-const ok = checks.every(([, c]) => c === 0) && unit === 0 && e2e === 0 && failed === 0;
+const ok = checks.every(([, c]) => c === 0) && unit === 0 && pack === 0 && e2e === 0 && failed === 0;
 console.log(`${passed} passed, ${failed} failed${skipped ? `, ${skipped} skipped` : ''}`);
 process.exit(ok ? 0 : 1);
