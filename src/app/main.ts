@@ -1,0 +1,611 @@
+/**
+ * Wiring: DOM events → actions → the pure reducer → one requestAnimationFrame render of the derived state.
+ * The document is saved to localStorage and the address bar after every committed change.
+ */
+import { tableRow } from 'arcpace';
+import { derive, measuredSpeed, type Derived } from './derive.js';
+import { initialStore, reduce, type Action, type Edit, type Store } from './reduce.js';
+import { decodeFromUrl, defaultDoc, encodeForUrl, parseDocument, serialize, type Doc, type Parsed, type Point, type PresetName } from './state.js';
+import { COLORS, fmt, type Frame } from './views/canvas.js';
+import { drawCurve } from './views/curveCanvas.js';
+import { drawProfile, drawSpeedPlot, drawVelocity, type PlotFrame } from './views/plots.js';
+import { SampleTableView, renderLookup } from './views/sampleTable.js';
+
+const STORAGE_KEY = 'arcpace.document.v1';
+const $ = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
+
+// ---------------------------------------------------------------------------------------------------------
+// Session state (not saved): playback, selection, the frames of the last drawing.
+
+const session = {
+  time: 0,
+  playing: false,
+  lastTick: 0,
+  selected: null as number | null,
+  follow: true,
+  curveFrame: null as Frame | null,
+  profileFrame: null as PlotFrame | null,
+  frameTimes: [] as { ms: number; rebuilt: string }[],
+};
+
+function startingDocument(): { doc: Doc; message: string | null } {
+  const param = new URLSearchParams(location.search).get('doc');
+  if (param) {
+    const parsed = decodeFromUrl(param);
+    if (parsed.ok) return { doc: parsed.doc, message: null };
+    return { doc: fromStorage().doc, message: `The link's document could not be opened: ${parsed.error}` };
+  }
+  return fromStorage();
+}
+
+function fromStorage(): { doc: Doc; message: string | null } {
+  let text: string | null = null;
+  try { text = localStorage.getItem(STORAGE_KEY); } catch { /* storage may be blocked */ }
+  if (!text) return { doc: defaultDoc(), message: null };
+  const parsed: Parsed = parseDocument(text);
+  if (parsed.ok) return { doc: parsed.doc, message: null };
+  // Keep the unreadable text aside rather than overwrite it: nothing the user made is thrown away.
+  try { localStorage.setItem(`${STORAGE_KEY}.unreadable`, text); } catch { /* ignore */ }
+  return { doc: defaultDoc(), message: `Your saved work could not be read (${parsed.error}) It is kept aside; starting from the lecture example.` };
+}
+
+const start = startingDocument();
+let store: Store = initialStore(start.doc);
+if (start.message) showMessage(start.message);
+
+function dispatch(action: Action): void {
+  const before = store;
+  store = reduce(store, action);
+  if (store === before) return;
+  if (store.doc !== before.doc && !store.dragStart) save(store.doc);
+  if (action.type === 'preset' || action.type === 'load') session.selected = null;
+  if (session.selected !== null && session.selected >= store.doc.keyframes.length) session.selected = null;
+  requestRender();
+}
+
+let saveTimer = 0;
+function save(doc: Doc): void {
+  try { localStorage.setItem(STORAGE_KEY, serialize(doc)); } catch { /* quota or privacy mode: the URL still has it */ }
+  // The address bar carries the document too, so a reload or a shared link restores it.
+  window.clearTimeout(saveTimer);
+  saveTimer = window.setTimeout(() => {
+    const url = new URL(location.href);
+    url.searchParams.set('doc', encodeForUrl(store.doc));
+    history.replaceState(null, '', url);
+  }, 150);
+}
+
+function showMessage(text: string, ok = false): void {
+  const el = $('message');
+  el.textContent = text;
+  el.className = ok ? 'ok' : '';
+  el.hidden = false;
+  window.clearTimeout(messageTimer);
+  if (ok) messageTimer = window.setTimeout(() => { el.hidden = true; }, 4000);
+}
+let messageTimer = 0;
+
+// ---------------------------------------------------------------------------------------------------------
+// Rendering: at most once per animation frame, only when something changed or playback runs.
+
+let renderQueued = false;
+function requestRender(): void {
+  if (renderQueued) return;
+  renderQueued = true;
+  requestAnimationFrame(frame);
+}
+
+function frame(now: number): void {
+  renderQueued = false;
+  const doc = store.doc;
+  if (session.playing) {
+    const dt = session.lastTick ? Math.min(0.1, (now - session.lastTick) / 1000) : 0;
+    session.lastTick = now;
+    let t = session.time + dt;
+    if (t >= doc.duration) {
+      if (doc.loop) t %= doc.duration;
+      else { t = doc.duration; session.playing = false; }
+    }
+    session.time = t;
+  }
+  const started = performance.now();
+  const d = derive(doc);
+  render(d);
+  const ms = performance.now() - started;
+  session.frameTimes.push({ ms, rebuilt: d.rebuilt });
+  if (session.frameTimes.length > 600) session.frameTimes.shift();
+  if (session.playing) requestRender();
+}
+
+const tableView = new SampleTableView($('table-scroll'), $('sample-table') as HTMLTableElement, $('row-count') as HTMLOutputElement);
+
+function render(d: Derived): void {
+  const doc = d.doc;
+  session.time = Math.min(session.time, doc.duration);
+  const time = session.time;
+  const lookupS = doc.lookup ?? d.controlled.sAt(Math.min(time, doc.duration * (1 - 1e-9)));
+
+  session.curveFrame = drawCurve($<HTMLCanvasElement>('curve'), { derived: d, time, lookupS, selected: session.selected }, requestRender);
+  renderKeyframeHandles(d);
+  const tf = Math.min(1, time / doc.duration);
+  session.profileFrame = drawProfile($<HTMLCanvasElement>('profile'), d, tf);
+  renderProfileHandles(d);
+  drawVelocity($<HTMLCanvasElement>('velocity'), d, tf);
+  drawSpeedPlot($<HTMLCanvasElement>('speed-plot'), d, tf);
+
+  const enclosing = renderLookup($('lookup-steps') as HTMLOListElement, d, lookupS);
+  tableView.render(d.table, enclosing, doc.lookup === null || !session.playing);
+  renderControls(d);
+  renderKeyframesList(d);
+  renderReadouts(d, time);
+}
+
+function setValue(id: string, value: string): void {
+  const el = $<HTMLInputElement>(id);
+  if (document.activeElement !== el && el.value !== value) el.value = value;
+}
+function setChecked(id: string, value: boolean): void {
+  const el = $<HTMLInputElement>(id);
+  if (el.checked !== value) el.checked = value;
+}
+function setText(id: string, value: string): void {
+  const el = $(id);
+  if (el.textContent !== value) el.textContent = value;
+}
+
+function renderControls(d: Derived): void {
+  const doc = d.doc;
+  setValue('curve-type', doc.curve.type);
+  setValue('ends', doc.curve.ends);
+  $<HTMLSelectElement>('ends').disabled = !['catmullRom', 'centripetal', 'chordal'].includes(doc.curve.type) || doc.curve.closed;
+  setChecked('closed', doc.curve.closed);
+  $<HTMLInputElement>('closed').disabled = doc.curve.type === 'graph';
+  setValue('spp', String(doc.samplesPerSegment));
+  setValue('spp-range', String(Math.min(64, doc.samplesPerSegment)));
+  setChecked('segment-ends', doc.segmentEnds);
+  setValue('method', doc.method);
+  setValue('profile-kind', doc.profile.kind);
+  setValue('duration', String(doc.duration));
+  setChecked('loop', doc.loop);
+  const time = $<HTMLInputElement>('time');
+  if (time.max !== String(doc.duration)) time.max = String(doc.duration);
+  setValue('time', String(session.time));
+  setText('time-out', `${session.time.toFixed(2)} s / ${doc.duration.toFixed(2)} s`);
+  setText('play', session.playing ? 'Pause' : 'Play');
+  $<HTMLButtonElement>('undo').disabled = store.past.length === 0;
+  $<HTMLButtonElement>('redo').disabled = store.future.length === 0;
+  setChecked('follow', doc.lookup === null);
+  if (doc.lookup !== null) setValue('lookup-s', String(doc.lookup));
+  const notice = $('notice');
+  const noticeText = [d.notice, d.profileError].filter(Boolean).join(' ');
+  notice.hidden = !noticeText;
+  setText('notice', noticeText);
+  const exactNote = d.path.method === 'exact' ? 'exact' : `sum of chords, ${fmt(d.path.length, 4)}`;
+  setText('stats', `${d.curve.segmentCount} segments · ${d.path.table.rows} rows per path table · length ${d.path.method === 'exact' ? fmt(d.path.length, 6) : exactNote}`);
+  // Profile guidelines, in words.
+  const warnings = $('profile-warnings');
+  const problems = d.check.problems;
+  if (warnings.dataset.key !== problems.join('|')) {
+    warnings.dataset.key = problems.join('|');
+    warnings.replaceChildren(...problems.map((p) => Object.assign(document.createElement('p'), { textContent: p })));
+  }
+  setText('formula', formula(d));
+}
+
+function formula(d: Derived): string {
+  const p = d.doc.profile;
+  const t = Math.min(1, session.time / d.doc.duration);
+  const now = `now: t = ${fmt(t, 3)}, s(t) = ${fmt(d.profile.distance(t), 4)}, v(t) = ${fmt(d.profile.velocity(t), 4)}`;
+  if (p.kind === 'parabolic') return `Parabolic ease: vMax = 2 / (1 + t2 − t1) = 2 / (1 + ${fmt(p.t2, 3)} − ${fmt(p.t1, 3)}) = ${fmt(2 / (1 + p.t2 - p.t1), 4)}; ${now}`;
+  if (p.kind === 'sine') return `Sine ease, t1 = ${fmt(p.t1, 3)}, t2 = ${fmt(p.t2, 3)}; ${now}`;
+  if (p.kind === 'uniform') return `Uniform: s(t) = t, v(t) = 1; ${now}`;
+  if (p.kind === 'custom') return `Custom: a monotone cubic through ${p.handles.length} handles (double-click the plot to add one); ${now}`;
+  return `Keyframe timing: keyframe k is reached at its handle's time; ${now}`;
+}
+
+function renderReadouts(d: Derived, time: number): void {
+  const t = Math.min(time, d.doc.duration * (1 - 1e-9));
+  const a = d.segmentWise.paramAt(t), b = d.controlled.paramAt(t);
+  setText('seg-segment', String(a.segment));
+  setText('seg-t', fmt(a.t, 3));
+  setText('seg-speed', fmt(measuredSpeed(d.segmentWise, t), 3));
+  setText('spd-segment', String(b.segment));
+  setText('spd-t', fmt(b.t, 3));
+  setText('spd-s', fmt(d.controlled.sAt(t), 3));
+  setText('spd-speed', fmt(measuredSpeed(d.controlled, t), 3));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Keyframe handles: one focusable button per keyframe, positioned over the canvas.
+
+const handleLayer = $('handles');
+
+function renderKeyframeHandles(d: Derived): void {
+  const frame = session.curveFrame!;
+  const editable = d.doc.curve.type !== 'graph';
+  const keys = d.doc.keyframes;
+  const hermite = d.doc.curve.type === 'hermite';
+  const want = keys.length + (hermite ? keys.length : 0);
+  while (handleLayer.children.length > want) handleLayer.lastElementChild!.remove();
+  while (handleLayer.children.length < want) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'handle';
+    handleLayer.append(b);
+  }
+  keys.forEach((k, i) => {
+    const b = handleLayer.children[i] as HTMLButtonElement;
+    place(b, frame.toScreen(k[0], k[1]));
+    const name = `Keyframe p${i}`;
+    if (b.getAttribute('aria-label') !== name) b.setAttribute('aria-label', name);
+    b.dataset.index = String(i);
+    b.dataset.kind = 'key';
+    b.title = `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})`;
+    b.classList.toggle('selected', session.selected === i);
+    b.disabled = !editable;
+  });
+  if (hermite) {
+    keys.forEach((k, i) => {
+      const b = handleLayer.children[keys.length + i] as HTMLButtonElement;
+      const m = d.doc.tangents[i]!;
+      place(b, frame.toScreen(k[0] + m[0] / 3, k[1] + m[1] / 3));
+      b.className = 'handle tangent';
+      b.setAttribute('aria-label', `Tangent m${i}`);
+      b.dataset.index = String(i);
+      b.dataset.kind = 'tangent';
+    });
+  }
+}
+
+function place(el: HTMLElement, [x, y]: [number, number]): void {
+  const left = `${x.toFixed(1)}px`, top = `${y.toFixed(1)}px`;
+  if (el.style.left !== left) el.style.left = left;
+  if (el.style.top !== top) el.style.top = top;
+}
+
+/** A pointer drag of a handle: begin / move from the start plus the total offset / commit / cancel. */
+function gesture(el: HTMLElement, e: PointerEvent, toEdit: (dx: number, dy: number) => Edit | null): void {
+  e.preventDefault();
+  el.setPointerCapture(e.pointerId);
+  el.focus();
+  const x0 = e.clientX, y0 = e.clientY;
+  dispatch({ type: 'dragBegin' });
+  const move = (ev: PointerEvent) => {
+    const ed = toEdit(ev.clientX - x0, ev.clientY - y0);
+    if (ed) dispatch({ type: 'dragMove', edit: ed });
+  };
+  const end = (commit: boolean) => {
+    el.removeEventListener('pointermove', move);
+    el.removeEventListener('pointerup', up);
+    el.removeEventListener('pointercancel', cancel);
+    window.removeEventListener('keydown', esc, true);
+    dispatch({ type: commit ? 'dragCommit' : 'dragCancel' });
+  };
+  const up = () => end(true);
+  const cancel = () => end(false);
+  const esc = (ev: KeyboardEvent) => {
+    if (ev.key === 'Escape') { ev.preventDefault(); ev.stopPropagation(); end(false); el.releasePointerCapture(e.pointerId); }
+  };
+  el.addEventListener('pointermove', move);
+  el.addEventListener('pointerup', up);
+  el.addEventListener('pointercancel', cancel);
+  window.addEventListener('keydown', esc, true);
+}
+
+handleLayer.addEventListener('pointerdown', (e) => {
+  const el = (e.target as HTMLElement).closest<HTMLButtonElement>('.handle');
+  if (!el || el.disabled || e.button !== 0) return;
+  const i = Number(el.dataset.index);
+  const doc = store.doc;
+  const scale = session.curveFrame!.scale;
+  if (el.dataset.kind === 'tangent') {
+    const m = doc.tangents[i]!;
+    gesture(el, e, (dx, dy) => ({ type: 'setTangent', index: i, vector: [m[0] + (3 * dx) / scale, m[1] - (3 * dy) / scale] }));
+    return;
+  }
+  session.selected = i;
+  const k = doc.keyframes[i]!;
+  gesture(el, e, (dx, dy) => ({ type: 'moveKeyframe', index: i, point: [k[0] + dx / scale, k[1] - dy / scale] }));
+});
+
+handleLayer.addEventListener('focusin', (e) => {
+  const el = (e.target as HTMLElement).closest<HTMLElement>('.handle');
+  if (el?.dataset.kind === 'key') { session.selected = Number(el.dataset.index); requestRender(); }
+});
+
+handleLayer.addEventListener('keydown', (e) => {
+  const el = (e.target as HTMLElement).closest<HTMLElement>('.handle');
+  if (!el || el.dataset.kind !== 'key') return;
+  const i = Number(el.dataset.index);
+  const doc = store.doc;
+  const k = doc.keyframes[i]!;
+  const step = ((doc.view.xmax - doc.view.xmin) / 200) * (e.shiftKey ? 10 : 1);
+  const moves: Record<string, [number, number]> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
+  const mv = moves[e.key];
+  if (mv) {
+    e.preventDefault();
+    dispatch({ type: 'moveKeyframe', index: i, point: [k[0] + mv[0], k[1] + mv[1]] });
+  } else if (e.key === 'Delete' || e.key === 'Backspace') {
+    e.preventDefault();
+    dispatch({ type: 'deleteKeyframe', index: i });
+    session.selected = null;
+    const next = handleLayer.children[Math.max(0, i - 1)] as HTMLElement | undefined;
+    requestAnimationFrame(() => next?.focus());
+  }
+});
+
+$('curve').addEventListener('dblclick', (e) => {
+  const frame = session.curveFrame;
+  if (!frame) return;
+  const [x, y] = frame.toWorld(e.offsetX, e.offsetY);
+  // Insert into the nearest segment: the segment of the nearest sample in the table.
+  const d = derive(store.doc);
+  const t = d.path.table;
+  let best = 0, bestD = Infinity;
+  for (let r = 0; r < t.rows; r++) {
+    const dd = (t.samples[2 * r]! - x) ** 2 + (t.samples[2 * r + 1]! - y) ** 2;
+    if (dd < bestD) { bestD = dd; best = r; }
+  }
+  const segment = tableRow(t, best).segment;
+  const after = store.doc.curve.type === 'bezier' ? segment * 3 + 1 : segment;
+  dispatch({ type: 'addKeyframe', point: [x, y], after });
+  session.selected = after + 1;
+});
+
+// ---------------------------------------------------------------------------------------------------------
+// Profile handles.
+
+const profileLayer = $('profile-handles');
+
+function profileHandles(d: Derived): { name: string; t: number; s: number; cls: string; fixed?: boolean }[] {
+  const p = d.doc.profile;
+  if (p.kind === 'parabolic' || p.kind === 'sine') {
+    return [{ name: 'Profile handle t1', t: p.t1, s: d.profile.distance(p.t1), cls: '' }, { name: 'Profile handle t2', t: p.t2, s: d.profile.distance(p.t2), cls: '' }];
+  }
+  if (p.kind === 'custom') return p.handles.map(([t, s], i) => ({ name: `Profile handle ${i + 1}`, t, s, cls: '' }));
+  if (p.kind === 'keyframes') {
+    return d.timingHandles.map(([t, s], k, all) => ({ name: `Profile handle p${k}`, t, s, cls: 'timing', fixed: k === 0 || k === all.length - 1 }));
+  }
+  return [];
+}
+
+function renderProfileHandles(d: Derived): void {
+  const f = session.profileFrame!;
+  const hs = profileHandles(d);
+  while (profileLayer.children.length > hs.length) profileLayer.lastElementChild!.remove();
+  while (profileLayer.children.length < hs.length) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    profileLayer.append(b);
+  }
+  hs.forEach((h, i) => {
+    const b = profileLayer.children[i] as HTMLButtonElement;
+    b.className = `handle profile ${h.cls}`;
+    if (b.getAttribute('aria-label') !== h.name) b.setAttribute('aria-label', h.name);
+    b.dataset.index = String(i);
+    b.title = `${h.name}: t = ${fmt(h.t, 3)}, s = ${fmt(h.s, 3)}`;
+    b.disabled = !!h.fixed;
+    place(b, [f.x(h.t), f.y(h.s)]);
+  });
+}
+
+function profileEdit(i: number, t: number, s: number): Edit | null {
+  const p = store.doc.profile;
+  if (p.kind === 'parabolic' || p.kind === 'sine') return i === 0 ? { type: 'ease', t1: Math.min(t, p.t2), t2: p.t2 } : { type: 'ease', t1: p.t1, t2: Math.max(t, p.t1) };
+  if (p.kind === 'custom') return { type: 'profileHandle', index: i, point: [t, s] };
+  if (p.kind === 'keyframes') return { type: 'keyframeTime', index: i, time: t };
+  return null;
+}
+
+profileLayer.addEventListener('pointerdown', (e) => {
+  const el = (e.target as HTMLElement).closest<HTMLButtonElement>('.handle');
+  if (!el || el.disabled || e.button !== 0) return;
+  const i = Number(el.dataset.index);
+  const f = session.profileFrame!;
+  const h = profileHandles(derive(store.doc))[i]!;
+  const x0 = f.x(h.t), y0 = f.y(h.s);
+  gesture(el, e, (dx, dy) => profileEdit(i, f.t(x0 + dx), f.v(y0 + dy)));
+});
+
+profileLayer.addEventListener('keydown', (e) => {
+  const el = (e.target as HTMLElement).closest<HTMLElement>('.handle');
+  if (!el) return;
+  const i = Number(el.dataset.index);
+  const h = profileHandles(derive(store.doc))[i]!;
+  const step = e.shiftKey ? 0.05 : 0.01;
+  const moves: Record<string, [number, number]> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
+  const mv = moves[e.key];
+  if (mv) {
+    e.preventDefault();
+    const ed = profileEdit(i, h.t + mv[0], h.s + mv[1]);
+    if (ed) dispatch(ed);
+  } else if ((e.key === 'Delete' || e.key === 'Backspace') && store.doc.profile.kind === 'custom') {
+    e.preventDefault();
+    dispatch({ type: 'deleteProfileHandle', index: i });
+  }
+});
+
+$('profile').addEventListener('dblclick', (e) => {
+  if (store.doc.profile.kind !== 'custom' || !session.profileFrame) return;
+  const f = session.profileFrame;
+  dispatch({ type: 'addProfileHandle', point: [f.t(e.offsetX), f.v(e.offsetY)] });
+});
+
+// ---------------------------------------------------------------------------------------------------------
+// Keyframes list: editable x and y, so a teacher can type the lecture's numbers.
+
+const keyBody = ($('keyframes') as HTMLTableElement).tBodies[0]!;
+
+function renderKeyframesList(d: Derived): void {
+  const keys = d.doc.keyframes;
+  const editable = d.doc.curve.type !== 'graph';
+  while (keyBody.rows.length > keys.length) keyBody.lastElementChild!.remove();
+  while (keyBody.rows.length < keys.length) {
+    const i = keyBody.rows.length;
+    const tr = document.createElement('tr');
+    const name = document.createElement('th');
+    name.scope = 'row';
+    tr.append(name);
+    for (const axis of [0, 1] as const) {
+      const td = document.createElement('td');
+      const input = document.createElement('input');
+      input.type = 'number';
+      input.step = 'any';
+      input.dataset.axis = String(axis);
+      td.append(input);
+      tr.append(td);
+    }
+    const td = document.createElement('td');
+    const del = document.createElement('button');
+    del.type = 'button';
+    del.textContent = '✕';
+    td.append(del);
+    tr.append(td);
+    tr.dataset.index = String(i);
+    keyBody.append(tr);
+  }
+  keys.forEach((k, i) => {
+    const tr = keyBody.rows[i]!;
+    tr.dataset.index = String(i);
+    tr.classList.toggle('selected', session.selected === i);
+    const label = d.doc.curve.type === 'bezier' ? `b${i}` : `p${i}`;
+    if (tr.cells[0]!.textContent !== label) tr.cells[0]!.textContent = label;
+    for (const axis of [0, 1] as const) {
+      const input = tr.cells[axis + 1]!.firstElementChild as HTMLInputElement;
+      input.setAttribute('aria-label', `${label} ${axis === 0 ? 'x' : 'y'}`);
+      input.disabled = !editable;
+      const v = String(Number(k[axis].toFixed(6)));
+      if (document.activeElement !== input && input.value !== v) input.value = v;
+    }
+    const del = tr.cells[3]!.firstElementChild as HTMLButtonElement;
+    del.setAttribute('aria-label', `Remove ${label}`);
+    del.disabled = !editable || keys.length <= 2;
+  });
+}
+
+keyBody.addEventListener('change', (e) => {
+  const input = e.target as HTMLInputElement;
+  const tr = input.closest('tr');
+  if (!tr || input.dataset.axis === undefined) return;
+  const value = Number(input.value);
+  if (input.value.trim() === '' || !Number.isFinite(value)) {
+    showMessage(`${input.getAttribute('aria-label')} must be a number; kept ${store.doc.keyframes[Number(tr.dataset.index)]![Number(input.dataset.axis) as 0 | 1]}.`);
+    requestRender();
+    return;
+  }
+  dispatch({ type: 'setKeyframe', index: Number(tr.dataset.index), axis: Number(input.dataset.axis) as 0 | 1, value });
+});
+keyBody.addEventListener('click', (e) => {
+  const b = (e.target as HTMLElement).closest('button');
+  const tr = b?.closest('tr');
+  if (b && tr) dispatch({ type: 'deleteKeyframe', index: Number(tr.dataset.index) });
+});
+
+// ---------------------------------------------------------------------------------------------------------
+// Controls.
+
+const on = (id: string, event: string, fn: (el: HTMLInputElement & HTMLSelectElement) => void) =>
+  $(id).addEventListener(event, (e) => fn(e.currentTarget as HTMLInputElement & HTMLSelectElement));
+
+on('curve-type', 'change', (el) => dispatch({ type: 'curveType', value: el.value as Doc['curve']['type'] }));
+on('ends', 'change', (el) => dispatch({ type: 'ends', value: el.value as 'duplicate' | 'reflect' }));
+on('closed', 'change', (el) => dispatch({ type: 'closed', value: el.checked }));
+on('spp', 'change', (el) => dispatch({ type: 'samplesPerSegment', value: Number(el.value) }));
+on('spp-range', 'input', (el) => dispatch({ type: 'samplesPerSegment', value: Number(el.value) }));
+on('segment-ends', 'change', (el) => dispatch({ type: 'segmentEnds', value: el.checked }));
+on('method', 'change', (el) => dispatch({ type: 'method', value: el.value as Doc['method'] }));
+on('profile-kind', 'change', (el) => dispatch({ type: 'profileKind', value: el.value as Doc['profile']['kind'] }));
+on('duration', 'change', (el) => dispatch({ type: 'duration', value: Number(el.value) }));
+on('loop', 'change', (el) => dispatch({ type: 'loop', value: el.checked }));
+on('lookup-s', 'input', (el) => {
+  const v = Number(el.value);
+  if (el.value.trim() !== '' && Number.isFinite(v)) dispatch({ type: 'lookup', value: v });
+});
+on('follow', 'change', (el) => dispatch({ type: 'lookup', value: el.checked ? null : Number(store.doc.lookup ?? derive(store.doc).controlled.sAt(session.time).toFixed(4)) }));
+on('preset', 'change', (el) => {
+  if (!el.value) return;
+  dispatch({ type: 'preset', name: el.value as PresetName });
+  session.time = 0;
+  el.value = '';
+});
+on('time', 'input', (el) => {
+  session.time = Number(el.value);
+  session.playing = false;
+  requestRender();
+});
+$('play').addEventListener('click', togglePlay);
+$('restart').addEventListener('click', () => { session.time = 0; session.lastTick = 0; requestRender(); });
+$('undo').addEventListener('click', () => dispatch({ type: 'undo' }));
+$('redo').addEventListener('click', () => dispatch({ type: 'redo' }));
+
+function togglePlay(): void {
+  session.playing = !session.playing;
+  session.lastTick = 0;
+  if (session.playing && session.time >= store.doc.duration) session.time = 0;
+  requestRender();
+}
+
+window.addEventListener('keydown', (e) => {
+  const target = e.target as HTMLElement;
+  const typing = target instanceof HTMLInputElement && target.type !== 'checkbox' && target.type !== 'range';
+  if ((e.ctrlKey || e.metaKey) && !typing && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
+    e.preventDefault();
+    dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
+  } else if (e.key === ' ' && !typing && !(target instanceof HTMLButtonElement) && !(target instanceof HTMLSelectElement)) {
+    e.preventDefault();
+    togglePlay();
+  }
+});
+
+// Import / export.
+
+function download(name: string, type: string, text: string): void {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+const fileName = (doc: Doc, ext: string) => `arcpace-${doc.title.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'document'}.${ext}`;
+
+$('export-json').addEventListener('click', () => download(fileName(store.doc, 'json'), 'application/json', JSON.stringify(store.doc, null, 2)));
+$('export-csv').addEventListener('click', () => {
+  const t = derive(store.doc).table;
+  const lines = ['row,segment,t,arcLength,normalized,x,y'];
+  for (let r = 0; r < t.rows; r++) {
+    lines.push([r, t.segment[r], t.t[r], t.arcLength[r], t.normalized[r], t.samples[2 * r], t.samples[2 * r + 1]].join(','));
+  }
+  download(fileName(store.doc, 'csv'), 'text/csv', `${lines.join('\n')}\n`);
+});
+on('import-json', 'change', (el) => {
+  const file = el.files?.[0];
+  el.value = '';
+  if (!file) return;
+  if (file.size > 2_000_000) { showMessage(`Import refused: ${file.name} is ${Math.round(file.size / 1000)} kB, more than the 2000 kB a document may be. Your document is unchanged.`); return; }
+  file.text().then((text) => {
+    const parsed = parseDocument(text);
+    if (!parsed.ok) { showMessage(`Import refused: ${parsed.error} Your document is unchanged.`); return; }
+    dispatch({ type: 'load', doc: parsed.doc });
+    session.time = 0;
+    showMessage(`Imported ${file.name} (undo brings back what you had).`, true);
+  }, () => showMessage('Import refused: the file could not be read. Your document is unchanged.'));
+});
+$('copy-link').addEventListener('click', () => {
+  const url = new URL(location.href);
+  url.hash = '';
+  url.searchParams.set('doc', encodeForUrl(store.doc));
+  const text = url.toString();
+  navigator.clipboard?.writeText(text).then(
+    () => showMessage('Link copied: it opens this exact document.', true),
+    () => showMessage(`Copy this link: ${text}`, true),
+  ) ?? showMessage(`Copy this link: ${text}`, true);
+});
+
+window.addEventListener('resize', requestRender);
+// Tests and the curious can read what each frame cost (milliseconds of derive + draw).
+(window as unknown as { __arcpace: unknown }).__arcpace = { frames: session.frameTimes, store: () => store, session };
+void COLORS;
+requestRender();

@@ -1,0 +1,159 @@
+/**
+ * The curve editor: the curve in alternating segment colours, the table's samples, ticks at equal arc length,
+ * both Watsons with their ghost trails, the lookup point, and the keyframe handles (focusable DOM buttons over
+ * the canvas). Drawing only: every number comes from the core, through Derived.
+ */
+import type { Derived } from '../derive.js';
+import { COLORS, fitFrame, niceStep, surface, type Frame } from './canvas.js';
+
+const sprites = {
+  segment: loadSprite('/watson-segment.svg'),
+  speed: loadSprite('/watson-speed.svg'),
+};
+
+function loadSprite(src: string): HTMLImageElement {
+  const img = new Image();
+  img.src = src;
+  return img;
+}
+
+export interface CurveScene {
+  derived: Derived;
+  time: number;
+  lookupS: number;
+  selected: number | null;
+}
+
+export const TRAIL_STEPS = 24;
+
+export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSpriteLoad: () => void): Frame {
+  const { ctx, width, height } = surface(canvas);
+  const { derived: d, time } = scene;
+  const frame = fitFrame(d.doc.view, width, height);
+  drawGrid(ctx, frame, width, height);
+
+  // The curve, segment by segment, from the table's samples (dense enough at any n: 24 steps per segment
+  // at least, from the curve itself).
+  const curve = d.curve;
+  const steps = Math.max(8, Math.min(48, Math.round(4000 / curve.segmentCount)));
+  const p = [0, 0];
+  ctx.lineWidth = 3;
+  ctx.lineCap = 'round';
+  for (let k = 0; k < curve.segmentCount; k++) {
+    ctx.strokeStyle = k % 2 === 0 ? COLORS.seg0 : COLORS.seg1;
+    ctx.beginPath();
+    for (let j = 0; j <= steps; j++) {
+      curve.point(k, j / steps, p);
+      const [x, y] = frame.toScreen(p[0]!, p[1]!);
+      if (j === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+  }
+
+  // Ticks at equal arc length: 40 along the whole curve, across the curve's direction.
+  const tan = [0, 0];
+  ctx.strokeStyle = '#3a4350';
+  ctx.lineWidth = 1.5;
+  const ticks = 40;
+  for (let i = 0; i <= ticks; i++) {
+    d.path.pointAt(i / ticks, p);
+    d.path.tangentAt(i / ticks, tan);
+    const [x, y] = frame.toScreen(p[0]!, p[1]!);
+    const nx = -tan[1]!, ny = -tan[0]!;
+    const len = i % 10 === 0 ? 9 : 5;
+    ctx.beginPath();
+    ctx.moveTo(x - nx * len, y - ny * len);
+    ctx.lineTo(x + nx * len, y + ny * len);
+    ctx.stroke();
+  }
+
+  // The table's samples as dots (at most a few thousand are drawn; the table keeps them all).
+  const table = d.table;
+  const stride = Math.max(1, Math.ceil(table.rows / 3000));
+  ctx.fillStyle = COLORS.ink;
+  for (let r = 0; r < table.rows; r += stride) {
+    const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+    ctx.beginPath();
+    ctx.arc(x, y, 2.3, 0, Math.PI * 2);
+    ctx.fill();
+  }
+
+  // Ghost trails: where each Watson is at equal time steps. Uneven spacing is the speed-control problem.
+  const duration = d.doc.duration;
+  for (const [m, color, square] of [[d.segmentWise, COLORS.wseg, true], [d.controlled, COLORS.wspd, false]] as const) {
+    for (let i = 0; i <= TRAIL_STEPS; i++) {
+      const tt = Math.min((i / TRAIL_STEPS) * duration, duration * (1 - 1e-9));
+      m.pointAt(tt, p);
+      const [x, y] = frame.toScreen(p[0]!, p[1]!);
+      ctx.globalAlpha = tt <= time + 1e-9 ? 0.85 : 0.25;
+      ctx.strokeStyle = color;
+      ctx.fillStyle = '#ffffff';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      if (square) ctx.rect(x - 5, y - 13, 10, 10);
+      else ctx.arc(x, y + 8, 5, 0, Math.PI * 2);
+      ctx.fill();
+      ctx.stroke();
+    }
+  }
+  ctx.globalAlpha = 1;
+
+  // The lookup point.
+  d.path.pointAt(scene.lookupS, p);
+  {
+    const [x, y] = frame.toScreen(p[0]!, p[1]!);
+    ctx.fillStyle = COLORS.lookup;
+    ctx.strokeStyle = COLORS.ink;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(x, y - 8); ctx.lineTo(x + 8, y); ctx.lineTo(x, y + 8); ctx.lineTo(x - 8, y); ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+  }
+
+  // Keyframe labels (the handles themselves are DOM buttons).
+  ctx.font = '600 13px system-ui, sans-serif';
+  ctx.fillStyle = COLORS.ink;
+  const labelEvery = Math.max(1, Math.ceil(d.keyframes.length / 40));
+  d.keyframes.forEach((k, i) => {
+    if (i % labelEvery !== 0) return;
+    const [x, y] = frame.toScreen(k[0], k[1]);
+    ctx.fillText(d.doc.curve.type === 'bezier' ? `b${i * 3}` : `p${i}`, x + 9, y - 9);
+  });
+
+  // The two Watsons, feet on the curve.
+  const t = Math.min(time, duration * (1 - 1e-9));
+  for (const [m, img] of [[d.segmentWise, sprites.segment], [d.controlled, sprites.speed]] as const) {
+    m.pointAt(t, p);
+    const [x, y] = frame.toScreen(p[0]!, p[1]!);
+    if (img.complete && img.naturalWidth > 0) ctx.drawImage(img, x - 19, y - 46, 38, 48);
+    else img.addEventListener('load', onSpriteLoad, { once: true });
+  }
+  return frame;
+}
+
+function drawGrid(ctx: CanvasRenderingContext2D, frame: Frame, width: number, height: number): void {
+  const [x0, y1] = frame.toWorld(0, 0);
+  const [x1, y0] = frame.toWorld(width, height);
+  const step = niceStep(Math.max(x1 - x0, y1 - y0), 10);
+  ctx.lineWidth = 1;
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillStyle = COLORS.muted;
+  for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+    const [sx] = frame.toScreen(x, 0);
+    ctx.strokeStyle = Math.abs(x) < step / 2 ? COLORS.axis : COLORS.grid;
+    ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, height); ctx.stroke();
+    ctx.fillText(label(x, step), sx + 2, height - 4);
+  }
+  for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+    const [, sy] = frame.toScreen(0, y);
+    ctx.strokeStyle = Math.abs(y) < step / 2 ? COLORS.axis : COLORS.grid;
+    ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(width, sy); ctx.stroke();
+    ctx.fillText(label(y, step), 2, sy - 2);
+  }
+}
+
+function label(v: number, step: number): string {
+  const digits = Math.max(0, -Math.floor(Math.log10(step)));
+  return (Math.abs(v) < step / 2 ? 0 : v).toFixed(digits);
+}

@@ -1,0 +1,255 @@
+// The classroom app, end to end in Chromium: editing, the live table, lookup, playback, profiles,
+// persistence, undo and refusal of bad imports. Screenshots go to reports/screenshots/.
+import { expect, test, type Page } from '@playwright/test';
+import { mkdirSync, writeFileSync } from 'node:fs';
+
+const shots = 'reports/screenshots';
+mkdirSync(shots, { recursive: true });
+
+let errors: string[] = [];
+test.beforeEach(async ({ page }) => {
+  errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('/');
+  await page.evaluate(() => localStorage.clear());
+  await page.goto('/');
+  await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
+});
+test.afterEach(() => expect(errors, 'console errors').toEqual([]));
+
+const table = (page: Page) => page.getByRole('table', { name: 'Sample table' });
+const rowCells = async (page: Page, row: number) => table(page).locator(`tr[data-row="${row}"] td`).allTextContents();
+const num = async (page: Page, id: string) => Number(await page.locator(`#${id}`).textContent());
+
+async function drag(page: Page, name: string, dx: number, dy: number, steps = 8) {
+  const handle = page.getByRole('button', { name, exact: true });
+  const box = (await handle.boundingBox())!;
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps });
+  return { x, y, finish: () => page.mouse.up() };
+}
+
+test('the lecture example opens with its table, lookup and both Watsons', async ({ page }) => {
+  await expect(page.locator('#row-count')).toHaveText('20 rows');
+  await expect(page.getByRole('button', { name: 'Keyframe p4' })).toBeVisible();
+  await expect(page.getByLabel('p2 x')).toHaveValue('4');
+  await expect(page.getByLabel('Segment-wise Watson')).toContainText('segment 0');
+  await page.screenshot({ path: `${shots}/lecture-1280x720.png` });
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await page.screenshot({ path: `${shots}/lecture-1920x1080.png` });
+});
+
+test('dragging a keyframe changes its Sample table rows and Keyframes values, live', async ({ page }) => {
+  // Rows 10..14 are segment 2 (4 samples per segment with ends): they move when p2 moves.
+  const before = await rowCells(page, 12);
+  const g = await drag(page, 'Keyframe p2', 0, -60);
+  const during = await rowCells(page, 12);
+  expect(during[5]).not.toBe(before[5]);
+  await g.finish();
+  const after = await rowCells(page, 12);
+  expect(after[3]).not.toBe(before[3]);
+  expect(Number(await page.getByLabel('p2 y').inputValue())).toBeGreaterThan(1.3);
+  expect(await page.getByLabel('p2 x').inputValue()).toBe('4');
+  await page.screenshot({ path: `${shots}/after-drag.png` });
+});
+
+test('typing a keyframe moves it; Escape during a drag cancels it; undo reverts a drag', async ({ page }) => {
+  await page.getByLabel('p1 y').fill('0.5');
+  await page.getByLabel('p1 y').press('Enter');
+  await expect(page.getByRole('button', { name: 'Keyframe p1' })).toHaveAttribute('title', /0\.500\)/);
+  const g = await drag(page, 'Keyframe p3', 40, 40);
+  await page.keyboard.press('Escape');
+  await g.finish();
+  await expect(page.getByLabel('p3 x')).toHaveValue('4.6');
+  const h = await drag(page, 'Keyframe p3', 50, 0);
+  await h.finish();
+  expect(Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('p3 x')).toHaveValue('4.6');
+  await page.keyboard.press('Control+Shift+Z');
+  expect(Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
+  await page.keyboard.press('Control+Z');
+  await page.keyboard.press('Control+Z');
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.85');
+});
+
+test('keyboard: arrows nudge the focused keyframe, Delete removes it, double-click adds one', async ({ page }) => {
+  const p1 = page.getByRole('button', { name: 'Keyframe p1' });
+  await p1.focus();
+  await page.keyboard.press('ArrowUp');
+  expect(Number(await page.getByLabel('p1 y').inputValue())).toBeGreaterThan(0.85);
+  await page.keyboard.press('Delete');
+  await expect(page.getByRole('button', { name: 'Keyframe p4' })).toHaveCount(0);
+  await expect(page.locator('#row-count')).toHaveText('15 rows');
+  const canvas = page.getByRole('img', { name: 'Curve editor' });
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.dblclick(box.x + box.width * 0.35, box.y + box.height * 0.3);
+  await expect(page.getByRole('button', { name: 'Keyframe p4' })).toHaveCount(1);
+  await expect(page.locator('#row-count')).toHaveText('20 rows');
+});
+
+test('samples per segment sets the row count: segments × (n + 1) with segment ends, × n + 1 without', async ({ page }) => {
+  for (const n of [1, 7, 16, 256]) {
+    await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill(String(n));
+    await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+    await expect(page.locator('#row-count')).toHaveText(`${4 * (n + 1)} rows`);
+  }
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill('4');
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+  await page.getByLabel('Segment ends (t = 1 rows)').uncheck();
+  await expect(page.locator('#row-count')).toHaveText('17 rows');
+});
+
+test('looking up 0.7 spells out the lecture\'s steps with live numbers', async ({ page }) => {
+  await page.getByLabel('Segment ends (t = 1 rows)').uncheck();
+  await page.getByLabel('Look up arc length').fill('0.7');
+  const steps = page.getByRole('region', { name: 'Lookup' }).locator('li');
+  await expect(steps).toHaveCount(5);
+  // The real Catmull-Rom table puts 0.7 between rows 9 and 10, as the lecture's does.
+  await expect(steps.nth(0)).toContainText('between rows 9 and 10');
+  await expect(steps.nth(1)).toContainText('Inverse lerp: f =');
+  await expect(steps.nth(2)).toContainText('Method 1 (LERP): p =');
+  await expect(steps.nth(3)).toContainText('on segment 2');
+  await expect(table(page).locator('tr.enclosing')).toHaveCount(2);
+  await expect(table(page).locator('tr.enclosing').first()).toHaveAttribute('data-row', '9');
+  await page.getByRole('region', { name: 'Lookup' }).screenshot({ path: `${shots}/lookup.png` });
+});
+
+test('playing: both Watsons move; under the uniform profile only the speed-controlled one keeps its speed', async ({ page }) => {
+  await page.getByLabel('Method').selectOption('exact');
+  await page.getByLabel('Duration (s)').fill('4');
+  await page.getByLabel('Duration (s)').press('Enter');
+  await page.getByRole('button', { name: 'Play' }).click();
+  const seg: number[] = [], spd: number[] = [], segments = new Set<string>();
+  for (let i = 0; i < 12; i++) {
+    await page.waitForTimeout(250);
+    seg.push(await num(page, 'seg-speed'));
+    spd.push(await num(page, 'spd-speed'));
+    segments.add((await page.locator('#spd-segment').textContent())!);
+  }
+  await page.getByRole('button', { name: 'Pause' }).click();
+  expect(segments.size).toBeGreaterThan(1);
+  const spread = (v: number[]) => (Math.max(...v) - Math.min(...v)) / (v.reduce((a, b) => a + b, 0) / v.length);
+  expect(spread(spd)).toBeLessThan(0.01);
+  expect(spread(seg)).toBeGreaterThan(0.3);
+  await page.screenshot({ path: `${shots}/playing.png` });
+});
+
+test('scrubbing shows the exact frame', async ({ page }) => {
+  const time = page.getByRole('slider', { name: 'Time' });
+  await time.fill('3');
+  await expect(page.locator('#time-out')).toHaveText('3.00 s / 6.00 s');
+  // Half the time under the uniform profile is half the way: s = 0.5.
+  await expect(page.locator('#spd-s')).toHaveText('0.500');
+  await expect(page.locator('#seg-segment')).toHaveText('2');
+  await expect(page.locator('#seg-t')).toHaveText('0.000');
+});
+
+test('dragging a profile handle changes the plot and the motion; a broken guideline is named', async ({ page }) => {
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('parabolic');
+  await page.getByRole('slider', { name: 'Time' }).fill('1');
+  const sBefore = await page.locator('#spd-s').textContent();
+  const plot = page.getByRole('img', { name: 'Speed profile' });
+  const pixelsBefore = await plot.screenshot();
+  const g = await drag(page, 'Profile handle t1', 60, 0);
+  await g.finish();
+  expect((await plot.screenshot()).equals(pixelsBefore)).toBe(false);
+  await expect(page.locator('#formula')).toContainText('vMax = 2 / (1 +');
+  expect(await page.locator('#spd-s').textContent()).not.toBe(sBefore);
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('custom');
+  const h = await drag(page, 'Profile handle 3', 0, 150);
+  await h.finish();
+  await expect(page.locator('#profile-warnings')).toContainText('Not monotonic');
+  await page.locator('.side').screenshot({ path: `${shots}/profile-warning.png` });
+});
+
+test('the work survives a reload, and the link carries it', async ({ page }) => {
+  await page.getByLabel('p4 y').fill('2');
+  await page.getByLabel('p4 y').press('Enter');
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('sine');
+  await page.waitForTimeout(300);
+  await page.reload();
+  await expect(page.getByLabel('p4 y')).toHaveValue('2');
+  await expect(page.getByRole('combobox', { name: 'Speed profile' })).toHaveValue('sine');
+  // A fresh browser with only the URL gets the same document.
+  const url = page.url();
+  expect(url).toContain('?doc=');
+  const other = await page.context().browser()!.newPage();
+  await other.goto(url);
+  await expect(other.getByLabel('p4 y')).toHaveValue('2');
+  await other.close();
+});
+
+test('a bad import is refused with a message, and nothing is lost', async ({ page }) => {
+  await page.getByLabel('p0 x').fill('1.5');
+  await page.getByLabel('p0 x').press('Enter');
+  const cases: [string, string, RegExp][] = [
+    ['not-json.json', '{ oops', /not valid JSON/],
+    ['wrong.json', JSON.stringify({ version: 1, keyframes: 'abc' }), /curve must be an object|keyframes must be a list/],
+    ['nan.json', '{"version":1,"curve":{"type":"polyline","ends":"duplicate","closed":false,"graph":{"fn":"cos","x0":0,"x1":1,"segments":2}},"keyframes":[[0,0],[1,NaN]]}', /not valid JSON/],
+    ['huge.json', JSON.stringify({ version: 1, curve: { type: 'polyline', ends: 'duplicate', closed: false, graph: { fn: 'cos', x0: 0, x1: 1, segments: 2 } }, keyframes: Array.from({ length: 100000 }, (_, i) => [i, 0]) }), /at most 2000 points|too large/],
+    ['html.json', JSON.stringify({ version: 1, title: '<img src=x onerror=alert(1)>', curve: { type: '<b>bold</b>' } }), /curve.type must be one of/],
+  ];
+  for (const [name, text, message] of cases) {
+    await page.locator('#import-json').setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+    await expect(page.getByRole('alert')).toContainText(message);
+    await expect(page.getByRole('alert')).toContainText('Your document is unchanged');
+    await expect(page.getByLabel('p0 x')).toHaveValue('1.5');
+  }
+  await expect(page.locator('img[src=x]')).toHaveCount(0);
+  await page.screenshot({ path: `${shots}/import-refused.png` });
+});
+
+test('export JSON and import it back; export the table as CSV', async ({ page }) => {
+  await page.getByLabel('p2 y').fill('1.6');
+  await page.getByLabel('p2 y').press('Enter');
+  const [json] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export JSON' }).click()]);
+  const text = await (await json.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+  expect(JSON.parse(text).keyframes[2]).toEqual([4, 1.6]);
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export table CSV' }).click()]);
+  const lines = (await (await csv.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'))).trim().split('\n');
+  expect(lines[0]).toBe('row,segment,t,arcLength,normalized,x,y');
+  expect(lines).toHaveLength(21);
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  await page.locator('#import-json').setInputFiles({ name: 'mine.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await expect(page.getByLabel('p2 y')).toHaveValue('1.6');
+});
+
+test('presets: cos(x), the closed loop, and the 200-keyframe curve', async ({ page }) => {
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
+  await expect(page.locator('#row-count')).toHaveText('40 rows');
+  await page.screenshot({ path: `${shots}/preset-cos.png` });
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('loop');
+  await expect(page.getByLabel('Closed curve (loop)')).toBeChecked();
+  await page.screenshot({ path: `${shots}/preset-loop.png` });
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('random');
+  await expect(page.getByRole('button', { name: 'Keyframe p199' })).toHaveCount(1);
+  await expect(page.locator('#row-count')).toHaveText(`${199 * 17} rows`);
+  await page.screenshot({ path: `${shots}/preset-random.png` });
+});
+
+test('per-frame work while dragging a keyframe of the 200-keyframe curve (reported, not asserted)', async ({ page }, info) => {
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('random');
+  await page.getByRole('button', { name: 'Keyframe p100' }).scrollIntoViewIfNeeded();
+  await page.evaluate(() => { (window as unknown as { __arcpace: { frames: unknown[] } }).__arcpace.frames.length = 0; });
+  const g = await drag(page, 'Keyframe p100', 30, -40, 60);
+  await g.finish();
+  const frames = await page.evaluate(() => (window as unknown as { __arcpace: { frames: { ms: number; rebuilt: string }[] } }).__arcpace.frames);
+  const ms = frames.map((f) => f.ms).sort((a, b) => a - b);
+  const report = {
+    frames: ms.length,
+    partialRebuilds: frames.filter((f) => f.rebuilt === 'partial').length,
+    medianMs: ms[Math.floor(ms.length / 2)],
+    p95Ms: ms[Math.floor(ms.length * 0.95)],
+    maxMs: ms[ms.length - 1],
+  };
+  writeFileSync('reports/drag-frames.json', JSON.stringify(report, null, 2));
+  info.annotations.push({ type: 'per-frame work', description: JSON.stringify(report) });
+  console.log('per-frame work while dragging (200 keyframes):', JSON.stringify(report));
+  expect(report.frames).toBeGreaterThan(5);
+  expect(report.partialRebuilds).toBeGreaterThan(0);
+});
