@@ -226,6 +226,7 @@ function renderKeyframeHandles(d: Derived): void {
   const keys = d.doc.keyframes;
   const hermite = d.doc.curve.type === 'hermite';
   const want = keys.length + (hermite ? keys.length : 0);
+  handleLayer.classList.toggle('dense', keys.length > 40);
   while (handleLayer.children.length > want) handleLayer.lastElementChild!.remove();
   while (handleLayer.children.length < want) {
     const b = document.createElement('button');

@@ -107,12 +107,17 @@ export const PRESETS = {
     label: 'Random, 200 keyframes',
     make: (): Doc => {
       const r = seeded(2026);
-      // A wandering walk keeps consecutive keyframes near each other but at very different spacings.
-      let x = 0, y = 0;
+      // A wandering walk in a 160 × 90 box: the heading drifts, the step length varies tenfold, so the
+      // segments have very different lengths and the curve fills the canvas.
+      let x = 80, y = 45, heading = 0;
       const keys: Point[] = [];
       for (let i = 0; i < 200; i++) {
-        x += 0.2 + r() * 1.6;
-        y = Math.max(-6, Math.min(6, y + (r() - 0.5) * 3));
+        heading += (r() - 0.5) * 1.6;
+        const step = 0.8 + r() * 7.2;
+        x += Math.cos(heading) * step;
+        y += Math.sin(heading) * step;
+        if (x < 0 || x > 160) { heading = Math.PI - heading; x = Math.max(0, Math.min(160, x)); }
+        if (y < 0 || y > 90) { heading = -heading; y = Math.max(0, Math.min(90, y)); }
         keys.push([round(x), round(y)]);
       }
       const d = base(keys);

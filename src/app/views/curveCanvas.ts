@@ -114,7 +114,7 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   // Keyframe labels (the handles themselves are DOM buttons).
   ctx.font = '600 13px system-ui, sans-serif';
   ctx.fillStyle = COLORS.ink;
-  const labelEvery = Math.max(1, Math.ceil(d.keyframes.length / 40));
+  const labelEvery = d.keyframes.length > 40 ? 10 * Math.ceil(d.keyframes.length / 400) : 1;
   d.keyframes.forEach((k, i) => {
     if (i % labelEvery !== 0) return;
     const [x, y] = frame.toScreen(k[0], k[1]);
