@@ -8,36 +8,60 @@ import type { PointLike } from './types.js';
 export function show(value: unknown): string {
   if (typeof value === 'number') return Object.is(value, -0) ? '-0' : String(value);
   if (typeof value === 'string') return JSON.stringify(value.length > 40 ? value.slice(0, 40) + '…' : value);
-  if (value === null) return 'null';
-  if (value === undefined) return 'undefined';
   if (Array.isArray(value)) return `an array of length ${value.length}`;
   if (typeof value === 'function') return 'a function';
-  return typeof value === 'object' ? 'an object' : String(value);
+  // null, undefined, booleans and bigints as written; other objects by kind only.
+  return value && typeof value === 'object' ? 'an object' : String(value);
+}
+
+/** Throws the RangeError `fn: problem, got value` (a value of the right kind, but wrong). */
+export function rangeError(fn: string, problem: string, value: unknown): never {
+  throw new RangeError(`${fn}: ${problem}, got ${show(value)}`);
+}
+
+/** Throws the TypeError `fn: problem, got value` (a value of the wrong kind). */
+export function typeError(fn: string, problem: string, value: unknown): never {
+  throw new TypeError(`${fn}: ${problem}, got ${show(value)}`);
 }
 
 export function checkFinite(fn: string, name: string, value: unknown): number {
-  if (typeof value !== 'number') throw new TypeError(`${fn}: ${name} must be a number, got ${show(value)}`);
-  if (!Number.isFinite(value)) throw new RangeError(`${fn}: ${name} must be a finite number, got ${show(value)}`);
+  if (typeof value !== 'number') typeError(fn, `${name} must be a number`, value);
+  if (!Number.isFinite(value)) rangeError(fn, `${name} must be a finite number`, value);
   return value;
 }
 
+/** A finite number from min to max. */
+export function checkBetween(fn: string, name: string, value: unknown, min: number, max: number): number {
+  const v = checkFinite(fn, name, value);
+  if (v < min || v > max) rangeError(fn, `${name} must be from ${min} to ${max}`, v);
+  return v;
+}
+
 export function checkInteger(fn: string, name: string, value: unknown, min: number, max: number): number {
-  if (typeof value !== 'number') throw new TypeError(`${fn}: ${name} must be an integer, got ${show(value)}`);
-  if (!Number.isInteger(value) || value < min || value > max) {
-    throw new RangeError(`${fn}: ${name} must be an integer from ${min} to ${max}, got ${show(value)}`);
-  }
+  if (typeof value !== 'number') typeError(fn, `${name} must be an integer`, value);
+  if (!Number.isInteger(value) || value < min || value > max) rangeError(fn, `${name} must be an integer from ${min} to ${max}`, value);
   return value;
+}
+
+/** A segment index of a curve of `count` segments (RangeError for anything else, whatever its type). */
+export function checkSegment(fn: string, name: string, segment: number, count: number): void {
+  if (!Number.isInteger(segment) || segment < 0 || segment >= count) rangeError(fn, `${name} must be an integer from 0 to ${count - 1}`, segment);
 }
 
 /** A query parameter such as s or time: NaN is an error, anything else is clamped to [0, 1]. */
 export function clampUnit(fn: string, name: string, value: number): number {
   if (!(value >= 0)) {
-    if (value !== value || typeof value !== 'number') {
-      throw new RangeError(`${fn}: ${name} must be a number, got ${show(value)}`);
-    }
+    if (value !== value || typeof value !== 'number') rangeError(fn, `${name} must be a number`, value);
     return 0;
   }
   return value > 1 ? 1 : value;
+}
+
+/** Something with a length to read items from: an array, a typed array, an array-like object. */
+export function checkList(fn: string, name: string, value: unknown, what: string): ArrayLike<unknown> {
+  const list = value as ArrayLike<unknown> | null;
+  if (!list || typeof list !== 'object' || typeof list.length !== 'number') typeError(fn, `${name} must be ${what}`, value);
+  return list;
 }
 
 function isArrayLike(value: unknown): value is ArrayLike<unknown> {
@@ -49,27 +73,26 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
  * is an array of finite numbers, and that all share the first point's dimension.
  */
 export function flattenPoints(fn: string, name: string, points: unknown, minCount: number): { flat: Float64Array; count: number; dimension: number } {
-  if (!isArrayLike(points)) throw new TypeError(`${fn}: ${name} must be an array of points, got ${show(points)}`);
+  if (!isArrayLike(points)) typeError(fn, `${name} must be an array of points`, points);
   const count = points.length;
-  if (count < minCount) {
-    throw new RangeError(`${fn}: ${name} needs at least ${minCount} points, got ${count}`);
-  }
-  const first = points[0];
-  if (!isArrayLike(first)) throw new TypeError(`${fn}: ${name}[0] must be an array of numbers, got ${show(first)}`);
-  const dimension = first.length;
+  if (count < minCount) rangeError(fn, `${name} needs at least ${minCount} points`, count);
+  const point = (i: number): ArrayLike<unknown> => {
+    const p = points[i];
+    if (!isArrayLike(p)) typeError(fn, `${name}[${i}] must be an array of numbers`, p);
+    return p;
+  };
+  const dimension = point(0).length;
   if (dimension < 1) throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
   const flat = new Float64Array(count * dimension);
   for (let i = 0; i < count; i++) {
-    const p = points[i];
-    if (!isArrayLike(p)) throw new TypeError(`${fn}: ${name}[${i}] must be an array of numbers, got ${show(p)}`);
+    const p = point(i);
     if (p.length !== dimension) {
       throw new RangeError(`${fn}: ${name}[${i}] has ${p.length} coordinates, expected ${dimension} like ${name}[0]`);
     }
     for (let d = 0; d < dimension; d++) {
-      const v = (p as ArrayLike<unknown>)[d];
-      if (typeof v !== 'number') throw new TypeError(`${fn}: ${name}[${i}][${d}] must be a number, got ${show(v)}`);
-      if (!Number.isFinite(v)) throw new RangeError(`${fn}: ${name}[${i}][${d}] must be a finite number, got ${show(v)}`);
-      flat[i * dimension + d] = v;
+      const v = p[d];
+      // The name is only spelled out when there is something to report.
+      flat[i * dimension + d] = Number.isFinite(v) ? (v as number) : checkFinite(fn, `${name}[${i}][${d}]`, v);
     }
   }
   return { flat, count, dimension };
@@ -77,22 +100,24 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
 
 export function checkOptions(fn: string, opts: unknown): Record<string, unknown> {
   if (opts === undefined) return {};
-  if (opts === null || typeof opts !== 'object' || Array.isArray(opts)) {
-    throw new TypeError(`${fn}: options must be an object, got ${show(opts)}`);
-  }
+  if (opts === null || typeof opts !== 'object' || Array.isArray(opts)) typeError(fn, 'options must be an object', opts);
   return opts as Record<string, unknown>;
 }
 
 export function checkBoolean(fn: string, name: string, value: unknown, fallback: boolean): boolean {
   if (value === undefined) return fallback;
-  if (typeof value !== 'boolean') throw new TypeError(`${fn}: ${name} must be true or false, got ${show(value)}`);
+  if (typeof value !== 'boolean') typeError(fn, `${name} must be true or false`, value);
   return value;
 }
 
-export function checkSegment(fn: string, segment: number, count: number): void {
-  if (!Number.isInteger(segment) || segment < 0 || segment >= count) {
-    throw new RangeError(`${fn}: segment must be an integer from 0 to ${count - 1}, got ${show(segment)}`);
+/** One of a few strings, the fallback when undefined or null: `${name} must be 'a', 'b' or 'c'`. */
+export function checkChoice<T extends string>(fn: string, name: string, value: unknown, choices: readonly T[], fallback: T): T {
+  const v = (value ?? fallback) as T;
+  if (!choices.includes(v)) {
+    const quoted = choices.map((c) => `'${c}'`);
+    rangeError(fn, `${name} must be ${quoted.slice(0, -1).join(', ')} or ${quoted[quoted.length - 1]}`, v);
   }
+  return v;
 }
 
 export type { PointLike };

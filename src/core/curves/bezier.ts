@@ -6,7 +6,7 @@
  */
 import { checkBoolean, checkOptions, flattenPoints } from '../validate.js';
 import type { PointLike } from '../types.js';
-import { CubicCurve, putBezier, segmentRange } from './cubicCurve.js';
+import { CubicCurve, putBezier } from './cubicCurve.js';
 
 export interface BezierOptions {
   /** The last segment returns to the first control point; then the count is 3k instead of 3k + 1. */
@@ -15,24 +15,22 @@ export interface BezierOptions {
 
 export function bezier(controlPoints: ArrayLike<PointLike>, options?: BezierOptions): CubicCurve {
   const fn = 'bezier';
-  const opts = checkOptions(fn, options);
-  const closed = checkBoolean(fn, 'options.closed', opts.closed, false);
+  const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'controlPoints', controlPoints, closed ? 3 : 4);
   if (closed ? n % 3 !== 0 : n % 3 !== 1) {
     const shape = closed ? '3k (a closed chain of k segments)' : '3k + 1 (a chain of k segments)';
     throw new RangeError(`${fn}: controlPoints must number ${shape}, got ${n}`);
   }
-  const segments = closed ? n / 3 : (n - 1) / 3;
-  const coefficients = new Float64Array(segments * 4 * dim);
-  const ends = new Float64Array(segments * dim);
-  for (let i = 0; i < segments; i++) {
-    const i0 = 3 * i;
-    putBezier(coefficients, ends, i, dim, flat, i0 * dim, (i0 + 1) * dim, (i0 + 2) * dim, ((i0 + 3) % n) * dim);
-  }
   // Control point k belongs to segment floor(k / 3); a keyframe (k = 3i) also ends segment i − 1.
-  const affected = (index: number) => {
+  const affected = (index: number): [number, number] => {
     const seg = Math.floor(index / 3);
-    return segmentRange(index % 3 === 0 ? seg - 1 : seg, seg, segments, closed);
+    return [index % 3 === 0 ? seg - 1 : seg, seg];
   };
-  return new CubicCurve(fn, dim, segments, closed, coefficients, ends, affected);
+  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected);
+  for (let i = 0; i < curve.segmentCount; i++) {
+    // b0, b1, b2 start at 3i·dim, one point apart; b3 is the next keyframe (b0 again at the end of a loop).
+    const a = 3 * i * dim, b = ((3 * i + 3) % n) * dim;
+    for (let k = 0; k < dim; k++) putBezier(curve, i, k, flat[a + k]!, flat[a + dim + k]!, flat[a + 2 * dim + k]!, flat[b + k]!);
+  }
+  return curve;
 }

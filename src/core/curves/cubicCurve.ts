@@ -9,156 +9,115 @@
  * The end points of each segment are kept as given, so C(0) and C(1) are the keyframes to the last bit.
  */
 import type { Curve, MutablePoint } from '../types.js';
-import { show } from '../validate.js';
+import { checkSegment, rangeError } from '../validate.js';
 
 export class CubicCurve implements Curve {
-  readonly dimension: number;
-  readonly segmentCount: number;
-  readonly closed: boolean;
   /** segmentCount × 4 × dimension coefficients: [segment][a, b, c, d][coordinate]. */
   readonly coefficients: Float64Array;
   /** segmentCount × dimension end points, C(1) of each segment exactly. */
   readonly ends: Float64Array;
-  private readonly affected: (index: number) => [number, number];
-  private readonly name: string;
 
+  /**
+   * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier. `affected` gives the
+   * unclamped range of segments a keyframe shapes; segmentRange clamps or wraps it.
+   */
   constructor(
-    name: string,
-    dimension: number,
-    segmentCount: number,
-    closed: boolean,
-    coefficients: Float64Array,
-    ends: Float64Array,
-    affected: (index: number) => [number, number],
+    private readonly name: string,
+    readonly dimension: number,
+    readonly segmentCount: number,
+    readonly closed: boolean,
+    private readonly affected: (index: number) => [first: number, last: number],
   ) {
-    this.name = name;
-    this.dimension = dimension;
-    this.segmentCount = segmentCount;
-    this.closed = closed;
-    this.coefficients = coefficients;
-    this.ends = ends;
-    this.affected = affected;
+    this.coefficients = new Float64Array(segmentCount * 4 * dimension);
+    this.ends = new Float64Array(segmentCount * dimension);
   }
 
   point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
     const dim = this.dimension;
     const o = (out ?? new Array<number>(dim)) as O;
-    const tt = this.checkParam(segment, t);
+    const tt = segmentParam(`${this.name}.point`, this.segmentCount, segment, t);
     const c = this.coefficients;
-    if (tt === 1) {
-      const e = this.ends;
-      for (let k = 0, j = segment * dim; k < dim; k++) o[k] = e[j + k]!;
-      return o;
-    }
     const base = segment * 4 * dim;
-    if (tt === 0) {
-      for (let k = 0; k < dim; k++) o[k] = c[base + k]!;
-      return o;
-    }
     for (let k = 0; k < dim; k++) {
       const i = base + k;
-      o[k] = c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
+      // The ends are exact: C(0) = a, and C(1) the end point as given.
+      o[k] = tt === 1 ? this.ends[segment * dim + k]! : tt === 0 ? c[i]! : c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
     }
     return o;
   }
 
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
-    const dim = this.dimension;
-    const o = (out ?? new Array<number>(dim)) as O;
-    const tt = this.checkParam(segment, t);
-    const c = this.coefficients;
-    const base = segment * 4 * dim;
-    for (let k = 0; k < dim; k++) {
-      const i = base + k;
-      o[k] = c[i + dim]! + tt * (2 * c[i + 2 * dim]! + 3 * tt * c[i + 3 * dim]!);
-    }
+    const o = (out ?? new Array<number>(this.dimension)) as O;
+    const tt = segmentParam(`${this.name}.point`, this.segmentCount, segment, t);
+    for (let k = 0; k < this.dimension; k++) o[k] = this.velocity(segment, k, tt);
     return o;
   }
 
   /** |C'(t)| without allocating: the integrand of arc length. Trusts its arguments. */
   speed(segment: number, t: number): number {
-    const dim = this.dimension;
-    const c = this.coefficients;
-    const base = segment * 4 * dim;
     let sum = 0;
-    for (let k = 0; k < dim; k++) {
-      const i = base + k;
-      const v = c[i + dim]! + t * (2 * c[i + 2 * dim]! + 3 * t * c[i + 3 * dim]!);
+    for (let k = 0; k < this.dimension; k++) {
+      const v = this.velocity(segment, k, t);
       sum += v * v;
     }
     return Math.sqrt(sum);
   }
 
   segmentsAffectedBy(index: number): [number, number] {
-    return this.affected(index);
+    const [first, last] = this.affected(index);
+    return segmentRange(first, last, this.segmentCount, this.closed);
   }
 
-  private checkParam(segment: number, t: number): number {
-    if (!(segment >= 0 && segment < this.segmentCount) || (segment | 0) !== segment) {
-      throw new RangeError(`${this.name}.point: segment must be an integer from 0 to ${this.segmentCount - 1}, got ${show(segment)}`);
-    }
-    if (t >= 0) return t > 1 ? 1 : t;
-    if (t !== t) throw new RangeError(`${this.name}.point: t must be a number, got NaN`);
-    return 0;
+  /** Coordinate k of C'(t) = b + 2c·t + 3d·t² on `segment`. */
+  private velocity(segment: number, k: number, t: number): number {
+    const dim = this.dimension;
+    const c = this.coefficients;
+    const i = segment * 4 * dim + k;
+    return c[i + dim]! + t * (2 * c[i + 2 * dim]! + 3 * t * c[i + 3 * dim]!);
   }
 }
 
-/** Writes one segment's Hermite form (p0, p1, m0, m1) into power-basis coefficients. */
-export function putHermite(
-  coefficients: Float64Array,
-  ends: Float64Array,
-  segment: number,
-  dim: number,
-  p0: Float64Array, i0: number,
-  p1: Float64Array, i1: number,
-  m0: ArrayLike<number>,
-  m1: ArrayLike<number>,
-): void {
-  const base = segment * 4 * dim;
-  for (let k = 0; k < dim; k++) {
-    const a = p0[i0 + k]!;
-    const b = p1[i1 + k]!;
-    const ma = m0[k]!;
-    const mb = m1[k]!;
-    coefficients[base + k] = a;
-    coefficients[base + dim + k] = ma;
-    coefficients[base + 2 * dim + k] = -3 * a + 3 * b - 2 * ma - mb;
-    coefficients[base + 3 * dim + k] = 2 * a - 2 * b + ma + mb;
-    ends[segment * dim + k] = b;
-  }
+/**
+ * A curve's (segment, t) argument: the segment must be one of the curve's `count`, t is clamped to [0, 1]
+ * and NaN is an error.
+ */
+export function segmentParam(fn: string, count: number, segment: number, t: number): number {
+  checkSegment(fn, 'segment', segment, count);
+  if (t >= 0) return t > 1 ? 1 : t;
+  if (t !== t) rangeError(fn, 't must be a number', t);
+  return 0;
 }
 
-/** Writes one cubic Bézier segment, control points at flat offsets i0..i3, into power-basis coefficients. */
-export function putBezier(
-  coefficients: Float64Array,
-  ends: Float64Array,
-  segment: number,
-  dim: number,
-  flat: Float64Array,
-  i0: number, i1: number, i2: number, i3: number,
-): void {
-  const base = segment * 4 * dim;
-  for (let k = 0; k < dim; k++) {
-    const b0 = flat[i0 + k]!, b1 = flat[i1 + k]!, b2 = flat[i2 + k]!, b3 = flat[i3 + k]!;
-    coefficients[base + k] = b0;
-    coefficients[base + dim + k] = 3 * (b1 - b0);
-    coefficients[base + 2 * dim + k] = 3 * (b0 - 2 * b1 + b2);
-    coefficients[base + 3 * dim + k] = -b0 + 3 * b1 - 3 * b2 + b3;
-    ends[segment * dim + k] = b3;
-  }
+/** Writes coordinate k of segment i, C(t) = a + b·t + c·t² + d·t³, and its end point C(1) as given. */
+export function put(curve: CubicCurve, i: number, k: number, a: number, b: number, c: number, d: number, end: number): void {
+  const dim = curve.dimension;
+  const o = i * 4 * dim + k;
+  const cf = curve.coefficients;
+  cf[o] = a;
+  cf[o + dim] = b;
+  cf[o + 2 * dim] = c;
+  cf[o + 3 * dim] = d;
+  curve.ends[i * dim + k] = end;
+}
+
+/** Coordinate k of segment i from its Hermite form (p0, p1, m0, m1). */
+export function putHermite(curve: CubicCurve, i: number, k: number, p0: number, p1: number, m0: number, m1: number): void {
+  put(curve, i, k, p0, m0, -3 * p0 + 3 * p1 - 2 * m0 - m1, 2 * p0 - 2 * p1 + m0 + m1, p1);
+}
+
+/** Coordinate k of segment i from its Bézier form (b0, b1, b2, b3). */
+export function putBezier(curve: CubicCurve, i: number, k: number, b0: number, b1: number, b2: number, b3: number): void {
+  put(curve, i, k, b0, 3 * (b1 - b0), 3 * (b0 - 2 * b1 + b2), -b0 + 3 * b1 - 3 * b2 + b3, b3);
 }
 
 /** Clamps an inclusive segment range to [0, count − 1], or wraps it around a closed curve. */
 export function segmentRange(first: number, last: number, count: number, closed: boolean): [number, number] {
-  if (closed && last - first + 1 >= count) return [0, count - 1];
-  if (closed) {
-    // A range that wraps past either end of a loop touches segments on both sides: report the whole
-    // span between them that includes the wrap, as [first, last] with first > last meaning "wraps".
-    const f = ((first % count) + count) % count;
-    const l = ((last % count) + count) % count;
-    return [f, l];
-  }
-  return [Math.max(0, first), Math.min(count - 1, last)];
+  if (!closed) return [Math.max(0, first), Math.min(count - 1, last)];
+  if (last - first + 1 >= count) return [0, count - 1];
+  // A range that wraps past either end of a loop touches segments on both sides: report the whole
+  // span between them that includes the wrap, as [first, last] with first > last meaning "wraps".
+  const wrap = (i: number) => ((i % count) + count) % count;
+  return [wrap(first), wrap(last)];
 }
 
 /**
@@ -182,18 +141,10 @@ export function speedTurningPoints(curve: CubicCurve, segment: number, out: Floa
   }
   const f = (t: number) => p0 + t * (p1 + t * (p2 + t * p3));
   // The cubic is monotone between the roots of its derivative p1 + 2p2·t + 3p3·t²: bracket there, bisect.
-  const edges = [0];
-  if (p3 !== 0) {
-    const disc = p2 * p2 - 3 * p3 * p1;
-    if (disc > 0) {
-      const r = Math.sqrt(disc);
-      for (const e of [(-p2 - r) / (3 * p3), (-p2 + r) / (3 * p3)].sort((x, y) => x - y)) if (e > 0 && e < 1) edges.push(e);
-    }
-  } else if (p2 !== 0) {
-    const e = -p1 / (2 * p2);
-    if (e > 0 && e < 1) edges.push(e);
-  }
-  edges.push(1);
+  const disc = p2 * p2 - 3 * p3 * p1;
+  const turns = p3 !== 0 ? (disc > 0 ? [-1, 1].map((sign) => (-p2 + sign * Math.sqrt(disc)) / (3 * p3)) : [])
+    : p2 !== 0 ? [-p1 / (2 * p2)] : [];
+  const edges = [0, ...turns.filter((e) => e > 0 && e < 1).sort((x, y) => x - y), 1];
   let count = 0;
   for (let i = 0; i + 1 < edges.length; i++) {
     let lo = edges[i]!, hi = edges[i + 1]!;

@@ -4,7 +4,8 @@
  * C(t) = (x, f(x)) and C'(t) = (Δx, f'(x)·Δx). f' is the given derivative, or else a fourth-order central
  * difference (error about h⁴·f⁽⁵⁾/30 with h = 1e-3·Δx).
  */
-import { checkFinite, checkInteger, checkOptions, show } from '../validate.js';
+import { checkFinite, checkInteger, checkOptions, rangeError, typeError } from '../validate.js';
+import { segmentParam } from './cubicCurve.js';
 import type { Curve, MutablePoint } from '../types.js';
 
 export interface GraphOptions {
@@ -19,38 +20,29 @@ export interface GraphCurve extends Curve {
 
 export function graph(f: (x: number) => number, x0: number, x1: number, segments: number, options?: GraphOptions): GraphCurve {
   const fn = 'graph';
-  if (typeof f !== 'function') throw new TypeError(`${fn}: f must be a function of x, got ${show(f)}`);
+  if (typeof f !== 'function') typeError(fn, 'f must be a function of x', f);
   checkFinite(fn, 'x0', x0);
   checkFinite(fn, 'x1', x1);
-  if (!(x1 > x0)) throw new RangeError(`${fn}: x1 must be greater than x0 (${x0}), got ${show(x1)}`);
+  if (!(x1 > x0)) rangeError(fn, `x1 must be greater than x0 (${x0})`, x1);
   checkInteger(fn, 'segments', segments, 1, 1 << 20);
-  const opts = checkOptions(fn, options);
-  const df = opts.derivative;
-  if (df !== undefined && typeof df !== 'function') {
-    throw new TypeError(`${fn}: options.derivative must be a function of x, got ${show(df)}`);
-  }
+  const df = checkOptions(fn, options).derivative as GraphOptions['derivative'];
+  if (df !== undefined && typeof df !== 'function') typeError(fn, 'options.derivative must be a function of x', df);
   const dx = (x1 - x0) / segments;
   const h = 1e-3 * dx;
-  const value = (x: number): number => {
-    const y = f(x);
-    if (!Number.isFinite(y)) throw new RangeError(`${fn}: f(${x}) must be a finite number, got ${show(y)}`);
+  /** g(x), which must be finite (g is f or its derivative). */
+  const finite = (name: string, g: (x: number) => number, x: number): number => {
+    const y = g(x);
+    if (!Number.isFinite(y)) rangeError(fn, `${name}(${x}) must be a finite number`, y);
     return y;
   };
+  const value = (x: number) => finite('f', f, x);
   // Every keyframe is evaluated once, so a function that fails anywhere fails now, not later.
   for (let i = 0; i <= segments; i++) value(x0 + i * dx);
   const slope = df
-    ? (x: number) => {
-        const d = df(x);
-        if (!Number.isFinite(d)) throw new RangeError(`${fn}: derivative(${x}) must be a finite number, got ${show(d)}`);
-        return d;
-      }
+    ? (x: number) => finite('derivative', df, x)
     : (x: number) => (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
   const xAt = (segment: number, t: number): number => {
-    if (!(segment >= 0 && segment < segments) || (segment | 0) !== segment) {
-      throw new RangeError(`${fn}.point: segment must be an integer from 0 to ${segments - 1}, got ${show(segment)}`);
-    }
-    if (t !== t) throw new RangeError(`${fn}.point: t must be a number, got NaN`);
-    const tt = t < 0 ? 0 : t > 1 ? 1 : t;
+    const tt = segmentParam(`${fn}.point`, segments, segment, t);
     return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
   };
   return {

@@ -6,7 +6,7 @@
  */
 import { checkBoolean, checkOptions, flattenPoints } from '../validate.js';
 import type { PointLike } from '../types.js';
-import { CubicCurve, putHermite, segmentRange } from './cubicCurve.js';
+import { CubicCurve, putHermite } from './cubicCurve.js';
 
 export interface HermiteOptions {
   /** Loop from the last keyframe back to the first. */
@@ -15,8 +15,7 @@ export interface HermiteOptions {
 
 export function hermite(points: ArrayLike<PointLike>, tangents: ArrayLike<PointLike>, options?: HermiteOptions): CubicCurve {
   const fn = 'hermite';
-  const opts = checkOptions(fn, options);
-  const closed = checkBoolean(fn, 'options.closed', opts.closed, false);
+  const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
   const tan = flattenPoints(fn, 'tangents', tangents, 0);
   if (tan.count !== n) {
@@ -25,15 +24,12 @@ export function hermite(points: ArrayLike<PointLike>, tangents: ArrayLike<PointL
   if (tan.dimension !== dim) {
     throw new RangeError(`${fn}: tangents[0] has ${tan.dimension} coordinates, expected ${dim} like points[0]`);
   }
-  const segments = closed ? n : n - 1;
-  const coefficients = new Float64Array(segments * 4 * dim);
-  const ends = new Float64Array(segments * dim);
-  for (let i = 0; i < segments; i++) {
-    const j = ((i + 1) % n) * dim;
-    putHermite(coefficients, ends, i, dim, flat, i * dim, flat, j,
-      tan.flat.subarray(i * dim, i * dim + dim), tan.flat.subarray(j, j + dim));
-  }
   // Keyframe k (and its tangent) shapes the segments on either side of it.
-  const affected = (index: number) => segmentRange(index - 1, index, segments, closed);
-  return new CubicCurve(fn, dim, segments, closed, coefficients, ends, affected);
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index]);
+  const m = tan.flat;
+  for (let i = 0; i < curve.segmentCount; i++) {
+    const a = i * dim, b = ((i + 1) % n) * dim;
+    for (let k = 0; k < dim; k++) putHermite(curve, i, k, flat[a + k]!, flat[b + k]!, m[a + k]!, m[b + k]!);
+  }
+  return curve;
 }

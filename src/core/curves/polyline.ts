@@ -4,7 +4,7 @@
  */
 import { checkBoolean, checkOptions, flattenPoints } from '../validate.js';
 import type { PointLike } from '../types.js';
-import { CubicCurve, segmentRange } from './cubicCurve.js';
+import { CubicCurve, put } from './cubicCurve.js';
 
 export interface PolylineOptions {
   /** Join the last keyframe back to the first. */
@@ -13,21 +13,13 @@ export interface PolylineOptions {
 
 export function polyline(points: ArrayLike<PointLike>, options?: PolylineOptions): CubicCurve {
   const fn = 'polyline';
-  const opts = checkOptions(fn, options);
-  const closed = checkBoolean(fn, 'options.closed', opts.closed, false);
+  const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
-  const segments = closed ? n : n - 1;
-  const coefficients = new Float64Array(segments * 4 * dim);
-  const ends = new Float64Array(segments * dim);
-  for (let i = 0; i < segments; i++) {
+  // Keyframe k is an end of the segments on either side of it.
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index]);
+  for (let i = 0; i < curve.segmentCount; i++) {
     const a = i * dim, b = ((i + 1) % n) * dim;
-    const base = i * 4 * dim;
-    for (let k = 0; k < dim; k++) {
-      coefficients[base + k] = flat[a + k]!;
-      coefficients[base + dim + k] = flat[b + k]! - flat[a + k]!;
-      ends[i * dim + k] = flat[b + k]!;
-    }
+    for (let k = 0; k < dim; k++) put(curve, i, k, flat[a + k]!, flat[b + k]! - flat[a + k]!, 0, 0, flat[b + k]!);
   }
-  const affected = (index: number) => segmentRange(index - 1, index, segments, closed);
-  return new CubicCurve(fn, dim, segments, closed, coefficients, ends, affected);
+  return curve;
 }
