@@ -9,7 +9,7 @@
  * Rows of zero length (coincident keyframes) are stepped over, so the inverse lerp never divides by zero.
  */
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
-import { clampUnit, show } from '../validate.js';
+import { clampUnit, typeError } from '../validate.js';
 import type { SampleTable } from './sampleTable.js';
 
 export interface Location {
@@ -20,7 +20,12 @@ export interface Location {
 }
 
 export function locate(table: SampleTable, s: number): Location {
-  const ss = clampUnit('locate', 's', s);
+  return find('locate', table, s);
+}
+
+/** Rows and fraction of s (checked and clamped for `fn`). */
+function find(fn: string, table: SampleTable, s: number): Location {
+  const ss = clampUnit(fn, 's', s);
   const index = findRow(table, ss);
   return { index, fraction: fractionAt(table, index, ss) };
 }
@@ -48,12 +53,10 @@ export function fractionAt(table: SampleTable, i: number, s: number): number {
 
 /** Method 1: the point at normalized arc length s, lerped between the two enclosing samples. */
 export function pointAtLerp<O extends MutablePoint = number[]>(table: SampleTable, s: number, out?: O): O {
-  const ss = clampUnit('pointAtLerp', 's', s);
-  const i = findRow(table, ss);
-  const f = fractionAt(table, i, ss);
+  const { index, fraction } = find('pointAtLerp', table, s);
   const dim = table.dimension;
   const o = (out ?? new Array<number>(dim)) as O;
-  lerpRows(table.samples, i * dim, dim, f, o);
+  lerpRows(table.samples, index * dim, dim, fraction, o);
   return o;
 }
 
@@ -62,9 +65,8 @@ export function pointAtLerp<O extends MutablePoint = number[]>(table: SampleTabl
  * rows (c, 0.75) → (c+1, 0), which count as (c, 0.75) → (c, 1).
  */
 export function paramAt(table: SampleTable, s: number): SegmentParam {
-  const ss = clampUnit('paramAt', 's', s);
-  const i = findRow(table, ss);
-  return paramAtRow(table, i, fractionAt(table, i, ss));
+  const { index, fraction } = find('paramAt', table, s);
+  return paramAtRow(table, index, fraction);
 }
 
 export function paramAtRow(table: SampleTable, i: number, f: number): SegmentParam {
@@ -83,7 +85,7 @@ export function pointAtSpline<O extends MutablePoint = number[]>(curve: Curve, t
 }
 
 export function checkMatch(fn: string, curve: Curve, table: SampleTable): void {
-  if (!curve || typeof curve.point !== 'function') throw new TypeError(`${fn}: curve must be a Curve, got ${show(curve)}`);
+  if (!curve || typeof curve.point !== 'function') typeError(fn, 'curve must be a Curve', curve);
   if (curve.dimension !== table.dimension || curve.segmentCount < table.segmentCount) {
     throw new RangeError(`${fn}: the table (${table.segmentCount} segments, dimension ${table.dimension}) was not built from this curve (${curve.segmentCount} segments, dimension ${curve.dimension})`);
   }

@@ -11,7 +11,9 @@
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, SampleRow } from '../types.js';
-import { checkBoolean, checkFinite, checkInteger, checkOptions, show } from '../validate.js';
+import {
+  checkBetween, checkBoolean, checkChoice, checkFinite, checkInteger, checkList, checkOptions, rangeError, typeError,
+} from '../validate.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 
 export interface SampleTable {
@@ -61,11 +63,22 @@ interface MutableTable {
 }
 
 export function buildSampleTable(curve: Curve, options?: SampleTableOptions): SampleTable {
-  const settings = tableSettings('buildSampleTable', curve, options);
-  const table = allocate(curve, settings.samplesPerSegment, settings.segmentEnds, settings.lengths);
-  const ctx = context(curve, table);
-  for (let k = 0; k < curve.segmentCount; k++) fillSegment(ctx, k);
-  return finish(table);
+  const fn = 'buildSampleTable';
+  checkCurve(fn, curve);
+  const opts = checkOptions(fn, options);
+  const n = opts.samplesPerSegment === undefined
+    ? DEFAULTS.samplesPerSegment
+    : checkInteger(fn, 'options.samplesPerSegment', opts.samplesPerSegment, 1, DEFAULTS.maxSamplesPerSegment);
+  const segmentEnds = checkBoolean(fn, 'options.segmentEnds', opts.segmentEnds, DEFAULTS.segmentEnds);
+  const lengths = checkChoice(fn, 'options.lengths', opts.lengths, ['chords', 'exact'], 'chords');
+  const count = curve.segmentCount;
+  const rows = segmentEnds ? count * (n + 1) : count * n + 1;
+  if (rows > DEFAULTS.maxRows) {
+    throw new RangeError(`${fn}: ${count} segments × ${n} samples per segment make ${rows} rows, more than the ${DEFAULTS.maxRows} a table may hold`);
+  }
+  const table = allocate(rows, curve.dimension, count, n, segmentEnds, lengths);
+  fill(curve, table, 0, count - 1);
+  return table;
 }
 
 /**
@@ -76,88 +89,65 @@ export function buildSampleTable(curve: Curve, options?: SampleTableOptions): Sa
 export function rebuildSegments(table: SampleTable, curve: Curve, first: number, last: number): SampleTable {
   const fn = 'rebuildSegments';
   if (table.lengths === 'given') throw new RangeError(`${fn}: a table made from given rows cannot be resampled`);
-  if (curve.segmentCount !== table.segmentCount || curve.dimension !== table.dimension) {
-    throw new RangeError(`${fn}: the curve has ${curve.segmentCount} segments of dimension ${curve.dimension}, the table ${table.segmentCount} of dimension ${table.dimension}`);
+  const count = curve.segmentCount;
+  if (count !== table.segmentCount || curve.dimension !== table.dimension) {
+    throw new RangeError(`${fn}: the curve has ${count} segments of dimension ${curve.dimension}, the table ${table.segmentCount} of dimension ${table.dimension}`);
   }
-  checkInteger(fn, 'first', first, 0, curve.segmentCount - 1);
-  checkInteger(fn, 'last', last, 0, curve.segmentCount - 1);
-  const next: MutableTable = {
-    ...table,
-    segment: table.segment.slice(),
-    t: table.t.slice(),
-    arcLength: table.arcLength.slice(),
-    normalized: new Float64Array(table.rows),
-    samples: table.samples.slice(),
-    buckets: new Int32Array(table.rows + 1),
-    tails: (table as MutableTable).tails.slice(),
-  };
+  checkInteger(fn, 'first', first, 0, count - 1);
+  checkInteger(fn, 'last', last, 0, count - 1);
+  const next = allocate(table.rows, table.dimension, count, table.samplesPerSegment, table.segmentEnds, table.lengths);
+  next.segment.set(table.segment);
+  next.t.set(table.t);
+  next.samples.set(table.samples);
+  next.tails.set((table as MutableTable).tails);
   // Make every segment's arc lengths local (starting at 0) so the changed ones can be refilled alone.
-  const arc = next.arcLength;
-  for (let k = 0; k < curve.segmentCount; k++) {
+  for (let k = 0; k < count; k++) {
     const [start, end] = segmentRows(next, k);
-    const base = arc[start]!;
-    for (let r = start; r < end; r++) arc[r] = arc[r]! - base;
+    for (let r = start; r < end; r++) next.arcLength[r] = table.arcLength[r]! - table.arcLength[start]!;
   }
-  const ctx = context(curve, next);
-  if (first <= last) for (let k = first; k <= last; k++) fillSegment(ctx, k);
-  else {
-    for (let k = first; k < curve.segmentCount; k++) fillSegment(ctx, k);
-    for (let k = 0; k <= last; k++) fillSegment(ctx, k);
-  }
-  return finish(next);
+  fill(curve, next, first, last);
+  return next;
 }
 
 /** Builds a table from rows as they stand, e.g. the lecture's printed one. */
 export function sampleTableFromRows(rows: ArrayLike<SampleRow>): SampleTable {
   const fn = 'sampleTableFromRows';
-  if (!rows || typeof rows !== 'object' || typeof rows.length !== 'number') {
-    throw new TypeError(`${fn}: rows must be an array of { segment, t, arcLength, sample }, got ${show(rows)}`);
-  }
-  const n = rows.length;
-  if (n < 2) throw new RangeError(`${fn}: rows needs at least 2 rows, got ${n}`);
-  const first = rows[0];
+  const what = '{ segment, t, arcLength, sample }';
+  const list = checkList(fn, 'rows', rows, `an array of ${what}`) as ArrayLike<SampleRow>;
+  const n = list.length;
+  if (n < 2) rangeError(fn, 'rows needs at least 2 rows', n);
+  const first = list[0];
   const dimension = first && first.sample && typeof first.sample.length === 'number' ? first.sample.length : 0;
-  if (dimension < 1) throw new TypeError(`${fn}: rows[0].sample must be an array of numbers, got ${show(first?.sample)}`);
-  const table: MutableTable = {
-    rows: n, dimension, segmentCount: 0, samplesPerSegment: 0, segmentEnds: false, lengths: 'given', totalLength: 0,
-    segment: new Int32Array(n), t: new Float64Array(n), arcLength: new Float64Array(n),
-    normalized: new Float64Array(n), samples: new Float64Array(n * dimension), buckets: new Int32Array(n + 1),
-    tails: new Float64Array(0),
-  };
-  let ends = false;
+  if (dimension < 1) typeError(fn, 'rows[0].sample must be an array of numbers', first?.sample);
+  const table = allocate(n, dimension, 0, 0, false, 'given');
+  const { segment: segments, t: ts, arcLength: arcs } = table;
   for (let i = 0; i < n; i++) {
-    const row = rows[i];
-    if (!row || typeof row !== 'object') throw new TypeError(`${fn}: rows[${i}] must be an object { segment, t, arcLength, sample }, got ${show(row)}`);
-    const segment = checkInteger(fn, `rows[${i}].segment`, row.segment, 0, 1 << 30);
-    const t = checkFinite(fn, `rows[${i}].t`, row.t);
-    if (t < 0 || t > 1) throw new RangeError(`${fn}: rows[${i}].t must be from 0 to 1, got ${show(t)}`);
-    const arcLength = checkFinite(fn, `rows[${i}].arcLength`, row.arcLength);
+    const row = list[i];
+    const at = `rows[${i}]`;
+    if (!row || typeof row !== 'object') typeError(fn, `${at} must be an object ${what}`, row);
+    const segment = checkInteger(fn, `${at}.segment`, row.segment, 0, 1 << 30);
+    const t = checkBetween(fn, `${at}.t`, row.t, 0, 1);
+    const arcLength = checkFinite(fn, `${at}.arcLength`, row.arcLength);
     if (i > 0) {
-      const prevSeg = table.segment[i - 1]!, prevT = table.t[i - 1]!;
+      const prevSeg = segments[i - 1]!, prevT = ts[i - 1]!, before = `rows[${i - 1}]`;
       if (segment < prevSeg || (segment === prevSeg && t <= prevT)) {
-        throw new RangeError(`${fn}: rows[${i}] (segment ${segment}, t ${t}) does not come after rows[${i - 1}] (segment ${prevSeg}, t ${prevT})`);
+        throw new RangeError(`${fn}: ${at} (segment ${segment}, t ${t}) does not come after ${before} (segment ${prevSeg}, t ${prevT})`);
       }
-      if (arcLength < table.arcLength[i - 1]!) {
-        throw new RangeError(`${fn}: rows[${i}].arcLength ${arcLength} is less than rows[${i - 1}].arcLength ${table.arcLength[i - 1]}; arc length never decreases`);
+      if (arcLength < arcs[i - 1]!) {
+        throw new RangeError(`${fn}: ${at}.arcLength ${arcLength} is less than ${before}.arcLength ${arcs[i - 1]}; arc length never decreases`);
       }
-      if (segment === prevSeg && t === 1) ends = true;
+      if (segment === prevSeg && t === 1) table.segmentEnds = true;
     }
     const sample = row.sample;
-    if (!sample || typeof sample.length !== 'number') throw new TypeError(`${fn}: rows[${i}].sample must be an array of numbers, got ${show(sample)}`);
-    if (sample.length !== dimension) throw new RangeError(`${fn}: rows[${i}].sample has ${sample.length} coordinates, expected ${dimension} like rows[0]`);
-    for (let d = 0; d < dimension; d++) table.samples[i * dimension + d] = checkFinite(fn, `rows[${i}].sample[${d}]`, sample[d]);
-    table.segment[i] = segment;
-    table.t[i] = t;
-    table.arcLength[i] = arcLength;
+    if (!sample || typeof sample.length !== 'number') typeError(fn, `${at}.sample must be an array of numbers`, sample);
+    if (sample.length !== dimension) throw new RangeError(`${fn}: ${at}.sample has ${sample.length} coordinates, expected ${dimension} like rows[0]`);
+    for (let d = 0; d < dimension; d++) table.samples[i * dimension + d] = checkFinite(fn, `${at}.sample[${d}]`, sample[d]);
+    segments[i] = segment;
+    ts[i] = t;
+    arcs[i] = arcLength;
   }
-  table.segmentEnds = ends;
-  table.segmentCount = table.segment[n - 1]! + 1;
-  const a0 = table.arcLength[0]!;
-  const total = table.arcLength[n - 1]! - a0;
-  table.totalLength = total;
-  for (let i = 0; i < n; i++) table.normalized[i] = total > 0 ? (table.arcLength[i]! - a0) / total : i / (n - 1);
-  table.normalized[n - 1] = 1;
-  buildBuckets(table);
+  table.segmentCount = segments[n - 1]! + 1;
+  index(table);
   return table;
 }
 
@@ -174,54 +164,32 @@ export function tableRow(table: SampleTable, r: number): SampleRow & { normalize
   };
 }
 
-function tableSettings(fn: string, curve: Curve, options?: SampleTableOptions) {
-  checkCurve(fn, curve);
-  const opts = checkOptions(fn, options);
-  const samplesPerSegment = opts.samplesPerSegment === undefined
-    ? DEFAULTS.samplesPerSegment
-    : checkInteger(fn, 'options.samplesPerSegment', opts.samplesPerSegment, 1, DEFAULTS.maxSamplesPerSegment);
-  const segmentEnds = checkBoolean(fn, 'options.segmentEnds', opts.segmentEnds, DEFAULTS.segmentEnds);
-  const lengths = (opts.lengths ?? 'chords') as 'chords' | 'exact';
-  if (lengths !== 'chords' && lengths !== 'exact') {
-    throw new RangeError(`${fn}: options.lengths must be 'chords' or 'exact', got ${show(lengths)}`);
-  }
-  const rows = segmentEnds ? curve.segmentCount * (samplesPerSegment + 1) : curve.segmentCount * samplesPerSegment + 1;
-  if (rows > DEFAULTS.maxRows) {
-    throw new RangeError(`${fn}: ${curve.segmentCount} segments × ${samplesPerSegment} samples per segment make ${rows} rows, more than the ${DEFAULTS.maxRows} a table may hold`);
-  }
-  return { samplesPerSegment, segmentEnds, lengths };
-}
-
 export function checkCurve(fn: string, curve: unknown): asserts curve is Curve {
   const c = curve as Curve | null;
   if (!c || typeof c !== 'object' || typeof c.point !== 'function' || typeof c.derivative !== 'function'
     || !Number.isInteger(c.segmentCount) || c.segmentCount < 1 || !Number.isInteger(c.dimension) || c.dimension < 1) {
-    throw new TypeError(`${fn}: curve must be a Curve (from catmullRom, hermite, bezier, polyline or graph), got ${show(curve)}`);
+    typeError(fn, 'curve must be a Curve (from catmullRom, hermite, bezier, polyline or graph)', curve);
   }
 }
 
-function allocate(curve: Curve, n: number, segmentEnds: boolean, lengths: 'chords' | 'exact'): MutableTable {
-  const rows = segmentEnds ? curve.segmentCount * (n + 1) : curve.segmentCount * n + 1;
-  const dim = curve.dimension;
+function allocate(
+  rows: number, dimension: number, segmentCount: number, samplesPerSegment: number, segmentEnds: boolean,
+  lengths: SampleTable['lengths'],
+): MutableTable {
   return {
-    rows, dimension: dim, segmentCount: curve.segmentCount, samplesPerSegment: n, segmentEnds, lengths, totalLength: 0,
+    rows, dimension, segmentCount, samplesPerSegment, segmentEnds, lengths, totalLength: 0,
     segment: new Int32Array(rows), t: new Float64Array(rows), arcLength: new Float64Array(rows),
-    normalized: new Float64Array(rows), samples: new Float64Array(rows * dim), buckets: new Int32Array(rows + 1),
-    tails: new Float64Array(curve.segmentCount),
+    normalized: new Float64Array(rows), samples: new Float64Array(rows * dimension), buckets: new Int32Array(rows + 1),
+    tails: new Float64Array(segmentCount),
   };
 }
 
-interface FillContext {
-  curve: Curve;
-  table: MutableTable;
-  scratch: number[];
-  lengths: Integrator;
-}
-
-function context(curve: Curve, table: MutableTable): FillContext {
-  return {
-    curve, table, scratch: new Array<number>(curve.dimension).fill(0), lengths: integratorFor(curve),
-  };
+/**
+ * The absolute tolerance of exact lengths on segment k, from a first estimate of the segment's length (a
+ * point-like segment gets a floor).
+ */
+export function segmentTolerance(lengths: Integrator, k: number): number {
+  return Math.max(lengths.length(k, 0, 1, Infinity), 1e-300) * DEFAULTS.tolerance;
 }
 
 /** Rows [start, end) of segment k. */
@@ -232,52 +200,49 @@ function segmentRows(table: MutableTable, k: number): [number, number] {
 }
 
 /**
- * Samples segment k into its rows, with arc lengths local to the segment (its first row at 0). Without
- * segment ends, the length from the segment's last stored row to its end goes to tails[k].
+ * Samples segments first … last (wrapping round when first > last) into their rows, with arc lengths local
+ * to each segment, then accumulates the lengths of all segments, normalizes and indexes the table.
  */
-function fillSegment(ctx: FillContext, k: number): void {
-  const { curve, table, scratch, lengths } = ctx;
+function fill(curve: Curve, table: MutableTable, first: number, last: number): void {
+  const scratch = new Array<number>(curve.dimension).fill(0);
+  const lengths = integratorFor(curve);
   const n = table.samplesPerSegment;
   const dim = table.dimension;
-  const [start, end] = segmentRows(table, k);
-  const exact = table.lengths === 'exact';
   const samples = table.samples;
-  let tolerance = 0;
-  if (exact) {
-    // Absolute tolerance from a first estimate of the segment's length; a point-like segment gets a floor.
-    const rough = lengths.length(k, 0, 1, Infinity);
-    tolerance = Math.max(rough, 1e-300) * DEFAULTS.tolerance;
-  }
-  let local = 0;
-  let step = 0;
-  for (let j = 0; j <= n; j++) {
-    const t = j === n ? 1 : j / n;
-    curve.point(k, t, scratch);
-    if (j > 0) {
-      if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
-      else {
-        const o = (start + j - 1) * dim;
-        let sum = 0;
-        for (let d = 0; d < dim; d++) {
-          const diff = scratch[d]! - samples[o + d]!;
-          sum += diff * diff;
+  const exact = table.lengths === 'exact';
+  for (let k = first; ; k = (k + 1) % table.segmentCount) {
+    // Segment k, its first row at arc length 0. Without segment ends, the length from the segment's last
+    // stored row to its end goes to tails[k].
+    const [start, end] = segmentRows(table, k);
+    const tolerance = exact ? segmentTolerance(lengths, k) : 0;
+    let local = 0;
+    let step = 0;
+    for (let j = 0; j <= n; j++) {
+      const t = j === n ? 1 : j / n;
+      curve.point(k, t, scratch);
+      if (j > 0) {
+        if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
+        else {
+          const o = (start + j - 1) * dim;
+          let sum = 0;
+          for (let d = 0; d < dim; d++) {
+            const diff = scratch[d]! - samples[o + d]!;
+            sum += diff * diff;
+          }
+          step = Math.sqrt(sum);
         }
-        step = Math.sqrt(sum);
+        local += step;
       }
-      local += step;
+      const r = start + j;
+      if (r >= end) break;
+      table.segment[r] = k;
+      table.t[r] = t;
+      table.arcLength[r] = local;
+      for (let d = 0; d < dim; d++) samples[r * dim + d] = scratch[d]!;
     }
-    const r = start + j;
-    if (r >= end) break;
-    table.segment[r] = k;
-    table.t[r] = t;
-    table.arcLength[r] = local;
-    for (let d = 0; d < dim; d++) samples[r * dim + d] = scratch[d]!;
+    table.tails[k] = end - start === n ? step : 0;
+    if (k === last) break;
   }
-  table.tails[k] = end - start === n ? step : 0;
-}
-
-/** Turns per-segment local lengths into accumulated ones, normalizes, and indexes the table. */
-function finish(table: MutableTable): SampleTable {
   const arc = table.arcLength;
   let base = 0;
   for (let k = 0; k < table.segmentCount; k++) {
@@ -285,26 +250,22 @@ function finish(table: MutableTable): SampleTable {
     for (let r = start; r < end; r++) arc[r] = arc[r]! + base;
     base = arc[end - 1]! + table.tails[k]!;
   }
-  const rows = table.rows;
-  const total = arc[rows - 1]!;
-  table.totalLength = total;
-  const norm = table.normalized;
-  if (total > 0) for (let r = 0; r < rows; r++) norm[r] = arc[r]! / total;
-  else for (let r = 0; r < rows; r++) norm[r] = r / (rows - 1);
-  norm[rows - 1] = 1;
-  buildBuckets(table);
-  return table;
+  index(table);
 }
 
-function buildBuckets(table: MutableTable): void {
-  const rows = table.rows;
-  const norm = table.normalized;
-  const buckets = table.buckets;
-  const count = rows;
+/**
+ * totalLength, the normalized column (arc length past the first row's, over the total) and the bucket index.
+ */
+function index(table: MutableTable): void {
+  const { rows, arcLength: arc, normalized: norm } = table;
+  const a0 = arc[0]!;
+  const total = arc[rows - 1]! - a0;
+  table.totalLength = total;
+  for (let r = 0; r < rows; r++) norm[r] = total > 0 ? (arc[r]! - a0) / total : r / (rows - 1);
+  norm[rows - 1] = 1;
   let i = 0;
-  for (let b = 0; b <= count; b++) {
-    const s = b / count;
-    while (i < rows - 2 && norm[i + 1]! <= s) i++;
-    buckets[b] = i;
+  for (let b = 0; b <= rows; b++) {
+    while (i < rows - 2 && norm[i + 1]! <= b / rows) i++;
+    table.buckets[b] = i;
   }
 }
