@@ -9,9 +9,9 @@
  */
 import type { ArcLengthPath } from './arclength/path.js';
 import type { MutablePoint, SegmentParam, SpeedProfile } from './types.js';
-import { segmentWiseParam } from './curves/segmentWise.js';
+import { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
 import { speedOf } from './arclength/quadrature.js';
-import { checkBoolean, checkFinite, checkOptions, show } from './validate.js';
+import { checkBoolean, checkFinite, checkOptions, rangeError, typeError } from './validate.js';
 
 export interface Motion {
   readonly duration: number;
@@ -41,44 +41,46 @@ function timing(fn: string, options: unknown) {
   const opts = checkOptions(fn, options);
   const path = opts.path as ArcLengthPath | undefined;
   if (!path || typeof path.pointAt !== 'function' || !(path.segmentStarts instanceof Float64Array)) {
-    throw new TypeError(`${fn}: options.path must be an ArcLengthPath (from arcLengthPath), got ${show(path)}`);
+    typeError(fn, 'options.path must be an ArcLengthPath (from arcLengthPath)', path);
   }
   const duration = checkFinite(fn, 'options.duration', opts.duration);
-  if (!(duration > 0)) throw new RangeError(`${fn}: options.duration must be more than 0 seconds, got ${show(duration)}`);
+  if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
   const loop = checkBoolean(fn, 'options.loop', opts.loop, false);
   const unit = (name: string, time: number): number => {
-    if (typeof time !== 'number' || time !== time) throw new RangeError(`${fn}.${name}: time must be a number of seconds, got ${show(time)}`);
+    if (typeof time !== 'number' || time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
     if (loop && Number.isFinite(time)) {
       const r = time % duration;
       return (r < 0 ? r + duration : r) / duration;
     }
     return time <= 0 ? 0 : time >= duration ? 1 : time / duration;
   };
-  return { opts, path, duration, loop, unit };
+  /** The Motion, from where the traveller is (sAt, pointAt, paramAt) and how fast it goes at `time`. */
+  const playback = (sAt: (time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt']): Motion => {
+    const distanceAt = (time: number) => sAt(time) * path.length;
+    return { duration, loop, pointAt, paramAt, sAt, distanceAt, speedAt };
+  };
+  return { opts, path, duration, unit, playback };
 }
 
 /** Arc-length controlled playback: the traveller follows `profile` along `path`. */
 export function motion(options: MotionOptions): Motion {
   const fn = 'motion';
-  const { opts, path, duration, loop, unit } = timing(fn, options);
+  const { opts, path, duration, unit, playback } = timing(fn, options);
   const profile = opts.profile as SpeedProfile | undefined;
   if (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function') {
-    throw new TypeError(`${fn}: options.profile must be a SpeedProfile with distance(time) and velocity(time), got ${show(profile)}`);
+    typeError(fn, 'options.profile must be a SpeedProfile with distance(time) and velocity(time)', profile);
   }
   const sAt = (time: number): number => {
     const s = profile.distance(unit('sAt', time));
     if (s !== s) throw new RangeError(`${fn}: the profile returned NaN at time ${time}`);
     return s < 0 ? 0 : s > 1 ? 1 : s;
   };
-  return {
-    duration,
-    loop,
-    pointAt: <O extends MutablePoint = number[]>(time: number, out?: O): O => path.pointAt(sAt(time), out),
-    paramAt: (time: number) => path.paramAt(sAt(time)),
+  return playback(
     sAt,
-    distanceAt: (time: number) => sAt(time) * path.length,
-    speedAt: (time: number) => (profile.velocity(unit('speedAt', time)) * path.length) / duration,
-  };
+    (time, out) => path.pointAt(sAt(time), out),
+    (time) => path.paramAt(sAt(time)),
+    (time) => (profile.velocity(unit('speedAt', time)) * path.length) / duration,
+  );
 }
 
 /**
@@ -86,29 +88,20 @@ export function motion(options: MotionOptions): Motion {
  * The path is used for distance and speed readouts only.
  */
 export function segmentWiseMotion(options: { path: ArcLengthPath; duration: number; loop?: boolean }): Motion {
-  const fn = 'segmentWiseMotion';
-  const { path, duration, loop, unit } = timing(fn, options);
+  const { path, duration, unit, playback } = timing('segmentWiseMotion', options);
   const curve = path.curve;
   const speed = speedOf(curve);
-  const n = curve.segmentCount;
   const paramAt = (time: number): SegmentParam => segmentWiseParam(curve, unit('paramAt', time));
-  const sAt = (time: number): number => {
-    const p = paramAt(time);
-    return path.sAt(p.segment, p.t);
-  };
-  return {
-    duration,
-    loop,
-    pointAt: <O extends MutablePoint = number[]>(time: number, out?: O): O => {
+  return playback(
+    (time) => {
       const p = paramAt(time);
-      return curve.point(p.segment, p.t, out);
+      return path.sAt(p.segment, p.t);
     },
+    (time, out) => segmentWise(curve, unit('paramAt', time), out),
     paramAt,
-    sAt,
-    distanceAt: (time: number) => sAt(time) * path.length,
-    speedAt: (time: number) => {
+    (time) => {
       const p = paramAt(time);
-      return (speed(p.segment, p.t) * n) / duration;
+      return (speed(p.segment, p.t) * curve.segmentCount) / duration;
     },
-  };
+  );
 }

@@ -7,7 +7,7 @@
  * Before the first handle and after the last the distance holds still.
  */
 import type { SpeedProfile } from '../types.js';
-import { checkFinite, show } from '../validate.js';
+import { checkBetween, checkFinite, checkList, clampUnit, rangeError, show, typeError } from '../validate.js';
 
 export interface ProfileHandle {
   t: number;
@@ -25,24 +25,22 @@ export function customProfile(handles: ArrayLike<ProfileHandle | readonly [numbe
 }
 
 export function monotoneProfile(fn: string, name: string, handles: ArrayLike<ProfileHandle | readonly [number, number]>): CustomProfile {
-  if (!handles || typeof handles !== 'object' || typeof handles.length !== 'number') {
-    throw new TypeError(`${fn}: ${name} must be an array of { t, s }, got ${show(handles)}`);
-  }
-  const n = handles.length;
-  if (n < 2) throw new RangeError(`${fn}: ${name} needs at least 2 handles, got ${n}`);
-  if (n > 100000) throw new RangeError(`${fn}: ${name} may hold at most 100000 handles, got ${n}`);
+  const list = checkList(fn, name, handles, 'an array of { t, s }') as ArrayLike<ProfileHandle | readonly number[] | undefined>;
+  const n = list.length;
+  if (n < 2) rangeError(fn, `${name} needs at least 2 handles`, n);
+  if (n > 100000) rangeError(fn, `${name} may hold at most 100000 handles`, n);
   const xs = new Float64Array(n);
   const ys = new Float64Array(n);
   const copy: ProfileHandle[] = [];
   for (let i = 0; i < n; i++) {
-    const h = handles[i] as ProfileHandle | readonly [number, number] | undefined;
-    if (!h || typeof h !== 'object') throw new TypeError(`${fn}: ${name}[${i}] must be { t, s }, got ${show(h)}`);
-    const pair = Array.isArray(h);
-    const t = checkFinite(fn, `${name}[${i}].t`, pair ? (h as readonly number[])[0] : (h as ProfileHandle).t);
-    const s = checkFinite(fn, `${name}[${i}].s`, pair ? (h as readonly number[])[1] : (h as ProfileHandle).s);
-    if (t < 0 || t > 1) throw new RangeError(`${fn}: ${name}[${i}].t must be from 0 to 1, got ${show(t)}`);
+    const h = list[i];
+    const at = `${name}[${i}]`;
+    if (!h || typeof h !== 'object') typeError(fn, `${at} must be { t, s }`, h);
+    const pair = Array.isArray(h) ? h : [(h as ProfileHandle).t, (h as ProfileHandle).s];
+    const t = checkBetween(fn, `${at}.t`, pair[0], 0, 1);
+    const s = checkFinite(fn, `${at}.s`, pair[1]);
     if (i > 0 && t < xs[i - 1]!) {
-      throw new RangeError(`${fn}: ${name}[${i}].t (${show(t)}) comes before ${name}[${i - 1}].t (${show(xs[i - 1])}); handles go in time order`);
+      throw new RangeError(`${fn}: ${at}.t (${show(t)}) comes before ${name}[${i - 1}].t (${show(xs[i - 1])}); handles go in time order`);
     }
     if (i > 1 && t === xs[i - 1] && t === xs[i - 2]) {
       throw new RangeError(`${fn}: ${name}[${i - 2}], [${i - 1}] and [${i}] all sit at t = ${show(t)}; at most two handles may share a time (a jump)`);
@@ -61,15 +59,11 @@ export function monotoneProfile(fn: string, name: string, handles: ArrayLike<Pro
     }
     return lo;
   };
-  const clampTime = (fnName: string, time: number): number => {
-    if (time !== time) throw new RangeError(`${fnName}: time must be a number, got NaN`);
-    return time < 0 ? 0 : time > 1 ? 1 : time;
-  };
   return {
     kind: 'custom',
     handles: copy,
     distance(time: number): number {
-      const t = clampTime('customProfile.distance', time);
+      const t = clampUnit('customProfile.distance', 'time', time);
       if (t <= xs[0]!) return t === xs[0] ? ys[locate(t)]! : ys[0]!;
       if (t >= xs[n - 1]!) return ys[n - 1]!;
       const i = locate(t);
@@ -79,7 +73,7 @@ export function monotoneProfile(fn: string, name: string, handles: ArrayLike<Pro
       return (2 * u3 - 3 * u2 + 1) * ys[i]! + (u3 - 2 * u2 + u) * h * m[i]! + (-2 * u3 + 3 * u2) * ys[i + 1]! + (u3 - u2) * h * m[i + 1]!;
     },
     velocity(time: number): number {
-      const t = clampTime('customProfile.velocity', time);
+      const t = clampUnit('customProfile.velocity', 'time', time);
       if (t < xs[0]! || t > xs[n - 1]!) return 0;
       const i = Math.min(locate(t), n - 2);
       const h = xs[i + 1]! - xs[i]!;
@@ -91,45 +85,39 @@ export function monotoneProfile(fn: string, name: string, handles: ArrayLike<Pro
   };
 }
 
-/** Fritsch–Carlson tangents for each run of handles between jumps. */
+/** Fritsch–Carlson tangents, for each run a … b of handles between jumps. */
 function tangents(xs: Float64Array, ys: Float64Array): Float64Array {
   const n = xs.length;
   const m = new Float64Array(n);
-  let start = 0;
-  for (let i = 1; i <= n; i++) {
-    if (i === n || xs[i] === xs[i - 1]) {
-      runTangents(xs, ys, m, start, i - 1);
-      start = i;
+  const secant = (i: number) => (ys[i + 1]! - ys[i]!) / (xs[i + 1]! - xs[i]!);
+  for (let a = 0, b = 1; b <= n; b++) {
+    if (b < n && xs[b] !== xs[b - 1]) continue;
+    // Handles a … b − 1 form a run (a lone handle keeps the tangent 0).
+    const last = b - 1;
+    if (last > a) {
+      m[a] = secant(a);
+      m[last] = secant(last - 1);
+      for (let i = a + 1; i < last; i++) {
+        const d0 = secant(i - 1), d1 = secant(i);
+        m[i] = d0 * d1 <= 0 ? 0 : 0.5 * (d0 + d1);
+      }
+      for (let i = a; i < last; i++) {
+        const d = secant(i);
+        if (d === 0) {
+          m[i] = 0;
+          m[i + 1] = 0;
+          continue;
+        }
+        const alpha = m[i]! / d, beta = m[i + 1]! / d;
+        const r = alpha * alpha + beta * beta;
+        if (r > 9) {
+          const tau = 3 / Math.sqrt(r);
+          m[i] = tau * alpha * d;
+          m[i + 1] = tau * beta * d;
+        }
+      }
     }
+    a = b;
   }
   return m;
-}
-
-function runTangents(xs: Float64Array, ys: Float64Array, m: Float64Array, a: number, b: number): void {
-  if (b <= a) {
-    if (b === a) m[a] = 0;
-    return;
-  }
-  const secant = (i: number) => (ys[i + 1]! - ys[i]!) / (xs[i + 1]! - xs[i]!);
-  m[a] = secant(a);
-  m[b] = secant(b - 1);
-  for (let i = a + 1; i < b; i++) {
-    const d0 = secant(i - 1), d1 = secant(i);
-    m[i] = d0 * d1 <= 0 ? 0 : 0.5 * (d0 + d1);
-  }
-  for (let i = a; i < b; i++) {
-    const d = secant(i);
-    if (d === 0) {
-      m[i] = 0;
-      m[i + 1] = 0;
-      continue;
-    }
-    const alpha = m[i]! / d, beta = m[i + 1]! / d;
-    const r = alpha * alpha + beta * beta;
-    if (r > 9) {
-      const tau = 3 / Math.sqrt(r);
-      m[i] = tau * alpha * d;
-      m[i + 1] = tau * beta * d;
-    }
-  }
 }

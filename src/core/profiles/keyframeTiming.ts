@@ -4,7 +4,7 @@
  * traveller never turns back between keyframes and passes each one exactly on time.
  */
 import type { ArcLengthPath } from '../arclength/path.js';
-import { checkFinite, show } from '../validate.js';
+import { checkFinite, rangeError, show, typeError } from '../validate.js';
 import { monotoneProfile, type CustomProfile } from './customProfile.js';
 
 export interface KeyframeTiming extends Omit<CustomProfile, 'kind'> {
@@ -14,25 +14,23 @@ export interface KeyframeTiming extends Omit<CustomProfile, 'kind'> {
 
 export function keyframeTiming(path: ArcLengthPath, times: ArrayLike<number>): KeyframeTiming {
   const fn = 'keyframeTiming';
-  if (!path || !(path.segmentStarts instanceof Float64Array)) {
-    throw new TypeError(`${fn}: path must be an ArcLengthPath (from arcLengthPath), got ${show(path)}`);
-  }
-  const count = path.segmentStarts.length;
-  if (!times || typeof times.length !== 'number') throw new TypeError(`${fn}: times must be an array of numbers, got ${show(times)}`);
+  if (!path || !(path.segmentStarts instanceof Float64Array)) typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  const starts = path.segmentStarts;
+  const count = starts.length;
+  if (!times || typeof times.length !== 'number') typeError(fn, 'times must be an array of numbers', times);
   if (times.length !== count) {
-    throw new RangeError(`${fn}: times must hold one time per keyframe (${count}${path.curve.closed ? ', the last one for the return to the start' : ''}), got ${times.length}`);
+    rangeError(fn, `times must hold one time per keyframe (${count}${path.curve.closed ? ', the last one for the return to the start' : ''})`, times.length);
   }
   const list: number[] = [];
   for (let k = 0; k < count; k++) {
     const t = checkFinite(fn, `times[${k}]`, times[k]);
-    if (k === 0 && t !== 0) throw new RangeError(`${fn}: times[0] must be 0 (the start), got ${show(t)}`);
-    if (k === count - 1 && t !== 1) throw new RangeError(`${fn}: times[${k}] must be 1 (the end), got ${show(t)}`);
+    if (k === 0 && t !== 0) rangeError(fn, 'times[0] must be 0 (the start)', t);
+    if (k === count - 1 && t !== 1) rangeError(fn, `times[${k}] must be 1 (the end)`, t);
     if (k > 0 && !(t > list[k - 1]!)) {
       throw new RangeError(`${fn}: times[${k}] (${show(t)}) must be later than times[${k - 1}] (${show(list[k - 1])})`);
     }
     list.push(t);
   }
-  const handles = list.map((t, k) => ({ t, s: path.segmentStarts[k]! }));
-  const inner = monotoneProfile(fn, 'times', handles);
-  return { kind: 'keyframeTiming', times: list, handles: inner.handles, distance: inner.distance, velocity: inner.velocity };
+  const { handles, distance, velocity } = monotoneProfile(fn, 'times', list.map((t, k) => ({ t, s: starts[k]! })));
+  return { kind: 'keyframeTiming', times: list, handles, distance, velocity };
 }
