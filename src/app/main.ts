@@ -2,8 +2,11 @@
  * Wiring: DOM events → actions → the pure reducer → one requestAnimationFrame render of the derived state.
  * The document is saved to localStorage and the address bar after every committed change.
  */
-import { tableRow } from 'arcpace';
+import { locate, tableRow } from 'arcpace';
 import { derive, measuredSpeed, type Derived } from './derive.js';
+import { cssAnimation } from './exports.js';
+import { lens, samplesNeeded, VIRIDIS } from './lens.js';
+import { STEPS, STEP_COUNT, renderBlocks, stepFromHash, type LessonApi, type LessonStep } from './lesson.js';
 import { initialStore, reduce, type Action, type Edit, type Store } from './reduce.js';
 import { decodeFromUrl, defaultDoc, encodeForUrl, parseDocument, serialize, type Doc, type Parsed, type Point, type PresetName } from './state.js';
 import { COLORS, fmt, type Frame } from './views/canvas.js';
@@ -26,6 +29,10 @@ const session = {
   curveFrame: null as Frame | null,
   profileFrame: null as PlotFrame | null,
   frameTimes: [] as { ms: number; rebuilt: string }[],
+  /** Lesson mode: the step shown (1-based), the user's own store kept aside, the rows revealed in step 3. */
+  lesson: null as { step: number; saved: Store; rows: number } | null,
+  lensOn: false,
+  lensEps: 1e-3,
 };
 
 function startingDocument(): { doc: Doc; message: string | null } {
@@ -57,7 +64,8 @@ function dispatch(action: Action): void {
   const before = store;
   store = reduce(store, action);
   if (store === before) return;
-  if (store.doc !== before.doc && !store.dragStart) save(store.doc);
+  // In a lesson the user's own document is kept aside, untouched: lesson edits are not saved.
+  if (store.doc !== before.doc && !store.dragStart && !session.lesson) save(store.doc);
   if (action.type === 'preset' || action.type === 'load') session.selected = null;
   if (session.selected !== null && session.selected >= store.doc.keyframes.length) session.selected = null;
   requestRender();
@@ -70,7 +78,7 @@ function save(doc: Doc): void {
   window.clearTimeout(saveTimer);
   saveTimer = window.setTimeout(() => {
     const url = new URL(location.href);
-    url.searchParams.set('doc', encodeForUrl(store.doc));
+    url.searchParams.set('doc', encodeForUrl(doc));
     history.replaceState(null, '', url);
   }, 150);
 }
@@ -124,8 +132,12 @@ function render(d: Derived): void {
   session.time = Math.min(session.time, doc.duration);
   const time = session.time;
   const lookupS = doc.lookup ?? d.controlled.sAt(Math.min(time, doc.duration * (1 - 1e-9)));
+  const step = currentStep();
+  const lesson = session.lesson;
+  const overlay = step && lesson ? { ...step.overlay, rows: step.rowByRow ? Math.min(lesson.rows, d.table.rows) : step.overlay.rows } : null;
+  const L = session.lensOn && !step ? lens(d) : null;
 
-  session.curveFrame = drawCurve($<HTMLCanvasElement>('curve'), { derived: d, time, lookupS, selected: session.selected }, requestRender);
+  session.curveFrame = drawCurve($<HTMLCanvasElement>('curve'), { derived: d, time, lookupS, selected: session.selected, overlay, lens: L }, requestRender);
   renderKeyframeHandles(d);
   const tf = Math.min(1, time / doc.duration);
   session.profileFrame = drawProfile($<HTMLCanvasElement>('profile'), d, tf);
@@ -134,11 +146,156 @@ function render(d: Derived): void {
   drawSpeedPlot($<HTMLCanvasElement>('speed-plot'), d, tf);
 
   const enclosing = renderLookup($('lookup-steps') as HTMLOListElement, d, lookupS);
-  tableView.render(d.table, enclosing, doc.lookup === null || !session.playing);
+  const shown = step?.table ? step.table() : d.table;
+  $('err-col').hidden = !L;
+  if (step && lesson && step.rowByRow) {
+    tableView.render(shown, Math.min(lesson.rows, shown.rows) - 1, true, { limit: lesson.rows });
+  } else if (step?.table) {
+    tableView.render(shown, locate(shown, lookupS).index, true);
+  } else {
+    tableView.render(shown, enclosing, doc.lookup === null || !session.playing, { errors: L ? L.rowErrors : null });
+  }
   renderControls(d);
+  renderLens(d, L);
+  renderLesson(d, step);
   renderKeyframesList(d);
   renderReadouts(d, time);
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// Lesson mode. The step is in the URL hash (#lesson/N); each step loads its own document into a store of its
+// own, and the user's store (document and undo history) is kept aside until the lesson is left.
+
+function currentStep(): LessonStep | null {
+  return session.lesson ? STEPS[session.lesson.step - 1]! : null;
+}
+
+const lessonApi: LessonApi = {
+  dispatch: (a) => dispatch(a),
+  store: () => store,
+  rows: () => session.lesson?.rows ?? 1,
+  setRows: (n) => {
+    if (!session.lesson) return;
+    const max = derive(store.doc).table.rows;
+    session.lesson.rows = Math.max(1, Math.min(max, n));
+    requestRender();
+  },
+};
+
+function openStep(n: number): void {
+  const saved = session.lesson ? session.lesson.saved : store;
+  if (!session.lesson && store.dragStart) store = reduce(store, { type: 'dragCancel' });
+  const step = STEPS[n - 1]!;
+  session.lesson = { step: n, saved, rows: 1 };
+  store = initialStore(step.doc());
+  session.time = 0;
+  session.playing = false;
+  session.selected = null;
+  document.body.classList.add('lesson-mode');
+  document.body.dataset.show = step.show;
+  $('lesson').hidden = false;
+  $('lesson-controls').replaceChildren(...(step.controls?.(lessonApi) ?? []));
+  $('lesson-text').dataset.key = '';
+  requestRender();
+}
+
+function closeLesson(): void {
+  if (!session.lesson) return;
+  store = session.lesson.saved;
+  session.lesson = null;
+  session.time = 0;
+  session.playing = false;
+  session.selected = null;
+  document.body.classList.remove('lesson-mode');
+  delete document.body.dataset.show;
+  $('lesson').hidden = true;
+  $('lesson-controls').replaceChildren();
+  requestRender();
+}
+
+function syncLessonFromHash(): void {
+  const n = stepFromHash(location.hash);
+  if (n === null) closeLesson();
+  else if (session.lesson?.step !== n) openStep(n);
+}
+
+function goToStep(n: number): void {
+  const target = Math.max(1, Math.min(STEP_COUNT, n));
+  if (location.hash !== `#lesson/${target}`) location.hash = `#lesson/${target}`;
+  else syncLessonFromHash();
+}
+
+function leaveLesson(): void {
+  history.pushState(null, '', `${location.pathname}${location.search}`);
+  closeLesson();
+}
+
+function renderLesson(d: Derived, step: LessonStep | null): void {
+  if (!step || !session.lesson) return;
+  const n = session.lesson.step;
+  setText('lesson-counter', `Step ${n} of ${STEP_COUNT}`);
+  setText('lesson-title', `${n}. ${step.title}`);
+  $<HTMLButtonElement>('lesson-prev').disabled = n <= 1;
+  $<HTMLButtonElement>('lesson-next').disabled = n >= STEP_COUNT;
+  const rowsButton = document.getElementById('lesson-next-sample') as HTMLButtonElement | null;
+  if (rowsButton) rowsButton.disabled = session.lesson.rows >= d.table.rows;
+  const slider = document.getElementById('lesson-samples') as HTMLInputElement | null;
+  if (slider && document.activeElement !== slider) slider.value = String(d.doc.samplesPerSegment);
+  const time = Math.min(1, session.time / d.doc.duration);
+  renderBlocks($('lesson-text'), step.text(d, { time, rows: session.lesson.rows }));
+}
+
+$('lesson-toggle').addEventListener('click', () => (session.lesson ? leaveLesson() : goToStep(1)));
+$('lesson-prev').addEventListener('click', () => session.lesson && goToStep(session.lesson.step - 1));
+$('lesson-next').addEventListener('click', () => session.lesson && goToStep(session.lesson.step + 1));
+$('lesson-leave').addEventListener('click', leaveLesson);
+window.addEventListener('hashchange', syncLessonFromHash);
+
+// ---------------------------------------------------------------------------------------------------------
+// The accuracy lens: the chosen method against the exact one.
+
+function renderLens(d: Derived, L: ReturnType<typeof lens> | null): void {
+  $('lens-panel').hidden = !L;
+  $('lens-legend').hidden = !L;
+  setChecked('lens', session.lensOn);
+  if (!L) return;
+  const e = (v: number) => v.toExponential(2);
+  setText('lens-max', e(L.maxError));
+  $('lens-max').dataset.value = String(L.maxError);
+  setText('lens-rel', e(L.relative));
+  setText('lens-mean', e(L.meanError));
+  setText('lens-ripple', fmt(100 * L.ripple, 3));
+  $('lens-ripple').dataset.for = `${d.doc.method} ${d.doc.samplesPerSegment}`;
+  setText('lens-legend-hi', e(L.maxError));
+  const apply = $<HTMLButtonElement>('lens-apply');
+  if (store.dragStart) { setText('lens-needed', '…'); $('lens-needed').dataset.for = ''; apply.disabled = true; return; }
+  const need = samplesNeeded(d.curve, d.doc.method, session.lensEps);
+  setText('lens-needed', need.n === null ? `more than ${need.tried}` : String(need.n));
+  $('lens-needed').dataset.for = `${d.doc.method} ${session.lensEps}`;
+  setText('lens-needed-error', e(need.error));
+  $('lens-needed-error').dataset.value = String(need.error);
+  apply.disabled = need.n === null || need.n === d.doc.samplesPerSegment;
+  apply.dataset.n = need.n === null ? '' : String(need.n);
+}
+
+$('lens').addEventListener('change', (e) => { session.lensOn = (e.currentTarget as HTMLInputElement).checked; requestRender(); });
+$('lens-eps').addEventListener('change', (e) => {
+  const el = e.currentTarget as HTMLInputElement;
+  const v = Number(el.value);
+  if (el.value.trim() === '' || !(v > 0) || !Number.isFinite(v)) {
+    showMessage(`ε must be a positive number; kept ${session.lensEps}.`);
+    el.value = String(session.lensEps);
+    return;
+  }
+  session.lensEps = v;
+  requestRender();
+});
+$('lens-apply').addEventListener('click', (e) => {
+  const n = Number((e.currentTarget as HTMLElement).dataset.n);
+  if (n > 0) dispatch({ type: 'samplesPerSegment', value: n });
+});
+$('lens-legend').querySelector<HTMLElement>('.ramp')!.style.background =
+  `linear-gradient(to right, ${VIRIDIS.map(([r, g, b]) => `rgb(${r}, ${g}, ${b})`).join(', ')})`;
 
 function setValue(id: string, value: string): void {
   const el = $<HTMLInputElement>(id);
@@ -174,6 +331,8 @@ function renderControls(d: Derived): void {
   setText('play', session.playing ? 'Pause' : 'Play');
   $<HTMLButtonElement>('undo').disabled = store.past.length === 0;
   $<HTMLButtonElement>('redo').disabled = store.future.length === 0;
+  setText('lesson-toggle', session.lesson ? 'Leave lesson' : 'Lesson');
+  $('lesson-toggle').setAttribute('aria-pressed', String(!!session.lesson));
   setChecked('follow', doc.lookup === null);
   if (doc.lookup !== null) setValue('lookup-s', String(doc.lookup));
   const notice = $('notice');
@@ -549,6 +708,12 @@ function togglePlay(): void {
 window.addEventListener('keydown', (e) => {
   const target = e.target as HTMLElement;
   const typing = target instanceof HTMLInputElement && target.type !== 'checkbox' && target.type !== 'range';
+  if (session.lesson && (e.key === 'ArrowLeft' || e.key === 'ArrowRight') && !e.defaultPrevented && !e.altKey && !e.ctrlKey && !e.metaKey
+    && !(target instanceof HTMLInputElement || target instanceof HTMLSelectElement || target instanceof HTMLTextAreaElement) && !target.closest('.handles')) {
+    e.preventDefault();
+    goToStep(session.lesson.step + (e.key === 'ArrowRight' ? 1 : -1));
+    return;
+  }
   if ((e.ctrlKey || e.metaKey) && !typing && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
     e.preventDefault();
     dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
@@ -605,8 +770,24 @@ $('copy-link').addEventListener('click', () => {
   ) ?? showMessage(`Copy this link: ${text}`, true);
 });
 
+$('export-css').addEventListener('click', () => download(fileName(store.doc, 'css'), 'text/css', cssAnimation(derive(store.doc))));
+$('export-png').addEventListener('click', () => {
+  const canvas = $<HTMLCanvasElement>('curve');
+  canvas.toBlob((blob) => {
+    if (!blob) { showMessage('The canvas could not be turned into a PNG.'); return; }
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = fileName(store.doc, 'png');
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }, 'image/png');
+});
+
 window.addEventListener('resize', requestRender);
 // Tests and the curious can read what each frame cost (milliseconds of derive + draw).
 (window as unknown as { __arcpace: unknown }).__arcpace = { frames: session.frameTimes, store: () => store, session };
 void COLORS;
+syncLessonFromHash();
 requestRender();

@@ -157,7 +157,9 @@ export function edit(doc: Doc, e: Edit): Doc {
       if (doc.curve.closed === e.value || doc.curve.type === 'graph') return doc;
       return withTimes({ ...doc, curve: { ...doc.curve, closed: e.value } });
     case 'samplesPerSegment': {
-      const v = clamp(Math.round(e.value), 1, LIMITS.samplesPerSegment);
+      // At most LIMITS.rows table rows: segments × (n + 1) ≤ rows.
+      const cap = Math.max(1, Math.min(LIMITS.samplesPerSegment, Math.floor(LIMITS.rows / doc.keyframes.length) - 1));
+      const v = clamp(Math.round(e.value), 1, cap);
       return !finite(e.value) || v === doc.samplesPerSegment ? doc : { ...doc, samplesPerSegment: v };
     }
     case 'segmentEnds':

@@ -29,7 +29,7 @@ export interface Doc {
   view: View;
 }
 
-export const LIMITS = { keyframes: 2000, coordinate: 1e6, samplesPerSegment: 256, handles: 64, title: 120, duration: 600, rows: 200_000 } as const;
+export const LIMITS = { keyframes: 2000, coordinate: 1e6, samplesPerSegment: 4096, handles: 64, title: 120, duration: 600, rows: 200_000 } as const;
 
 export const LECTURE_KEYFRAMES: Point[] = [[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]];
 
@@ -235,6 +235,7 @@ export function validateDocument(input: unknown): Doc {
   if (tangents.length !== keyframes.length) fail(`tangents must hold one tangent per keyframe (${keyframes.length}), not ${tangents.length}.`);
   const spp = num(d.samplesPerSegment, 'samplesPerSegment', 1, LIMITS.samplesPerSegment);
   if (!Number.isInteger(spp)) fail('samplesPerSegment must be a whole number.');
+  if (spp > 256 && keyframes.length * (spp + 1) > LIMITS.rows) fail(`samplesPerSegment ${spp} with ${keyframes.length} keyframes makes more than ${LIMITS.rows} table rows.`);
   const p = obj(d.profile, 'profile');
   const t1 = num(p.t1, 'profile.t1', 0, 1), t2 = num(p.t2, 'profile.t2', 0, 1);
   if (t1 > t2) fail('profile.t1 must not be later than profile.t2.');

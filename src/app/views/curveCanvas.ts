@@ -3,7 +3,9 @@
  * both Watsons with their ghost trails, the lookup point, and the keyframe handles (focusable DOM buttons over
  * the canvas). Drawing only: every number comes from the core, through Derived.
  */
+import type { SampleTable } from 'arcpace';
 import type { Derived } from '../derive.js';
+import type { CurveOverlay } from '../lesson.js';
 import { COLORS, fitFrame, niceStep, surface, type Frame } from './canvas.js';
 
 const sprites = {
@@ -22,6 +24,12 @@ export interface CurveScene {
   time: number;
   lookupS: number;
   selected: number | null;
+  /** What a lesson step draws (default: everything). */
+  overlay?: CurveOverlay | null;
+  /** The accuracy lens: the curve painted by position error, as 'rgb()' colours between equal-s points. */
+  lens?: { points: Float64Array; colors: string[] } | null;
+  /** The table whose samples are drawn (default: the document's). */
+  table?: SampleTable | null;
 }
 
 export const TRAIL_STEPS = 24;
@@ -29,6 +37,7 @@ export const TRAIL_STEPS = 24;
 export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSpriteLoad: () => void): Frame {
   const { ctx, width, height } = surface(canvas);
   const { derived: d, time } = scene;
+  const ov: CurveOverlay = scene.overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
   const frame = fitFrame(d.doc.view, width, height);
   drawGrid(ctx, frame, width, height);
 
@@ -50,11 +59,23 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     ctx.stroke();
   }
 
+  // The accuracy lens: the curve repainted by the chosen method's position error.
+  if (scene.lens) {
+    const { points, colors } = scene.lens;
+    ctx.lineWidth = 6;
+    for (let i = 0; i < colors.length; i++) {
+      const [x0, y0] = frame.toScreen(points[2 * i]!, points[2 * i + 1]!);
+      const [x1, y1] = frame.toScreen(points[2 * i + 2]!, points[2 * i + 3]!);
+      ctx.strokeStyle = colors[i]!;
+      ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+    }
+  }
+
   // Ticks at equal arc length: 40 along the whole curve, across the curve's direction.
   const tan = [0, 0];
   ctx.strokeStyle = '#3a4350';
   ctx.lineWidth = 1.5;
-  const ticks = 40;
+  const ticks = ov.ticks ? 40 : -1;
   for (let i = 0; i <= ticks; i++) {
     d.path.pointAt(i / ticks, p);
     d.path.tangentAt(i / ticks, tan);
@@ -68,10 +89,30 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   }
 
   // The table's samples as dots (at most a few thousand are drawn; the table keeps them all).
-  const table = d.table;
-  const stride = Math.max(1, Math.ceil(table.rows / 3000));
+  const table = scene.table ?? d.table;
+  const rows = ov.rows === null ? table.rows : Math.min(table.rows, ov.rows);
+  const stride = Math.max(1, Math.ceil(rows / 3000));
+  if (ov.chords && rows > 1) {
+    // The chords between neighbouring samples: what the summed arc length measures.
+    ctx.strokeStyle = COLORS.lookup;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    for (let r = 0; r < rows; r++) {
+      const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+      if (r === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    }
+    ctx.stroke();
+  }
   ctx.fillStyle = COLORS.ink;
-  for (let r = 0; r < table.rows; r += stride) {
+  if (ov.rows !== null && rows > 0) {
+    // The newest sample, ringed.
+    const r = rows - 1;
+    const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+    ctx.strokeStyle = COLORS.lookup;
+    ctx.lineWidth = 2.5;
+    ctx.beginPath(); ctx.arc(x, y, 8, 0, Math.PI * 2); ctx.stroke();
+  }
+  for (let r = 0; r < rows; r += stride) {
     const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
     ctx.beginPath();
     ctx.arc(x, y, 2.3, 0, Math.PI * 2);
@@ -80,7 +121,9 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
 
   // Ghost trails: where each Watson is at equal time steps. Uneven spacing is the speed-control problem.
   const duration = d.doc.duration;
+  const movers = ov.watsons === 'none' ? [] : ov.watsons === 'segment' ? [d.segmentWise] : [d.segmentWise, d.controlled];
   for (const [m, color, square] of [[d.segmentWise, COLORS.wseg, true], [d.controlled, COLORS.wspd, false]] as const) {
+    if (!movers.includes(m)) continue;
     for (let i = 0; i <= TRAIL_STEPS; i++) {
       const tt = Math.min((i / TRAIL_STEPS) * duration, duration * (1 - 1e-9));
       m.pointAt(tt, p);
@@ -100,7 +143,7 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
 
   // The lookup point.
   d.path.pointAt(scene.lookupS, p);
-  {
+  if (ov.lookup) {
     const [x, y] = frame.toScreen(p[0]!, p[1]!);
     ctx.fillStyle = COLORS.lookup;
     ctx.strokeStyle = COLORS.ink;
@@ -124,6 +167,7 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   // The two Watsons, feet on the curve.
   const t = Math.min(time, duration * (1 - 1e-9));
   for (const [m, img] of [[d.segmentWise, sprites.segment], [d.controlled, sprites.speed]] as const) {
+    if (!movers.includes(m)) continue;
     m.pointAt(t, p);
     const [x, y] = frame.toScreen(p[0]!, p[1]!);
     if (img.complete && img.naturalWidth > 0) ctx.drawImage(img, x - 19, y - 46, 38, 48);

@@ -14,17 +14,19 @@ export class SampleTableView {
   private lastKey = '';
   constructor(private readonly scroller: HTMLElement, table: HTMLTableElement, private readonly count: HTMLOutputElement) {
     this.body = table.tBodies[0]!;
-    scroller.addEventListener('scroll', () => this.render(this.table, this.enclosing, false));
+    scroller.addEventListener('scroll', () => this.render(this.table, this.enclosing, false, this.options));
   }
   private table: SampleTable | null = null;
   private enclosing = -1;
+  private options: { limit?: number; errors?: Float64Array | null } = {};
 
   /** Shows `table`, highlights rows `enclosing` and `enclosing + 1`; scrolls them into view when `follow`. */
-  render(table: SampleTable | null, enclosing: number, follow: boolean): void {
+  render(table: SampleTable | null, enclosing: number, follow: boolean, options: { limit?: number; errors?: Float64Array | null } = {}): void {
     if (!table) return;
     this.table = table;
     this.enclosing = enclosing;
-    const rows = table.rows;
+    this.options = options;
+    const rows = Math.min(table.rows, options.limit ?? Infinity);
     const viewHeight = this.scroller.clientHeight || 300;
     if (follow && enclosing >= 0) {
       const top = enclosing * ROW_HEIGHT, bottom = top + 2 * ROW_HEIGHT;
@@ -35,29 +37,32 @@ export class SampleTableView {
     }
     const first = Math.max(0, Math.floor(this.scroller.scrollTop / ROW_HEIGHT) - OVERSCAN);
     const last = Math.min(rows - 1, Math.ceil((this.scroller.scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
-    const key = `${first}:${last}:${enclosing}`;
+    const errors = options.errors ?? null;
+    const key = `${first}:${last}:${enclosing}:${rows}:${errors ? tableId(errors) : 0}`;
     const sameTable = this.body.dataset.table === String(tableId(table));
     if (sameTable && key === this.lastKey) return;
     this.lastKey = key;
     this.body.dataset.table = String(tableId(table));
-    this.count.value = `${rows} rows`;
+    this.count.value = rows < table.rows ? `${rows} of ${table.rows} rows` : `${rows} rows`;
     const frag = document.createDocumentFragment();
     frag.append(spacer(first * ROW_HEIGHT));
-    for (let r = first; r <= last; r++) frag.append(this.row(table, r, r === enclosing || r === enclosing + 1));
-    frag.append(spacer((rows - 1 - last) * ROW_HEIGHT));
+    for (let r = first; r <= last; r++) frag.append(this.row(table, r, r === enclosing || r === enclosing + 1, errors));
+    frag.append(spacer(Math.max(0, rows - 1 - last) * ROW_HEIGHT));
     this.body.replaceChildren(frag);
   }
 
-  private row(table: SampleTable, r: number, hl: boolean): HTMLTableRowElement {
+  private row(table: SampleTable, r: number, hl: boolean, errors: Float64Array | null): HTMLTableRowElement {
     const tr = document.createElement('tr');
     tr.dataset.row = String(r);
     if (hl) tr.className = 'enclosing';
     const cells = [String(r), String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(table.normalized[r]!, 4),
       fmtPoint(table.samples.subarray(r * table.dimension, r * table.dimension + 2), 3)];
+    if (errors) cells.push(errors[r]!.toExponential(2));
     cells.forEach((text, i) => {
       const td = document.createElement('td');
       td.textContent = text;
       if (i === 5) td.className = 'sample';
+      if (i === 6) td.className = 'error';
       tr.append(td);
     });
     return tr;
@@ -76,7 +81,7 @@ function spacer(height: number): HTMLTableRowElement {
   const tr = document.createElement('tr');
   tr.setAttribute('aria-hidden', 'true');
   const td = document.createElement('td');
-  td.colSpan = 6;
+  td.colSpan = 7;
   td.style.height = `${height}px`;
   td.style.padding = '0';
   td.style.border = '0';

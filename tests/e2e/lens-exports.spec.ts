@@ -1,0 +1,143 @@
+// The accuracy lens (error column, error colouring with its legend, speed ripple, samples needed for an ε,
+// which must meet that ε when applied) and the exports (CSS animation that parses in the browser, PNG).
+import { expect, test, type Page } from '@playwright/test';
+import { mkdirSync, writeFileSync } from 'node:fs';
+
+const shots = 'reports/screenshots';
+mkdirSync(shots, { recursive: true });
+
+let errors: string[] = [];
+test.beforeEach(async ({ page }) => {
+  errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('/');
+  await page.evaluate(() => localStorage.clear());
+  await page.goto('/');
+  await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
+});
+test.afterEach(() => expect(errors, 'console errors').toEqual([]));
+
+const text = async (page: Page, id: string) => (await page.locator(`#${id}`).textContent())!;
+/** The full-precision value behind a displayed figure. */
+const value = async (page: Page, id: string) => Number(await page.locator(`#${id}`).getAttribute('data-value'));
+
+async function setEps(page: Page, eps: string) {
+  await page.getByLabel('ε, largest position error allowed').fill(eps);
+  await page.getByLabel('ε, largest position error allowed').press('Enter');
+}
+
+test('the lens: error column, colour legend, ripple, and samples needed that meet ε when applied', async ({ page }, info) => {
+  await page.getByRole('checkbox', { name: 'Accuracy lens' }).check();
+  await expect(page.getByRole('region', { name: 'Accuracy lens figures' })).toBeVisible();
+  await expect(page.locator('#lens-legend')).toBeVisible();
+  await expect(page.locator('#err-col')).toBeVisible();
+  await expect(page.locator('#sample-table tr[data-row="2"] td.error')).toHaveText(/^\d\.\d\de[-+]\d+$/);
+  const figures: Record<string, unknown> = {};
+  for (const method of ['lerp', 'spline', 'exact'] as const) {
+    await page.getByLabel('Method').selectOption(method);
+    await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill('4');
+    await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+    await expect(page.locator('#lens-ripple')).toHaveAttribute('data-for', `${method} 4`);
+    const ripple4 = Number(await text(page, 'lens-ripple'));
+    for (const eps of ['0.001', '0.000001']) {
+      await setEps(page, eps);
+      await expect(page.locator('#lens-needed')).toHaveAttribute('data-for', `${method} ${Number(eps)}`);
+      await expect(page.locator('#lens-needed')).toHaveText(/^\d+$/);
+      const n = Number(await text(page, 'lens-needed'));
+      const apply = page.getByRole('button', { name: 'Use that many samples' });
+      if (await apply.isEnabled()) await apply.click();
+      await expect(page.getByRole('spinbutton', { name: 'Samples per segment' })).toHaveValue(String(n));
+      const max = await value(page, 'lens-max');
+      expect(await value(page, 'lens-needed-error')).toBe(max);
+      expect(max, `${method} at n = ${n}`).toBeLessThanOrEqual(Number(eps));
+      // One sample fewer is not enough (the search found the smallest n).
+      if (n > 1) {
+        await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill(String(n - 1));
+        await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+        await expect(page.locator('#lens-max')).not.toHaveAttribute('data-value', String(max));
+        expect(await value(page, 'lens-max')).toBeGreaterThan(Number(eps));
+      }
+      figures[`${method} ε=${eps}`] = { n, maxError: max, rippleAt4PerSegmentPct: ripple4 };
+    }
+  }
+  writeFileSync('reports/lens-figures.json', JSON.stringify(figures, null, 2));
+  info.annotations.push({ type: 'lens figures (lecture curve)', description: JSON.stringify(figures) });
+  console.log('lens figures (lecture curve):', JSON.stringify(figures));
+  await page.getByLabel('Method').selectOption('lerp');
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill('4');
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+  await page.screenshot({ path: `${shots}/lens-1280x720.png` });
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await page.screenshot({ path: `${shots}/lens-1920x1080.png` });
+});
+
+test('the lens stays usable on the 200-keyframe preset', async ({ page }, info) => {
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('random');
+  await page.getByLabel('Method').selectOption('lerp');
+  const started = Date.now();
+  await page.getByRole('checkbox', { name: 'Accuracy lens' }).check();
+  await expect(page.locator('#lens-needed')).toHaveText(/^\d+|more than/);
+  const ms = Date.now() - started;
+  info.annotations.push({ type: 'lens on, 200 keyframes (ms)', description: String(ms) });
+  console.log('lens on 200 keyframes, lerp, ε = 1e-3:', ms, 'ms, n =', await text(page, 'lens-needed'));
+  expect(ms).toBeLessThan(10_000);
+  await page.screenshot({ path: `${shots}/lens-random.png` });
+});
+
+async function downloaded(page: Page, button: string) {
+  const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: button }).click()]);
+  const bytes = Buffer.concat(await (await file.createReadStream()).toArray());
+  return { name: file.suggestedFilename(), bytes };
+}
+
+test('Export CSS animation: a linear() easing and @keyframes that parse in the browser', async ({ page }) => {
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('parabolic');
+  const { name, bytes } = await downloaded(page, 'Export CSS animation');
+  expect(name).toMatch(/\.css$/);
+  const css = bytes.toString('utf8');
+  expect(css).toContain('@keyframes arcpace-along');
+  expect(css).toMatch(/animation-timing-function: linear\(0 0%, /);
+  const result = await page.evaluate((text) => {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(text);
+    const rules = [...sheet.cssRules];
+    const along = rules.find((r): r is CSSStyleRule => r instanceof CSSStyleRule && r.selectorText === '.arcpace-along')!;
+    const frames = rules.filter((r): r is CSSKeyframesRule => r instanceof CSSKeyframesRule);
+    const easing = along.style.getPropertyValue('animation-timing-function');
+    // Play it: an element with the rules, half way through the animation, is where the profile says.
+    document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+    const el = document.createElement('div');
+    el.className = 'arcpace-along';
+    document.body.append(el);
+    const anim = el.getAnimations()[0]!;
+    anim.pause();
+    anim.currentTime = (anim.effect!.getComputedTiming().duration as number) / 2;
+    const distance = getComputedStyle(el).offsetDistance;
+    el.remove();
+    return {
+      rules: rules.length,
+      supportsLinear: CSS.supports('animation-timing-function', 'linear(0, 0.5 50%, 1)'),
+      supportsOurs: CSS.supports('animation-timing-function', easing),
+      easing: easing.slice(0, 30),
+      offsetPath: along.style.getPropertyValue('offset-path').slice(0, 8),
+      keyframes: frames.map((f) => [f.name, f.cssRules.length]),
+      distance,
+    };
+  }, css);
+  expect(result.rules).toBeGreaterThan(0);
+  expect(result.supportsLinear).toBe(true);
+  expect(result.supportsOurs).toBe(true);
+  expect(result.easing).toMatch(/^linear\(0 0%/);
+  expect(result.offsetPath).toMatch(/^path\(/);
+  expect(result.keyframes).toEqual([['arcpace-along', 2], ['arcpace-translate', 101]]);
+  // Half the time of a symmetric parabolic ease is half the way.
+  expect(Number.parseFloat(result.distance)).toBeCloseTo(50, 0);
+});
+
+test('Export PNG: the curve canvas as a PNG file', async ({ page }) => {
+  const { name, bytes } = await downloaded(page, 'Export PNG');
+  expect(name).toMatch(/\.png$/);
+  expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  expect(bytes.length).toBeGreaterThan(5000);
+});
