@@ -55,7 +55,9 @@ function timing(fn: string, options: unknown) {
     return time <= 0 ? 0 : time >= duration ? 1 : time / duration;
   };
   /** The Motion, from where the traveller is (sAt, pointAt, paramAt) and how fast it goes at `time`. */
-  const playback = (sAt: (time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt']): Motion => {
+  const playback = (
+    sAt: (time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt'],
+  ): Motion => {
     const distanceAt = (time: number) => sAt(time) * path.length;
     return { duration, loop, pointAt, paramAt, sAt, distanceAt, speedAt };
   };

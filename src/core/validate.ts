@@ -39,13 +39,17 @@ export function checkBetween(fn: string, name: string, value: unknown, min: numb
 
 export function checkInteger(fn: string, name: string, value: unknown, min: number, max: number): number {
   if (typeof value !== 'number') typeError(fn, `${name} must be an integer`, value);
-  if (!Number.isInteger(value) || value < min || value > max) rangeError(fn, `${name} must be an integer from ${min} to ${max}`, value);
+  if (!Number.isInteger(value) || value < min || value > max) {
+    rangeError(fn, `${name} must be an integer from ${min} to ${max}`, value);
+  }
   return value;
 }
 
 /** A segment index of a curve of `count` segments (RangeError for anything else, whatever its type). */
 export function checkSegment(fn: string, name: string, segment: number, count: number): void {
-  if (!Number.isInteger(segment) || segment < 0 || segment >= count) rangeError(fn, `${name} must be an integer from 0 to ${count - 1}`, segment);
+  if (!Number.isInteger(segment) || segment < 0 || segment >= count) {
+    rangeError(fn, `${name} must be an integer from 0 to ${count - 1}`, segment);
+  }
 }
 
 /** A query parameter such as s or time: NaN is an error, anything else is clamped to [0, 1]. */

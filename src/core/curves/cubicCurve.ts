@@ -18,8 +18,8 @@ export class CubicCurve implements Curve {
   readonly ends: Float64Array;
 
   /**
-   * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier. `affected` gives the
-   * unclamped range of segments a keyframe shapes; segmentRange clamps or wraps it.
+   * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier.
+   * `affected` gives the unclamped range of segments a keyframe shapes; segmentRange clamps or wraps it.
    */
   constructor(
     private readonly name: string,
@@ -40,8 +40,10 @@ export class CubicCurve implements Curve {
     const base = segment * 4 * dim;
     for (let k = 0; k < dim; k++) {
       const i = base + k;
-      // The ends are exact: C(0) = a, and C(1) the end point as given.
-      o[k] = tt === 1 ? this.ends[segment * dim + k]! : tt === 0 ? c[i]! : c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
+      // The ends are exact: C(0) = a, and C(1) the end point as given; Horner in between.
+      o[k] = tt === 1 ? this.ends[segment * dim + k]!
+        : tt === 0 ? c[i]!
+          : c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
     }
     return o;
   }

@@ -22,7 +22,9 @@ const round = (x: number) => Number(x.toFixed(4));
 
 export function checkProfile(profile: SpeedProfile, options?: { samples?: number }): ProfileCheck {
   const fn = 'checkProfile';
-  if (!profile || typeof profile.distance !== 'function') typeError(fn, 'profile must have a distance(time) function', profile);
+  if (!profile || typeof profile.distance !== 'function') {
+    typeError(fn, 'profile must have a distance(time) function', profile);
+  }
   const opts = checkOptions(fn, options);
   const n = opts.samples === undefined ? DEFAULTS.profileChecks : checkInteger(fn, 'options.samples', opts.samples, 8, 1 << 20);
   const problems: string[] = [];

@@ -14,7 +14,9 @@ export interface KeyframeTiming extends Omit<CustomProfile, 'kind'> {
 
 export function keyframeTiming(path: ArcLengthPath, times: ArrayLike<number>): KeyframeTiming {
   const fn = 'keyframeTiming';
-  if (!path || !(path.segmentStarts instanceof Float64Array)) typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  if (!path || !(path.segmentStarts instanceof Float64Array)) {
+    typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  }
   const starts = path.segmentStarts;
   const count = starts.length;
   if (!times || typeof times.length !== 'number') typeError(fn, 'times must be an array of numbers', times);
