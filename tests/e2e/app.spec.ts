@@ -70,7 +70,8 @@ test('typing a keyframe moves it; Escape during a drag cancels it; undo reverts 
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.getByLabel('p3 x')).toHaveValue('4.6');
   await page.keyboard.press('Control+Shift+Z');
-  expect(Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
+  // The view updates on the next animation frame: poll for it.
+  await expect.poll(async () => Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
   await page.keyboard.press('Control+Z');
   await page.keyboard.press('Control+Z');
   await expect(page.getByLabel('p1 y')).toHaveValue('0.85');
