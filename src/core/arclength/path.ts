@@ -76,7 +76,7 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
 
   const exactParam = (s: number): SegmentParam => {
     const i = findRow(table, s);
-    return newton(table, lengths, i, s);
+    return { segment: table.segment[i]!, t: newton(table, lengths, i, s) };
   };
   const lerpParam = (s: number): SegmentParam => {
     const i = findRow(table, s);
@@ -92,6 +92,11 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
       const o = (out ?? new Array<number>(dim)) as O;
       lerpRows(table.samples, i * dim, dim, f, o);
       return o;
+    }
+    if (method === 'exact') {
+      // The row's segment and Newton's t, without a SegmentParam in between.
+      const i = findRow(table, ss);
+      return curve.point(table.segment[i]!, newton(table, lengths, i, ss), out);
     }
     const p = param(ss);
     return curve.point(p.segment, p.t, out);
@@ -138,28 +143,35 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
 
 /**
  * Newton's method for t with L(t_i → t) = s·length − arcLength_i inside row i's bracket [t_i, t_(i+1)],
- * falling back to bisection whenever a step leaves the bracket or the speed vanishes.
+ * falling back to bisection whenever a step leaves the bracket or the speed vanishes. It starts from the
+ * monotone cubic Hermite inverse of the row (firstGuess) and bends each step by the speed's slope (Halley's
+ * method: f = L − target, f' = |C'|, f'' = d|C'|/dt), so one short step usually meets the tolerance.
  */
-function newton(table: SampleTable, lengths: Integrator, i: number, s: number): SegmentParam {
+function newton(table: SampleTable, lengths: Integrator, i: number, s: number): number {
   const speed = lengths.speed;
   const segment = table.segment[i]!;
   const ta = table.t[i]!, tb = table.t[i + 1]!;
   const la = table.arcLength[i]!, span = table.arcLength[i + 1]! - la;
-  if (s >= 1) return { segment, t: tb };
-  if (!(span > 0)) return { segment, t: ta };
+  if (s >= 1) return tb;
+  if (!(span > 0)) return ta;
   const target = s * table.totalLength - la;
-  if (target <= 0) return { segment, t: ta };
-  if (target >= span) return { segment, t: tb };
+  if (target <= 0) return ta;
+  if (target >= span) return tb;
   const tol = span * DEFAULTS.tolerance;
   let lo = ta, hi = tb;
-  let x = ta + (tb - ta) * (target / span);
+  let x = firstGuess(speed, segment, ta, tb, span, target);
   let g = lengths.length(segment, ta, x, tol);
   for (let iter = 0; iter < 60; iter++) {
     const f = g - target;
     if (Math.abs(f) <= tol) break;
     if (f > 0) hi = x; else lo = x;
     const v = speed(segment, x);
-    let next = v > 0 ? x - f / v : NaN;
+    let next = NaN;
+    if (v > 0) {
+      // Halley: f'' = d|C'|/dt = C'·C'' / |C'|.
+      const bent = v - (f * lengths.speedDot(segment, x)) / (2 * v * v);
+      next = x - f / (bent > 0 ? bent : v);
+    }
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next === x || hi - lo <= 2e-16) break;
     const step = Math.abs(next - x) < 1e-3 * (tb - ta)
@@ -168,5 +180,20 @@ function newton(table: SampleTable, lengths: Integrator, i: number, s: number): 
     g += next > x ? step : -step;
     x = next;
   }
-  return { segment, t: x };
+  return x;
+}
+
+/**
+ * Where row [ta, tb] (arc length span) reaches arc length `target`, from the speeds at its two ends: the cubic
+ * Hermite t(ℓ) with t(0) = ta, t(span) = tb, t'(0) = 1/|C'(ta)|, t'(span) = 1/|C'(tb)|. Its end slopes, scaled
+ * to the unit square, lie in [0, 3] when it is monotone (Fritsch & Carlson 1980); otherwise (a speed near
+ * zero at an end) the lerp, as the lecture's Method 2 would guess.
+ */
+function firstGuess(speed: Integrator['speed'], segment: number, ta: number, tb: number, span: number, target: number): number {
+  const h = tb - ta;
+  const u = target / span;
+  const m0 = span / (speed(segment, ta) * h);
+  const m1 = span / (speed(segment, tb) * h);
+  if (!(m0 <= 3 && m1 <= 3)) return ta + h * u;
+  return ta + h * (u + u * (1 - u) * ((m0 - 1) * (1 - u) - (m1 - 1) * u));
 }

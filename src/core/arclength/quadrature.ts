@@ -71,8 +71,18 @@ export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: nu
   if (!(b > a)) return 0;
   const whole = kronrod(speed, segment, a, b);
   if (lastError <= tol) return whole;
-  budget = PANEL_BUDGET;
-  return refine(speed, segment, a, b, whole, lastError, tol, 0);
+  return adaptive((k, x, y) => kronrod(speed, k, x, y), segment, a, b, whole, lastError, tol);
+}
+
+/** One Kronrod panel on [a, b] of some speed; leaves |K15 − G7|·h in lastError. */
+type Panel = (segment: number, a: number, b: number) => number;
+
+/** The same integral with a given panel rule (a ≤ b). */
+function integratePanels(panel: Panel, segment: number, a: number, b: number, tol: number): number {
+  if (!(b > a)) return 0;
+  const whole = panel(segment, a, b);
+  if (lastError <= tol) return whole;
+  return adaptive(panel, segment, a, b, whole, lastError, tol);
 }
 
 /**
@@ -82,17 +92,22 @@ export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: nu
 const PANEL_BUDGET = 4096;
 let budget = 0;
 
-function refine(speed: SpeedFn, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
+function adaptive(panel: Panel, segment: number, a: number, b: number, whole: number, err: number, tol: number): number {
+  budget = PANEL_BUDGET;
+  return refine(panel, segment, a, b, whole, err, tol, 0);
+}
+
+function refine(panel: Panel, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
   // Stop where the estimate is down to rounding (a tolerance below it can never be met) or the panel is tiny.
   if (err <= tol || err <= 1e-15 * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
   budget -= 2;
   const m = 0.5 * (a + b);
-  const left = kronrod(speed, segment, a, m);
+  const left = panel(segment, a, m);
   const errLeft = lastError;
-  const right = kronrod(speed, segment, m, b);
+  const right = panel(segment, m, b);
   const errRight = lastError;
   if (errLeft + errRight <= tol) return left + right;
-  return refine(speed, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(speed, segment, m, b, right, errRight, tol / 2, depth + 1);
+  return refine(panel, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(panel, segment, m, b, right, errRight, tol / 2, depth + 1);
 }
 
 /**
@@ -100,16 +115,22 @@ function refine(speed: SpeedFn, segment: number, a: number, b: number, whole: nu
  * the speed's turning points, so no panel straddles a kink.
  */
 export function integrateSpeedSplit(speed: SpeedFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
+  return splitAt((k, x, y, e) => integrateSpeed(speed, k, x, y, e), segment, a, b, tol, breaks, offset, count);
+}
+
+type LengthFn = (segment: number, a: number, b: number, tol: number) => number;
+
+function splitAt(length: LengthFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
   let sum = 0;
   let from = a;
   for (let i = 0; i < count; i++) {
     const x = breaks[offset + i]!;
     if (x <= from) continue;
     if (x >= b) break;
-    sum += integrateSpeed(speed, segment, from, x, tol);
+    sum += length(segment, from, x, tol);
     from = x;
   }
-  return sum + integrateSpeed(speed, segment, from, b, tol);
+  return sum + length(segment, from, b, tol);
 }
 
 const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
@@ -135,21 +156,43 @@ export interface Integrator {
   length(segment: number, a: number, b: number, tol: number): number;
   /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
   step(segment: number, a: number, b: number, tol: number): number;
+  /** C'·C'' at t, which is |C'|·d|C'|/dt, for Halley's correction; NaN where unknown. */
+  speedDot(segment: number, t: number): number;
 }
 
 const integrators = new WeakMap<Curve, Integrator>();
 
-/** The integrator of a curve, made once per curve; turning points are found per segment on first use. */
+/**
+ * The integrator of a curve, made once per curve; turning points are found per segment on first use (and
+ * their store allocated then, so a table of chords never pays for it). Planar and spatial cubics get the
+ * kernels below, which read a segment's coefficients once per panel instead of once per node; they compute
+ * every node's speed with the same operations as CubicCurve.speed, so the integrals are the same numbers.
+ */
 export function integratorFor(curve: Curve): Integrator {
   const known = integrators.get(curve);
   if (known) return known;
-  const speed = speedOf(curve);
+  let speed = speedOf(curve);
   let made: Integrator;
   if (curve instanceof CubicCurve) {
     const n = curve.segmentCount;
-    const breaks = new Float64Array(n * 3);
-    const counts = new Int8Array(n).fill(-1);
+    const dim = curve.dimension;
+    const cf = curve.coefficients;
+    if (dim === 2) speed = (k, t) => speed2(cf, k * 8, t);
+    else if (dim === 3) speed = (k, t) => speed3(cf, k * 12, t);
+    const panel: Panel = dim === 2 ? (k, a, b) => kronrod2(cf, k * 8, a, b)
+      : dim === 3 ? (k, a, b) => kronrod3(cf, k * 12, a, b)
+        : (k, a, b) => kronrod(speed, k, a, b);
+    const short: Panel = dim === 2 ? (k, a, b) => gauss5of2(cf, k * 8, a, b)
+      : dim === 3 ? (k, a, b) => gauss5of3(cf, k * 12, a, b)
+        : (k, a, b) => gauss5(speed, k, a, b);
+    // Allocated on first use: a table of chords never integrates.
+    let breaks: Float64Array | undefined;
+    let counts: Int8Array | undefined;
     const countOf = (segment: number): number => {
+      if (!counts || !breaks) {
+        breaks = new Float64Array(n * 3);
+        counts = new Int8Array(n).fill(-1);
+      }
       let c = counts[segment]!;
       if (c < 0) {
         c = speedTurningPoints(curve, segment, breaks.subarray(segment * 3, segment * 3 + 3));
@@ -157,9 +200,10 @@ export function integratorFor(curve: Curve): Integrator {
       }
       return c;
     };
+    const plain: LengthFn = (segment, a, b, tol) => integratePanels(panel, segment, a, b, tol);
     const length = (segment: number, a: number, b: number, tol: number): number => {
       const c = countOf(segment);
-      return c === 0 ? integrateSpeed(speed, segment, a, b, tol) : integrateSpeedSplit(speed, segment, a, b, tol, breaks, segment * 3, c);
+      return c === 0 ? plain(segment, a, b, tol) : splitAt(plain, segment, a, b, tol, breaks!, segment * 3, c);
     };
     made = {
       speed,
@@ -167,10 +211,20 @@ export function integratorFor(curve: Curve): Integrator {
       step(segment, a, b, tol) {
         const c = countOf(segment);
         for (let i = 0; i < c; i++) {
-          const x = breaks[segment * 3 + i]!;
+          const x = breaks![segment * 3 + i]!;
           if (x > a && x < b) return length(segment, a, b, tol);
         }
-        return gauss5(speed, segment, a, b);
+        return short(segment, a, b);
+      },
+      speedDot(segment, t) {
+        const base = segment * 4 * dim;
+        let dot = 0;
+        for (let k = 0; k < dim; k++) {
+          const i = base + k;
+          const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
+          dot += (cf[i + dim]! + t * (2 * c + 3 * t * d)) * (2 * c + 6 * t * d);
+        }
+        return dot;
       },
     };
   } else {
@@ -178,8 +232,122 @@ export function integratorFor(curve: Curve): Integrator {
       speed,
       length: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
       step: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
+      speedDot: () => NaN,
     };
   }
   integrators.set(curve, made);
   return made;
+}
+
+/*
+ * Kernels for cubic segments in power basis, coefficients [a, b, c, d] × dimension from offset o. The speed
+ * at a node is CubicCurve.speed's: v = b + t·(2c + 3t·d) per coordinate, sqrt of the sum of squares in
+ * coordinate order.
+ */
+
+/** CubicCurve.speed of a planar segment. */
+function speed2(cf: Float64Array, o: number, t: number): number {
+  const vx = cf[o + 2]! + t * (2 * cf[o + 4]! + 3 * t * cf[o + 6]!);
+  const vy = cf[o + 3]! + t * (2 * cf[o + 5]! + 3 * t * cf[o + 7]!);
+  return Math.sqrt(vx * vx + vy * vy);
+}
+
+/** CubicCurve.speed of a spatial segment. */
+function speed3(cf: Float64Array, o: number, t: number): number {
+  const vx = cf[o + 3]! + t * (2 * cf[o + 6]! + 3 * t * cf[o + 9]!);
+  const vy = cf[o + 4]! + t * (2 * cf[o + 7]! + 3 * t * cf[o + 10]!);
+  const vz = cf[o + 5]! + t * (2 * cf[o + 8]! + 3 * t * cf[o + 11]!);
+  return Math.sqrt(vx * vx + vy * vy + vz * vz);
+}
+
+/** kronrod() for a planar cubic segment. */
+function kronrod2(cf: Float64Array, o: number, a: number, b: number): number {
+  const bx = cf[o + 2]!, by = cf[o + 3]!;
+  const cx = 2 * cf[o + 4]!, cy = 2 * cf[o + 5]!;
+  const dx = cf[o + 6]!, dy = cf[o + 7]!;
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy);
+  const f0 = Math.sqrt(vx * vx + vy * vy);
+  let k = WK0 * f0;
+  let g = WG0 * f0;
+  for (let j = 0; j < 7; j++) {
+    const step = h * XK[j]!;
+    const t1 = c - step, t2 = c + step;
+    vx = bx + t1 * (cx + 3 * t1 * dx);
+    vy = by + t1 * (cy + 3 * t1 * dy);
+    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy);
+    const fsum = Math.sqrt(vx * vx + vy * vy) + Math.sqrt(wx * wx + wy * wy);
+    k += WK[j]! * fsum;
+    if (j & 1) g += WG[j >> 1]! * fsum;
+  }
+  lastError = Math.abs((k - g) * h);
+  return k * h;
+}
+
+/** kronrod() for a spatial cubic segment. */
+function kronrod3(cf: Float64Array, o: number, a: number, b: number): number {
+  const bx = cf[o + 3]!, by = cf[o + 4]!, bz = cf[o + 5]!;
+  const cx = 2 * cf[o + 6]!, cy = 2 * cf[o + 7]!, cz = 2 * cf[o + 8]!;
+  const dx = cf[o + 9]!, dy = cf[o + 10]!, dz = cf[o + 11]!;
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy), vz = bz + c * (cz + 3 * c * dz);
+  const f0 = Math.sqrt(vx * vx + vy * vy + vz * vz);
+  let k = WK0 * f0;
+  let g = WG0 * f0;
+  for (let j = 0; j < 7; j++) {
+    const step = h * XK[j]!;
+    const t1 = c - step, t2 = c + step;
+    vx = bx + t1 * (cx + 3 * t1 * dx);
+    vy = by + t1 * (cy + 3 * t1 * dy);
+    vz = bz + t1 * (cz + 3 * t1 * dz);
+    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy), wz = bz + t2 * (cz + 3 * t2 * dz);
+    const fsum = Math.sqrt(vx * vx + vy * vy + vz * vz) + Math.sqrt(wx * wx + wy * wy + wz * wz);
+    k += WK[j]! * fsum;
+    if (j & 1) g += WG[j >> 1]! * fsum;
+  }
+  lastError = Math.abs((k - g) * h);
+  return k * h;
+}
+
+/** gauss5() for a planar cubic segment. */
+function gauss5of2(cf: Float64Array, o: number, a: number, b: number): number {
+  const bx = cf[o + 2]!, by = cf[o + 3]!;
+  const cx = 2 * cf[o + 4]!, cy = 2 * cf[o + 5]!;
+  const dx = cf[o + 6]!, dy = cf[o + 7]!;
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy);
+  let sum = G5W0 * Math.sqrt(vx * vx + vy * vy);
+  for (let j = 0; j < 2; j++) {
+    const step = h * G5X[j]!;
+    const t1 = c - step, t2 = c + step;
+    vx = bx + t1 * (cx + 3 * t1 * dx);
+    vy = by + t1 * (cy + 3 * t1 * dy);
+    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy);
+    sum += G5W[j]! * (Math.sqrt(vx * vx + vy * vy) + Math.sqrt(wx * wx + wy * wy));
+  }
+  return sum * h;
+}
+
+/** gauss5() for a spatial cubic segment. */
+function gauss5of3(cf: Float64Array, o: number, a: number, b: number): number {
+  const bx = cf[o + 3]!, by = cf[o + 4]!, bz = cf[o + 5]!;
+  const cx = 2 * cf[o + 6]!, cy = 2 * cf[o + 7]!, cz = 2 * cf[o + 8]!;
+  const dx = cf[o + 9]!, dy = cf[o + 10]!, dz = cf[o + 11]!;
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy), vz = bz + c * (cz + 3 * c * dz);
+  let sum = G5W0 * Math.sqrt(vx * vx + vy * vy + vz * vz);
+  for (let j = 0; j < 2; j++) {
+    const step = h * G5X[j]!;
+    const t1 = c - step, t2 = c + step;
+    vx = bx + t1 * (cx + 3 * t1 * dx);
+    vy = by + t1 * (cy + 3 * t1 * dy);
+    vz = bz + t1 * (cz + 3 * t1 * dz);
+    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy), wz = bz + t2 * (cz + 3 * t2 * dz);
+    sum += G5W[j]! * (Math.sqrt(vx * vx + vy * vy + vz * vz) + Math.sqrt(wx * wx + wy * wy + wz * wz));
+  }
+  return sum * h;
 }
