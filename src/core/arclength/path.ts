@@ -74,16 +74,6 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
   segmentStarts[curve.segmentCount] = 1;
   const lengths = integratorFor(curve);
 
-  const exactParam = (s: number): SegmentParam => {
-    const i = findRow(table, s);
-    return { segment: table.segment[i]!, t: newton(table, lengths, i, s) };
-  };
-  const lerpParam = (s: number): SegmentParam => {
-    const i = findRow(table, s);
-    return paramAtRow(table, i, fractionAt(table, i, s));
-  };
-  const param = method === 'exact' ? exactParam : lerpParam;
-
   const pointAt = <O extends MutablePoint = number[]>(s: number, out?: O): O => {
     const ss = clampUnit('pointAt', 's', s);
     if (method === 'lerp') {
@@ -98,7 +88,7 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
       const i = findRow(table, ss);
       return curve.point(table.segment[i]!, newton(table, lengths, i, ss), out);
     }
-    const p = param(ss);
+    const p = paramOf(method, table, lengths, ss);
     return curve.point(p.segment, p.t, out);
   };
 
@@ -109,9 +99,9 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
     table,
     segmentStarts,
     pointAt,
-    paramAt: (s: number) => param(clampUnit('paramAt', 's', s)),
+    paramAt: (s: number) => paramOf(method, table, lengths, clampUnit('paramAt', 's', s)),
     tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
-      const p = param(clampUnit('tangentAt', 's', s));
+      const p = paramOf(method, table, lengths, clampUnit('tangentAt', 's', s));
       const o = curve.derivative(p.segment, p.t, out);
       let sum = 0;
       for (let d = 0; d < dim; d++) sum += o[d]! * o[d]!;
@@ -142,13 +132,23 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
 }
 
 /**
+ * Segment and t at normalized arc length s ∈ [0, 1]: Newton's on the row for 'exact', the lecture's t′ (lerp
+ * of the row's t) otherwise. A plain function of the path's state rather than a closure per path, so the
+ * optimized code serves every path.
+ */
+function paramOf(method: Method, table: SampleTable, lengths: Integrator, s: number): SegmentParam {
+  const i = findRow(table, s);
+  if (method === 'exact') return { segment: table.segment[i]!, t: newton(table, lengths, i, s) };
+  return paramAtRow(table, i, fractionAt(table, i, s));
+}
+
+/**
  * Newton's method for t with L(t_i → t) = s·length − arcLength_i inside row i's bracket [t_i, t_(i+1)],
  * falling back to bisection whenever a step leaves the bracket or the speed vanishes. It starts from the
  * monotone cubic Hermite inverse of the row (firstGuess) and bends each step by the speed's slope (Halley's
  * method: f = L − target, f' = |C'|, f'' = d|C'|/dt), so one short step usually meets the tolerance.
  */
 function newton(table: SampleTable, lengths: Integrator, i: number, s: number): number {
-  const speed = lengths.speed;
   const segment = table.segment[i]!;
   const ta = table.t[i]!, tb = table.t[i + 1]!;
   const la = table.arcLength[i]!, span = table.arcLength[i + 1]! - la;
@@ -159,13 +159,13 @@ function newton(table: SampleTable, lengths: Integrator, i: number, s: number): 
   if (target >= span) return tb;
   const tol = span * DEFAULTS.tolerance;
   let lo = ta, hi = tb;
-  let x = firstGuess(speed, segment, ta, tb, span, target);
+  let x = firstGuess(lengths, segment, ta, tb, span, target);
   let g = lengths.length(segment, ta, x, tol);
   for (let iter = 0; iter < 60; iter++) {
     const f = g - target;
     if (Math.abs(f) <= tol) break;
     if (f > 0) hi = x; else lo = x;
-    const v = speed(segment, x);
+    const v = lengths.speed(segment, x);
     let next = NaN;
     if (v > 0) {
       // Halley: f'' = d|C'|/dt = C'·C'' / |C'|.
@@ -189,11 +189,11 @@ function newton(table: SampleTable, lengths: Integrator, i: number, s: number): 
  * to the unit square, lie in [0, 3] when it is monotone (Fritsch & Carlson 1980); otherwise (a speed near
  * zero at an end) the lerp, as the lecture's Method 2 would guess.
  */
-function firstGuess(speed: Integrator['speed'], segment: number, ta: number, tb: number, span: number, target: number): number {
+function firstGuess(lengths: Integrator, segment: number, ta: number, tb: number, span: number, target: number): number {
   const h = tb - ta;
   const u = target / span;
-  const m0 = span / (speed(segment, ta) * h);
-  const m1 = span / (speed(segment, tb) * h);
+  const m0 = span / (lengths.speed(segment, ta) * h);
+  const m1 = span / (lengths.speed(segment, tb) * h);
   if (!(m0 <= 3 && m1 <= 3)) return ta + h * u;
   return ta + h * (u + u * (1 - u) * ((m0 - 1) * (1 - u) - (m1 - 1) * u));
 }

@@ -71,18 +71,23 @@ export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: nu
   if (!(b > a)) return 0;
   const whole = kronrod(speed, segment, a, b);
   if (lastError <= tol) return whole;
-  return adaptive((k, x, y) => kronrod(speed, k, x, y), segment, a, b, whole, lastError, tol);
+  return adaptive(new SpeedPanels(speed), segment, a, b, whole, lastError, tol);
 }
 
-/** One Kronrod panel on [a, b] of some speed; leaves |K15 − G7|·h in lastError. */
-type Panel = (segment: number, a: number, b: number) => number;
+/**
+ * A panel rule: one Kronrod panel on [a, b] of some speed, leaving |K15 − G7|·h in lastError. An object with
+ * a method, not a closure, so that the driver's call site sees one target per kind of rule, whatever the curve.
+ */
+interface PanelRule {
+  panel(segment: number, a: number, b: number): number;
+}
 
-/** The same integral with a given panel rule (a ≤ b). */
-function integratePanels(panel: Panel, segment: number, a: number, b: number, tol: number): number {
-  if (!(b > a)) return 0;
-  const whole = panel(segment, a, b);
-  if (lastError <= tol) return whole;
-  return adaptive(panel, segment, a, b, whole, lastError, tol);
+/** kronrod() of a speed function. */
+class SpeedPanels implements PanelRule {
+  constructor(private readonly speed: SpeedFn) {}
+  panel(segment: number, a: number, b: number): number {
+    return kronrod(this.speed, segment, a, b);
+  }
 }
 
 /**
@@ -92,22 +97,22 @@ function integratePanels(panel: Panel, segment: number, a: number, b: number, to
 const PANEL_BUDGET = 4096;
 let budget = 0;
 
-function adaptive(panel: Panel, segment: number, a: number, b: number, whole: number, err: number, tol: number): number {
+function adaptive(rule: PanelRule, segment: number, a: number, b: number, whole: number, err: number, tol: number): number {
   budget = PANEL_BUDGET;
-  return refine(panel, segment, a, b, whole, err, tol, 0);
+  return refine(rule, segment, a, b, whole, err, tol, 0);
 }
 
-function refine(panel: Panel, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
+function refine(rule: PanelRule, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
   // Stop where the estimate is down to rounding (a tolerance below it can never be met) or the panel is tiny.
   if (err <= tol || err <= 1e-15 * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
   budget -= 2;
   const m = 0.5 * (a + b);
-  const left = panel(segment, a, m);
+  const left = rule.panel(segment, a, m);
   const errLeft = lastError;
-  const right = panel(segment, m, b);
+  const right = rule.panel(segment, m, b);
   const errRight = lastError;
   if (errLeft + errRight <= tol) return left + right;
-  return refine(panel, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(panel, segment, m, b, right, errRight, tol / 2, depth + 1);
+  return refine(rule, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(rule, segment, m, b, right, errRight, tol / 2, depth + 1);
 }
 
 /**
@@ -115,22 +120,16 @@ function refine(panel: Panel, segment: number, a: number, b: number, whole: numb
  * the speed's turning points, so no panel straddles a kink.
  */
 export function integrateSpeedSplit(speed: SpeedFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
-  return splitAt((k, x, y, e) => integrateSpeed(speed, k, x, y, e), segment, a, b, tol, breaks, offset, count);
-}
-
-type LengthFn = (segment: number, a: number, b: number, tol: number) => number;
-
-function splitAt(length: LengthFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
   let sum = 0;
   let from = a;
   for (let i = 0; i < count; i++) {
     const x = breaks[offset + i]!;
     if (x <= from) continue;
     if (x >= b) break;
-    sum += length(segment, from, x, tol);
+    sum += integrateSpeed(speed, segment, from, x, tol);
     from = x;
   }
-  return sum + length(segment, from, b, tol);
+  return sum + integrateSpeed(speed, segment, from, b, tol);
 }
 
 const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
@@ -151,7 +150,8 @@ export function gauss5(speed: SpeedFn, segment: number, a: number, b: number): n
 
 /** Arc length of a curve's segments between parameters: the speed, and ∫|C'| split at its turning points. */
 export interface Integrator {
-  readonly speed: SpeedFn;
+  /** |C'(t)| on `segment` (call it as a method). */
+  speed(segment: number, t: number): number;
   /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
   length(segment: number, a: number, b: number, tol: number): number;
   /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
@@ -163,80 +163,124 @@ export interface Integrator {
 const integrators = new WeakMap<Curve, Integrator>();
 
 /**
- * The integrator of a curve, made once per curve; turning points are found per segment on first use (and
- * their store allocated then, so a table of chords never pays for it). Planar and spatial cubics get the
- * kernels below, which read a segment's coefficients once per panel instead of once per node; they compute
- * every node's speed with the same operations as CubicCurve.speed, so the integrals are the same numbers.
+ * The integrator of a curve, made once per curve. Integrators are class instances, so every curve's calls
+ * go to the same few methods and optimized code does not have to be thrown away when another curve comes
+ * along (per-curve closures made V8 deoptimize at every switch).
  */
 export function integratorFor(curve: Curve): Integrator {
   const known = integrators.get(curve);
   if (known) return known;
-  let speed = speedOf(curve);
-  let made: Integrator;
-  if (curve instanceof CubicCurve) {
-    const n = curve.segmentCount;
-    const dim = curve.dimension;
-    const cf = curve.coefficients;
-    if (dim === 2) speed = (k, t) => speed2(cf, k * 8, t);
-    else if (dim === 3) speed = (k, t) => speed3(cf, k * 12, t);
-    const panel: Panel = dim === 2 ? (k, a, b) => kronrod2(cf, k * 8, a, b)
-      : dim === 3 ? (k, a, b) => kronrod3(cf, k * 12, a, b)
-        : (k, a, b) => kronrod(speed, k, a, b);
-    const short: Panel = dim === 2 ? (k, a, b) => gauss5of2(cf, k * 8, a, b)
-      : dim === 3 ? (k, a, b) => gauss5of3(cf, k * 12, a, b)
-        : (k, a, b) => gauss5(speed, k, a, b);
-    // Allocated on first use: a table of chords never integrates.
-    let breaks: Float64Array | undefined;
-    let counts: Int8Array | undefined;
-    const countOf = (segment: number): number => {
-      if (!counts || !breaks) {
-        breaks = new Float64Array(n * 3);
-        counts = new Int8Array(n).fill(-1);
-      }
-      let c = counts[segment]!;
-      if (c < 0) {
-        c = speedTurningPoints(curve, segment, breaks.subarray(segment * 3, segment * 3 + 3));
-        counts[segment] = c;
-      }
-      return c;
-    };
-    const plain: LengthFn = (segment, a, b, tol) => integratePanels(panel, segment, a, b, tol);
-    const length = (segment: number, a: number, b: number, tol: number): number => {
-      const c = countOf(segment);
-      return c === 0 ? plain(segment, a, b, tol) : splitAt(plain, segment, a, b, tol, breaks!, segment * 3, c);
-    };
-    made = {
-      speed,
-      length,
-      step(segment, a, b, tol) {
-        const c = countOf(segment);
-        for (let i = 0; i < c; i++) {
-          const x = breaks![segment * 3 + i]!;
-          if (x > a && x < b) return length(segment, a, b, tol);
-        }
-        return short(segment, a, b);
-      },
-      speedDot(segment, t) {
-        const base = segment * 4 * dim;
-        let dot = 0;
-        for (let k = 0; k < dim; k++) {
-          const i = base + k;
-          const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
-          dot += (cf[i + dim]! + t * (2 * c + 3 * t * d)) * (2 * c + 6 * t * d);
-        }
-        return dot;
-      },
-    };
-  } else {
-    made = {
-      speed,
-      length: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
-      step: (segment, a, b, tol) => integrateSpeed(speed, segment, a, b, tol),
-      speedDot: () => NaN,
-    };
-  }
+  const made: Integrator = curve instanceof CubicCurve ? new CubicIntegrator(curve) : new GenericIntegrator(speedOf(curve));
   integrators.set(curve, made);
   return made;
+}
+
+/** Any curve, through its derivative. */
+class GenericIntegrator implements Integrator {
+  constructor(private readonly fn: SpeedFn) {}
+  speed(segment: number, t: number): number {
+    return this.fn(segment, t);
+  }
+  length(segment: number, a: number, b: number, tol: number): number {
+    return integrateSpeed(this.fn, segment, a, b, tol);
+  }
+  step(segment: number, a: number, b: number, tol: number): number {
+    return integrateSpeed(this.fn, segment, a, b, tol);
+  }
+  speedDot(): number {
+    return NaN;
+  }
+}
+
+/**
+ * A cubic chain: turning points found per segment on first use (their store allocated then, so a table of
+ * chords never pays for it), and for planar and spatial cubics the kernels below, which read a segment's
+ * coefficients once per panel instead of once per node; they compute every node's speed with the same
+ * operations as CubicCurve.speed, so the integrals are the same numbers.
+ */
+class CubicIntegrator implements Integrator, PanelRule {
+  private readonly cf: Float64Array;
+  private readonly dim: number;
+  private readonly fn: SpeedFn;
+  private breaks: Float64Array | undefined;
+  private counts: Int8Array | undefined;
+
+  constructor(private readonly curve: CubicCurve) {
+    this.cf = curve.coefficients;
+    this.dim = curve.dimension;
+    this.fn = speedOf(curve);
+  }
+
+  speed(segment: number, t: number): number {
+    const dim = this.dim;
+    return dim === 2 ? speed2(this.cf, segment * 8, t) : dim === 3 ? speed3(this.cf, segment * 12, t) : this.fn(segment, t);
+  }
+
+  panel(segment: number, a: number, b: number): number {
+    const dim = this.dim;
+    return dim === 2 ? kronrod2(this.cf, segment * 8, a, b) : dim === 3 ? kronrod3(this.cf, segment * 12, a, b) : kronrod(this.fn, segment, a, b);
+  }
+
+  length(segment: number, a: number, b: number, tol: number): number {
+    const c = this.countOf(segment);
+    if (c === 0) return this.plain(segment, a, b, tol);
+    const breaks = this.breaks!;
+    let sum = 0;
+    let from = a;
+    for (let i = 0; i < c; i++) {
+      const x = breaks[segment * 3 + i]!;
+      if (x <= from) continue;
+      if (x >= b) break;
+      sum += this.plain(segment, from, x, tol);
+      from = x;
+    }
+    return sum + this.plain(segment, from, b, tol);
+  }
+
+  step(segment: number, a: number, b: number, tol: number): number {
+    const c = this.countOf(segment);
+    const breaks = this.breaks!;
+    for (let i = 0; i < c; i++) {
+      const x = breaks[segment * 3 + i]!;
+      if (x > a && x < b) return this.length(segment, a, b, tol);
+    }
+    const dim = this.dim;
+    return dim === 2 ? gauss5of2(this.cf, segment * 8, a, b) : dim === 3 ? gauss5of3(this.cf, segment * 12, a, b) : gauss5(this.fn, segment, a, b);
+  }
+
+  speedDot(segment: number, t: number): number {
+    const dim = this.dim;
+    const cf = this.cf;
+    const base = segment * 4 * dim;
+    let dot = 0;
+    for (let k = 0; k < dim; k++) {
+      const i = base + k;
+      const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
+      dot += (cf[i + dim]! + t * (2 * c + 3 * t * d)) * (2 * c + 6 * t * d);
+    }
+    return dot;
+  }
+
+  /** One panel, refined until its estimate meets tol (a ≤ b). */
+  private plain(segment: number, a: number, b: number, tol: number): number {
+    if (!(b > a)) return 0;
+    const whole = this.panel(segment, a, b);
+    if (lastError <= tol) return whole;
+    return adaptive(this, segment, a, b, whole, lastError, tol);
+  }
+
+  private countOf(segment: number): number {
+    if (!this.counts || !this.breaks) {
+      this.breaks = new Float64Array(this.curve.segmentCount * 3);
+      this.counts = new Int8Array(this.curve.segmentCount).fill(-1);
+    }
+    let c = this.counts[segment]!;
+    if (c < 0) {
+      c = speedTurningPoints(this.curve, segment, this.breaks.subarray(segment * 3, segment * 3 + 3));
+      this.counts[segment] = c;
+    }
+    return c;
+  }
 }
 
 /*
