@@ -19,6 +19,7 @@ export interface SubjectResult {
   buildSamples: number[];
   /** Table alone (arcpace: arcLengthPath on a built curve), median ms; null for the peers, whose curve objects are free. */
   tableOnlyMs: number | null;
+  tableOnlySamples: number[] | null;
   /** Millions of pointAt calls per second, median; and the samples (ms per pass of `queries`). */
   queryMps: number;
   querySamples: number[];

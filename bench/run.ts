@@ -66,18 +66,20 @@ function measureCurve(curve: BenchCurve): CurveResult {
   collect();
   const builders = list.map((s) => s.prepare(curve.keyframes));
   for (let w = 0; w < 2; w++) for (const b of builders) timePerCall(() => { b(); }, 5);
-  const buildSamples = interleaved(builders.map((b) => () => timePerCall(() => { b(); }, MIN_BUILD_MS, BUILD_CALLS)), ROUNDS);
-  // arcpace's table alone, on a curve built beforehand.
+  // arcpace's table alone, on a curve built beforehand, in the same rounds as the builds.
   const tableOnly = list.map((s) => {
     if (s.library !== 'arcpace' || !s.method) return null;
     const curveObject = catmullRom(curve.keyframes.map(([x, y]) => [x, y]), { ends: s.ends });
     const method: Method = s.method;
     const budget = s.budget as number;
-    return () => timePerCall(() => { consume(arcLengthPath(curveObject, { method, samplesPerSegment: budget }).length); }, MIN_BUILD_MS, BUILD_CALLS);
+    return () => { consume(arcLengthPath(curveObject, { method, samplesPerSegment: budget }).length); };
   });
-  const tableTasks = tableOnly.filter((t): t is () => number => t !== null);
-  for (const t of tableTasks) t();
-  const tableSamples = interleaved(tableTasks, ROUNDS);
+  const tableTasks = tableOnly.filter((t): t is () => void => t !== null);
+  for (const t of tableTasks) timePerCall(t, 5);
+  const timed = [...builders.map((b) => () => { b(); }), ...tableTasks];
+  const samples = interleaved(timed.map((f) => () => timePerCall(f, MIN_BUILD_MS, BUILD_CALLS)), ROUNDS);
+  const buildSamples = samples.slice(0, builders.length);
+  const tableSamples = samples.slice(builders.length);
 
   log(`${curve.label}: warm-up for queries`);
   collect();
@@ -94,7 +96,7 @@ function measureCurve(curve: BenchCurve): CurveResult {
   let tableIndex = 0;
   const results: SubjectResult[] = list.map((s, i) => {
     const acc = accuracy.get(s.id)!;
-    const tableMs = tableOnly[i] ? median(tableSamples[tableIndex++]!) : null;
+    const tableRun = tableOnly[i] ? tableSamples[tableIndex++]! : null;
     return {
       id: s.id,
       library: s.library,
@@ -104,7 +106,8 @@ function measureCurve(curve: BenchCurve): CurveResult {
       ends: s.ends,
       buildMs: median(buildSamples[i]!),
       buildSamples: buildSamples[i]!,
-      tableOnlyMs: tableMs,
+      tableOnlyMs: tableRun ? median(tableRun) : null,
+      tableOnlySamples: tableRun,
       queryMps: QUERIES / 1000 / median(querySamples[i]!),
       querySamples: querySamples[i]!,
       memoryBytes: built[i]!.memoryBytes(),
