@@ -17,9 +17,8 @@ export interface SubjectResult {
   /** Milliseconds per build from keyframes (curve and table), median; and the samples. */
   buildMs: number;
   buildSamples: number[];
-  /** Table alone (arcpace: arcLengthPath on a built curve), median ms; null for the peers, whose curve objects are free. */
+  /** arcpace's table alone: its build minus catmullRom's (both medians of the same rounds); null for the peers, whose curve objects cost nothing. */
   tableOnlyMs: number | null;
-  tableOnlySamples: number[] | null;
   /** Millions of pointAt calls per second, median; and the samples (ms per pass of `queries`). */
   queryMps: number;
   querySamples: number[];
@@ -34,6 +33,8 @@ export interface CurveResult {
   segments: number;
   seed: number | null;
   length: number;
+  /** catmullRom alone, per end convention, median ms. */
+  catmullRomMs: { reflect: number; duplicate: number };
   subjects: SubjectResult[];
 }
 
@@ -120,7 +121,7 @@ export function evaluateTargets(curves: CurveResult[], drag: DragFigures[]): Tar
     return { value: `${ratio(r)}×`, ok: r <= 0.3 };
   });
   targets.push({
-    name: 'Method 2, 16 per segment: table build (arcLengthPath on a built curve) against three.js at 16 chords per segment',
+    name: 'Method 2, 16 per segment: table build (the build minus catmullRom) against three.js at 16 chords per segment',
     goal: '≤ 0.3×',
     figures: tableFigures,
     reached: tableFigures.every((f) => f.ok),
@@ -262,7 +263,7 @@ export function renderMarkdown(r: Results): string {
   out.push(`- Machine: ${m.machine}, ${m.cores} cores, ${m.memoryGB} GB, ${m.os}; load average ${m.loadAverage.start.map((x) => x.toFixed(2)).join(' ')} at the start, ${m.loadAverage.end.map((x) => x.toFixed(2)).join(' ')} at the end.`);
   out.push(`- Node ${m.node} (V8 ${m.v8}); ${Object.entries(m.versions).map(([k, v]) => `${k} ${v}`).join(', ')}; commit ${m.commit}.`);
   out.push(`- Memory: ${m.malloc === 'system' ? "glibc malloc's defaults" : `glibc malloc keeps freed blocks (${m.malloc}), so that the several-MB typed arrays of large tables are reused instead of mapped fresh from the host at every build (on this microVM a fresh page is a fault to the host; with the defaults the same build took 7 or 30 ms depending on what the previous library had freed). \`BENCH_MALLOC=system npm run bench\` measures with the defaults`}.`);
-  out.push(`- One Node process; every library warmed up, then ${r.config.rounds} interleaved rounds (each round in a rotated order); every figure is the median of the rounds. Build: from keyframes to a queryable table (table only: arcpace's arcLengthPath on a curve built beforehand), at least ${r.config.buildCalls} builds over at least ${r.config.minBuildMs} ms per sample (a full garbage collection before each phase, none between samples). pointAt: ${r.config.queries.toLocaleString('en-US')} seeded random s per sample, one reused output point.`);
+  out.push(`- One Node process; every library warmed up, then ${r.config.rounds} interleaved rounds (each round in a rotated order); every figure is the median of the rounds. Build: from keyframes to a queryable table (table only: arcpace's build minus catmullRom's, timed in the same rounds), at least ${r.config.buildCalls} builds over at least ${r.config.minBuildMs} ms per sample (a full garbage collection before each phase, none between samples). pointAt: ${r.config.queries.toLocaleString('en-US')} seeded random s per sample, one reused output point.`);
   out.push(`- Accuracy against an independent reference (bench/reference.ts: the uniform Catmull-Rom polynomial from its blending functions, adaptive 10-point Gauss–Legendre split at the speed's turning points to 1e-14 of each segment, compensated sums, Newton inverse), over ${r.config.accuracyRandomPositions.toLocaleString('en-US')} seeded random s plus the ${r.config.playbackSteps + 1} playback positions. Uniformity: over ${r.config.playbackSteps} equal time steps, max |ΔS − mean| / mean of the true arc length travelled per step; backward steps counted there and over a dense sweep (100 steps per segment, at least 100 000).`);
   out.push("- Like with like: uniform Catmull-Rom everywhere (three.js `'catmullrom'`, tension 0.5; curve-interpolator tension 0, alpha 0). Both peers reflect their ends (2·p0 − p1), so arcpace runs with `ends: 'reflect'` next to them; its last row is its own defaults (exact, 16 per segment, the lecture's duplicated ends), measured against a reference with duplicated ends.");
   out.push('- Table memory is the payload: typed arrays by byteLength (arcpace: segment, t, arcLength, normalized, samples, buckets), plain arrays at 8 bytes a number (three.js: its cached lengths; curve-interpolator: segment lengths and its per-segment inverse samples, slopes and coefficients).');
@@ -292,7 +293,7 @@ export function renderMarkdown(r: Results): string {
   for (const c of r.curves) {
     out.push(`## Curve ${c.label}`);
     out.push('');
-    out.push(`${c.segments.toLocaleString('en-US')} segments, true length ${sig(c.length, 10)}${c.seed === null ? '' : `, seed 0x${c.seed.toString(16)}`}.`);
+    out.push(`${c.segments.toLocaleString('en-US')} segments, true length ${sig(c.length, 10)}${c.seed === null ? '' : `, seed 0x${c.seed.toString(16)}`}; catmullRom alone ${sig(c.catmullRomMs.reflect)} ms (reflected ends), ${sig(c.catmullRomMs.duplicate)} ms (duplicated).`);
     out.push('');
     out.push(curveTable(c));
     out.push('');

@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { arcLengthPath, catmullRom, type Method } from 'arcpace';
+import { catmullRom } from 'arcpace';
 import { correctness } from './accuracy.js';
 import { benchCurves, randomPositions, type BenchCurve } from './curves.js';
 import { measureDrag, measurePeerDrag } from './drag.js';
@@ -66,20 +66,16 @@ function measureCurve(curve: BenchCurve): CurveResult {
   collect();
   const builders = list.map((s) => s.prepare(curve.keyframes));
   for (let w = 0; w < 2; w++) for (const b of builders) timePerCall(() => { b(); }, 5);
-  // arcpace's table alone, on a curve built beforehand, in the same rounds as the builds.
-  const tableOnly = list.map((s) => {
-    if (s.library !== 'arcpace' || !s.method) return null;
-    const curveObject = catmullRom(curve.keyframes.map(([x, y]) => [x, y]), { ends: s.ends });
-    const method: Method = s.method;
-    const budget = s.budget as number;
-    return () => { consume(arcLengthPath(curveObject, { method, samplesPerSegment: budget }).length); };
-  });
-  const tableTasks = tableOnly.filter((t): t is () => void => t !== null);
-  for (const t of tableTasks) timePerCall(t, 5);
-  const timed = [...builders.map((b) => () => { b(); }), ...tableTasks];
+  // catmullRom alone, per end convention, in the same rounds: arcpace's table time is its build minus this
+  // (a table reusing one curve would also reuse that curve's cached turning points, which a new curve has
+  // to find again).
+  const points = curve.keyframes.map(([x, y]) => [x, y]);
+  const curveTasks = (['reflect', 'duplicate'] as const).map((ends) => () => { consume(catmullRom(points, { ends }).segmentCount); });
+  for (const t of curveTasks) timePerCall(t, 5);
+  const timed = [...builders.map((b) => () => { b(); }), ...curveTasks];
   const samples = interleaved(timed.map((f) => () => timePerCall(f, MIN_BUILD_MS, BUILD_CALLS)), ROUNDS);
   const buildSamples = samples.slice(0, builders.length);
-  const tableSamples = samples.slice(builders.length);
+  const curveMs = { reflect: median(samples[builders.length]!), duplicate: median(samples[builders.length + 1]!) };
 
   log(`${curve.label}: warm-up for queries`);
   collect();
@@ -93,10 +89,9 @@ function measureCurve(curve: BenchCurve): CurveResult {
     return performance.now() - t0;
   }), ROUNDS);
 
-  let tableIndex = 0;
   const results: SubjectResult[] = list.map((s, i) => {
     const acc = accuracy.get(s.id)!;
-    const tableRun = tableOnly[i] ? tableSamples[tableIndex++]! : null;
+    const buildMs = median(buildSamples[i]!);
     return {
       id: s.id,
       library: s.library,
@@ -104,10 +99,9 @@ function measureCurve(curve: BenchCurve): CurveResult {
       budget: s.budget,
       method: s.method,
       ends: s.ends,
-      buildMs: median(buildSamples[i]!),
+      buildMs,
       buildSamples: buildSamples[i]!,
-      tableOnlyMs: tableRun ? median(tableRun) : null,
-      tableOnlySamples: tableRun,
+      tableOnlyMs: s.library === 'arcpace' ? Math.max(0, buildMs - curveMs[s.ends]) : null,
       queryMps: QUERIES / 1000 / median(querySamples[i]!),
       querySamples: querySamples[i]!,
       memoryBytes: built[i]!.memoryBytes(),
@@ -115,7 +109,7 @@ function measureCurve(curve: BenchCurve): CurveResult {
     };
   });
   const length = accuracy.get('arcpace/exact/16/reflect')!.length;
-  return { name: curve.name, label: curve.label, keyframes: curve.keyframes.length, segments, seed: curve.seed, length, subjects: results };
+  return { name: curve.name, label: curve.label, keyframes: curve.keyframes.length, segments, seed: curve.seed, length, catmullRomMs: curveMs, subjects: results };
 }
 
 const curves = benchCurves();
