@@ -1,5 +1,5 @@
 /**
- * The lecture's printed worked example, as data (copied from tests/fixtures/lecture.ts): its 17-row sample
+ * The lecture's printed worked example, as data (the tests load it from here too): its 17-row sample
  * table for 4 samples per segment and its printed normalized column. These are the lecture's own estimates,
  * not Catmull-Rom values; the lesson shows them beside the real table the core builds.
  */

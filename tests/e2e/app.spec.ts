@@ -1,22 +1,13 @@
 // The classroom app, end to end in Chromium: editing, the live table, lookup, playback, profiles,
 // persistence, undo and refusal of bad imports. Screenshots go to reports/screenshots/.
-import { expect, test, type Page } from '@playwright/test';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { writeFileSync } from 'node:fs';
+import { expect, openFresh, shots, test } from './support.js';
 
-const shots = 'reports/screenshots';
-mkdirSync(shots, { recursive: true });
-
-let errors: string[] = [];
 test.beforeEach(async ({ page }) => {
-  errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto('/');
-  await page.evaluate(() => localStorage.clear());
-  await page.goto('/');
+  await openFresh(page);
   await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
 });
-test.afterEach(() => expect(errors, 'console errors').toEqual([]));
 
 const table = (page: Page) => page.getByRole('table', { name: 'Sample table' });
 const rowCells = async (page: Page, row: number) => table(page).locator(`tr[data-row="${row}"] td`).allTextContents();

@@ -1,22 +1,13 @@
 // The accuracy lens (error column, error colouring with its legend, speed ripple, samples needed for an ε,
 // which must meet that ε when applied) and the exports (CSS animation that parses in the browser, PNG).
-import { expect, test, type Page } from '@playwright/test';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { writeFileSync } from 'node:fs';
+import { expect, openFresh, shots, test } from './support.js';
 
-const shots = 'reports/screenshots';
-mkdirSync(shots, { recursive: true });
-
-let errors: string[] = [];
 test.beforeEach(async ({ page }) => {
-  errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto('/');
-  await page.evaluate(() => localStorage.clear());
-  await page.goto('/');
+  await openFresh(page);
   await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
 });
-test.afterEach(() => expect(errors, 'console errors').toEqual([]));
 
 const text = async (page: Page, id: string) => (await page.locator(`#${id}`).textContent())!;
 /** The full-precision value behind a displayed figure. */

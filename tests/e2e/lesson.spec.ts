@@ -1,26 +1,19 @@
 // Lesson mode, end to end: every step, its key numbers (the lecture's printed ones, and live ones checked
 // against the core), Previous / Next / arrow keys / the URL hash, and leaving the lesson giving back the
 // user's own document with its undo history. Screenshots go to reports/screenshots/.
-import { expect, test, type Page } from '@playwright/test';
-import { mkdirSync } from 'node:fs';
+import type { Page } from '@playwright/test';
 import {
   arcLengthPath, buildSampleTable, catmullRom, graph, locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline,
   sampleTableFromRows, segmentWiseMotion,
 } from '../../src/core/index.js';
 import { LECTURE_KEYFRAMES, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from '../fixtures/lecture.js';
+import { expect, shots, test } from './support.js';
 
-const shots = 'reports/screenshots';
-mkdirSync(shots, { recursive: true });
 
-let errors: string[] = [];
 test.beforeEach(async ({ page }) => {
-  errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto('/');
   await page.evaluate(() => localStorage.clear());
 });
-test.afterEach(() => expect(errors, 'console errors').toEqual([]));
 
 const val = (page: Page, k: string) => page.locator(`#lesson-text output[data-k="${k}"]`).first();
 const num = async (page: Page, k: string) => Number(await val(page, k).textContent());
