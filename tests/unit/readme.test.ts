@@ -46,7 +46,7 @@ describe('README examples', () => {
       mkdirSync(dir, { recursive: true });
       const file = new URL(`block-${b + 1}.ts`, dir);
       writeFileSync(file, `declare const __log: (line: number, ...args: unknown[]) => void;\n${source}`);
-      await import(/* @vite-ignore */ `${file.href}?t=${Date.now()}`);
+      await import(/* @vite-ignore */ file.href);
       for (const { line, text } of expectations) {
         const got = printed.get(line);
         expect(got, `line ${line + 1} printed nothing`).toBeDefined();
