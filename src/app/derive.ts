@@ -83,7 +83,9 @@ export function geometry(doc: Doc): Geometry {
   let rebuilt: Geometry['rebuilt'] = 'full';
   const prev = lastGeometry;
   if (prev && prev.key === key && prev.geometry.curve.segmentCount === built.curve.segmentCount) {
-    const changed = changedKeyframes(prev.doc, doc);
+    // Control points a Bézier chain leaves unused (past its 3k + 1) shape nothing.
+    const used = doc.curve.type === 'bezier' ? built.curve.segmentCount * 3 + (built.curve.closed ? 0 : 1) : doc.keyframes.length;
+    const changed = changedKeyframes(prev.doc, doc)?.filter((i) => i < used) ?? null;
     if (changed && changed.length > 0 && changed.length <= 2) {
       let p = prev.geometry.path;
       for (const i of changed) {
@@ -92,7 +94,7 @@ export function geometry(doc: Doc): Geometry {
       }
       path = p;
       rebuilt = 'partial';
-    } else if (changed && changed.length === 0 && doc.tangents === prev.doc.tangents && doc.segmentEnds === prev.doc.segmentEnds) {
+    } else if (changed && changed.length === 0 && (doc.curve.type !== 'hermite' || doc.tangents === prev.doc.tangents) && doc.segmentEnds === prev.doc.segmentEnds) {
       path = prev.geometry.path;
       rebuilt = prev.geometry.rebuilt;
     }

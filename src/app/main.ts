@@ -35,14 +35,25 @@ const session = {
   lensEps: 1e-3,
 };
 
-function startingDocument(): { doc: Doc; message: string | null } {
+function startingDocument(): { doc: Doc; message: string | null; displaced: Doc | null } {
   const param = new URLSearchParams(location.search).get('doc');
+  const stored = fromStorage();
   if (param) {
     const parsed = decodeFromUrl(param);
-    if (parsed.ok) return { doc: parsed.doc, message: null };
-    return { doc: fromStorage().doc, message: `The link's document could not be opened: ${parsed.error}` };
+    if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: null };
+    // A shared link opens its own document; the work saved in this browser, if it differs, stays one Undo away.
+    const differs = localStorageHas() && serialize(stored.doc) !== serialize(parsed.doc);
+    return {
+      doc: parsed.doc,
+      message: differs ? 'Opened the document in the link. Undo brings back the work saved in this browser.' : null,
+      displaced: differs ? stored.doc : null,
+    };
   }
-  return fromStorage();
+  return { ...stored, displaced: null };
+}
+
+function localStorageHas(): boolean {
+  try { return localStorage.getItem(STORAGE_KEY) !== null; } catch { return false; }
 }
 
 function fromStorage(): { doc: Doc; message: string | null } {
@@ -57,15 +68,17 @@ function fromStorage(): { doc: Doc; message: string | null } {
 }
 
 const start = startingDocument();
-let store: Store = initialStore(start.doc);
-if (start.message) showMessage(start.message);
+let store: Store = start.displaced ? { ...initialStore(start.doc), past: [start.displaced] } : initialStore(start.doc);
+if (start.message) showMessage(start.message, !!start.displaced);
 
 function dispatch(action: Action): void {
   const before = store;
   store = reduce(store, action);
   if (store === before) return;
   // In a lesson the user's own document is kept aside, untouched: lesson edits are not saved.
-  if (store.doc !== before.doc && !store.dragStart && !session.lesson) save(store.doc);
+  // A drag saves once, when it is committed (its moves change the document while dragStart is set).
+  const committedDrag = action.type === 'dragCommit' && before.dragStart !== null && before.dragStart !== store.doc;
+  if ((committedDrag || (store.doc !== before.doc && !store.dragStart)) && !session.lesson) save(store.doc);
   if (action.type === 'preset' || action.type === 'load') session.selected = null;
   if (session.selected !== null && session.selected >= store.doc.keyframes.length) session.selected = null;
   requestRender();
@@ -684,6 +697,8 @@ on('lookup-s', 'input', (el) => {
 on('follow', 'change', (el) => dispatch({ type: 'lookup', value: el.checked ? null : Number(store.doc.lookup ?? derive(store.doc).controlled.sAt(session.time).toFixed(4)) }));
 on('preset', 'change', (el) => {
   if (!el.value) return;
+  // A preset or an import is the user's own document: leave the lesson first, so it is kept.
+  if (session.lesson) leaveLesson();
   dispatch({ type: 'preset', name: el.value as PresetName });
   session.time = 0;
   el.value = '';
@@ -754,6 +769,7 @@ on('import-json', 'change', (el) => {
   file.text().then((text) => {
     const parsed = parseDocument(text);
     if (!parsed.ok) { showMessage(`Import refused: ${parsed.error} Your document is unchanged.`); return; }
+    if (session.lesson) leaveLesson();
     dispatch({ type: 'load', doc: parsed.doc });
     session.time = 0;
     showMessage(`Imported ${file.name} (undo brings back what you had).`, true);

@@ -54,8 +54,9 @@ export function checkSegment(fn: string, name: string, segment: number, count: n
 
 /** A query parameter such as s or time: NaN is an error, anything else is clamped to [0, 1]. */
 export function clampUnit(fn: string, name: string, value: number): number {
+  if (typeof value !== 'number') typeError(fn, `${name} must be a number`, value);
   if (!(value >= 0)) {
-    if (value !== value || typeof value !== 'number') rangeError(fn, `${name} must be a number`, value);
+    if (value !== value) rangeError(fn, `${name} must be a number`, value);
     return 0;
   }
   return value > 1 ? 1 : value;
@@ -76,6 +77,9 @@ function isArrayLike(value: unknown): value is ArrayLike<unknown> {
  * Flattens a list of points into one Float64Array, checking that there are at least `minCount`, that each
  * is an array of finite numbers, and that all share the first point's dimension.
  */
+/** Largest coordinate magnitude accepted: its square, summed over a few coordinates, stays finite. */
+export const MAX_COORDINATE = 1e150;
+
 export function flattenPoints(fn: string, name: string, points: unknown, minCount: number): { flat: Float64Array; count: number; dimension: number } {
   if (!isArrayLike(points)) typeError(fn, `${name} must be an array of points`, points);
   const count = points.length;
@@ -95,8 +99,10 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
     }
     for (let d = 0; d < dimension; d++) {
       const v = p[d];
-      // The name is only spelled out when there is something to report.
-      flat[i * dimension + d] = Number.isFinite(v) ? (v as number) : checkFinite(fn, `${name}[${i}][${d}]`, v);
+      // The name is only spelled out when there is something to report. Beyond ±1e150 squared lengths
+      // overflow a double, so such coordinates are refused rather than turned into wrong answers.
+      flat[i * dimension + d] = Number.isFinite(v) && Math.abs(v as number) <= MAX_COORDINATE ? (v as number)
+        : checkBetween(fn, `${name}[${i}][${d}]`, checkFinite(fn, `${name}[${i}][${d}]`, v), -MAX_COORDINATE, MAX_COORDINATE);
     }
   }
   return { flat, count, dimension };

@@ -245,3 +245,51 @@ test('per-frame work while dragging a keyframe of the 200-keyframe curve (report
   expect(report.frames).toBeGreaterThan(5);
   expect(report.partialRebuilds).toBeGreaterThan(0);
 });
+
+test('a dragged keyframe is saved when the drag ends, and survives a reload', async ({ page }) => {
+  const g = await drag(page, 'Keyframe p2', 0, -60);
+  await g.finish();
+  const y = await page.getByLabel('p2 y').inputValue();
+  expect(Number(y)).toBeGreaterThan(1.3);
+  await page.waitForTimeout(300);
+  await page.reload();
+  await expect(page.getByLabel('p2 y')).toHaveValue(y);
+});
+
+test('editing a Bézier control point the chain does not use changes nothing and breaks nothing', async ({ page }) => {
+  await page.getByLabel('Curve type').selectOption('bezier');
+  await expect(page.locator('#notice')).toContainText('using the first 4 of 5');
+  await page.getByLabel('b4 y').fill('2');
+  await page.getByLabel('b4 y').press('Enter');
+  await page.getByLabel('b0 y').fill('0.5');
+  await page.getByLabel('b0 y').press('Enter');
+  await expect(table(page).locator('tr[data-row="0"] td').nth(5)).toHaveText('(1.000, 0.500)');
+});
+
+test('a shared link opens its document, and Undo brings back the work saved in this browser', async ({ page }) => {
+  await page.getByLabel('p0 y').fill('3');
+  await page.getByLabel('p0 y').press('Enter');
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('loop');
+  await page.waitForTimeout(300);
+  const shared = page.url();
+  // Back to my own work (undo saves it again), then open the link to the loop.
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('p0 y')).toHaveValue('3');
+  await page.waitForTimeout(300);
+  await page.goto(shared);
+  await expect(page.getByLabel('Closed curve (loop)')).toBeChecked();
+  await expect(page.getByRole('alert')).toContainText('Undo brings back the work saved in this browser');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('p0 y')).toHaveValue('3');
+});
+
+test('choosing a preset during a lesson leaves the lesson and keeps the preset as your document', async ({ page }) => {
+  await page.getByRole('button', { name: 'Lesson', exact: true }).click();
+  await expect(page.getByRole('region', { name: 'Lesson' })).toBeVisible();
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
+  await expect(page.getByRole('region', { name: 'Lesson' })).toBeHidden();
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  await page.waitForTimeout(300);
+  await page.reload();
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+});

@@ -7,11 +7,11 @@ import { checkBetween, checkSegment, typeError } from '../validate.js';
 import { integratorFor } from './quadrature.js';
 import { checkCurve, segmentTolerance } from './sampleTable.js';
 
-export function arcLengthBetween(curve: Curve, from: SegmentParam = { segment: 0, t: 0 }, to: SegmentParam = { segment: curve.segmentCount - 1, t: 1 }): number {
+export function arcLengthBetween(curve: Curve, from?: SegmentParam, to?: SegmentParam): number {
   const fn = 'arcLengthBetween';
   checkCurve(fn, curve);
-  const a = param(fn, 'from', curve, from);
-  const b = param(fn, 'to', curve, to);
+  const a = param(fn, 'from', curve, from ?? { segment: 0, t: 0 });
+  const b = param(fn, 'to', curve, to ?? { segment: curve.segmentCount - 1, t: 1 });
   if (a.segment > b.segment || (a.segment === b.segment && a.t > b.t)) return -arcLengthBetween(curve, to, from);
   const lengths = integratorFor(curve);
   let total = 0;

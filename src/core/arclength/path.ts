@@ -63,6 +63,9 @@ export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): Arc
  */
 export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: number, last: number): ArcLengthPath {
   checkCurve('updateArcLengthPath', curve);
+  if (!path || typeof path !== 'object' || !path.table || typeof path.pointAt !== 'function') {
+    throw new TypeError(`updateArcLengthPath: path must be an ArcLengthPath (from arcLengthPath), got ${show(path)}`);
+  }
   return makePath(curve, path.method, rebuildSegments(path.table, curve, first, last));
 }
 

@@ -88,6 +88,7 @@ export function buildSampleTable(curve: Curve, options?: SampleTableOptions): Sa
  */
 export function rebuildSegments(table: SampleTable, curve: Curve, first: number, last: number): SampleTable {
   const fn = 'rebuildSegments';
+  checkCurve(fn, curve);
   if (table.lengths === 'given') throw new RangeError(`${fn}: a table made from given rows cannot be resampled`);
   const count = curve.segmentCount;
   if (count !== table.segmentCount || curve.dimension !== table.dimension) {

@@ -26,7 +26,7 @@ export function bezier(controlPoints: ArrayLike<PointLike>, options?: BezierOpti
     const seg = Math.floor(index / 3);
     return [index % 3 === 0 ? seg - 1 : seg, seg];
   };
-  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected);
+  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected, n);
   for (let i = 0; i < curve.segmentCount; i++) {
     // b0, b1, b2 start at 3i·dim, one point apart; b3 is the next keyframe (b0 again at the end of a loop).
     const a = 3 * i * dim, b = ((3 * i + 3) % n) * dim;

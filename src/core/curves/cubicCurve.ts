@@ -20,6 +20,7 @@ export class CubicCurve implements Curve {
   /**
    * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier.
    * `affected` gives the unclamped range of segments a keyframe shapes; segmentRange clamps or wraps it.
+   * `keyframeCount` is the number of input points (keyframes or control points) the chain was built from.
    */
   constructor(
     private readonly name: string,
@@ -27,6 +28,7 @@ export class CubicCurve implements Curve {
     readonly segmentCount: number,
     readonly closed: boolean,
     private readonly affected: (index: number) => [first: number, last: number],
+    private readonly keyframeCount: number = closed ? segmentCount : segmentCount + 1,
   ) {
     this.coefficients = new Float64Array(segmentCount * 4 * dimension);
     this.ends = new Float64Array(segmentCount * dimension);
@@ -50,7 +52,7 @@ export class CubicCurve implements Curve {
 
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
     const o = (out ?? new Array<number>(this.dimension)) as O;
-    const tt = segmentParam(`${this.name}.point`, this.segmentCount, segment, t);
+    const tt = segmentParam(`${this.name}.derivative`, this.segmentCount, segment, t);
     for (let k = 0; k < this.dimension; k++) o[k] = this.velocity(segment, k, tt);
     return o;
   }
@@ -66,6 +68,7 @@ export class CubicCurve implements Curve {
   }
 
   segmentsAffectedBy(index: number): [number, number] {
+    checkSegment(`${this.name}.segmentsAffectedBy`, 'index', index, this.keyframeCount);
     const [first, last] = this.affected(index);
     return segmentRange(first, last, this.segmentCount, this.closed);
   }

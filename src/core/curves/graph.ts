@@ -2,9 +2,9 @@
  * The graph of a function, y = f(x) for x from x0 to x1, as a curve of `segments` equal steps in x:
  * the lecture's first example, f(x) = cos(x). Segment i covers x(i) … x(i+1) with x = x0 + (i + t)·Δx.
  * C(t) = (x, f(x)) and C'(t) = (Δx, f'(x)·Δx). f' is the given derivative, or else a fourth-order central
- * difference (error about h⁴·f⁽⁵⁾/30 with h = 1e-3·Δx).
+ * difference (error about h⁴·f⁽⁵⁾/30 with h = 1e-3·Δx, or the rounding of x where that is larger).
  */
-import { checkFinite, checkInteger, checkOptions, rangeError, typeError } from '../validate.js';
+import { checkFinite, checkInteger, checkOptions, checkSegment, rangeError, typeError } from '../validate.js';
 import { segmentParam } from './cubicCurve.js';
 import type { Curve, MutablePoint } from '../types.js';
 
@@ -28,7 +28,9 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
   const df = checkOptions(fn, options).derivative as GraphOptions['derivative'];
   if (df !== undefined && typeof df !== 'function') typeError(fn, 'options.derivative must be a function of x', df);
   const dx = (x1 - x0) / segments;
-  const h = 1e-3 * dx;
+  if (!Number.isFinite(dx) || !(dx > 0)) rangeError(fn, `x1 − x0 must be a finite, positive width (x0 ${x0})`, x1);
+  // The finite difference's step: 1e-3 of a segment, but never below the rounding of x itself.
+  const step = (x: number) => Math.max(1e-3 * dx, 6e-6 * Math.max(1, Math.abs(x)));
   /** g(x), which must be finite (g is f or its derivative). */
   const finite = (name: string, g: (x: number) => number, x: number): number => {
     const y = g(x);
@@ -40,7 +42,10 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
   for (let i = 0; i <= segments; i++) value(x0 + i * dx);
   const slope = df
     ? (x: number) => finite('derivative', df, x)
-    : (x: number) => (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
+    : (x: number) => {
+        const h = step(x);
+        return (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
+      };
   const xAt = (segment: number, t: number): number => {
     const tt = segmentParam(`${fn}.point`, segments, segment, t);
     return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
@@ -64,6 +69,7 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
       return o;
     },
     segmentsAffectedBy(index: number): [number, number] {
+      checkSegment('graph.segmentsAffectedBy', 'index', index, segments + 1);
       return [Math.max(0, index - 1), Math.min(segments - 1, index)];
     },
     x(index: number): number {

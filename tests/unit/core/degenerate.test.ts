@@ -2,7 +2,7 @@
 // finite result. One case per line of the contract.
 import { describe, expect, it } from 'vitest';
 import {
-  arcLengthPath, bezier, buildSampleTable, catmullRom, customProfile, graph, hermite, keyframeTiming, locate, motion,
+  arcLengthBetween, updateArcLengthPath, arcLengthPath, bezier, buildSampleTable, catmullRom, customProfile, graph, hermite, keyframeTiming, locate, motion,
   parabolicEase, pointAtLerp, polyline, sampleTableFromRows, segmentWise, sineEase, uniform,
 } from 'arcpace';
 
@@ -45,6 +45,15 @@ describe('bad input is refused when the curve or table is built', () => {
     ['keyframe times not starting at 0', () => keyframeTiming(arcLengthPath(polyline(good)), [0.1, 0.5, 1]), RangeError, /times\[0\] must be 0 \(the start\), got 0.1/],
     ['keyframe times going back', () => keyframeTiming(arcLengthPath(polyline([...good, [3, 1]])), [0, 0.7, 0.6, 1]), RangeError, /times\[2\] \(0.6\) must be later than times\[1\] \(0.7\)/],
     ['keyframe times equal', () => keyframeTiming(arcLengthPath(polyline([...good, [3, 1]])), [0, 0.5, 0.5, 1]), RangeError, /times\[2\] \(0.5\) must be later than times\[1\] \(0.5\)/],
+    ['a coordinate too large to square', () => polyline([[0, 0], [1e300, 1e300]]), RangeError, /points\[1\]\[0\] must be from -1e\+150 to 1e\+150, got 1e\+300/],
+    ['segmentsAffectedBy past the last keyframe', () => catmullRom(good).segmentsAffectedBy(3), RangeError, /catmullRom.segmentsAffectedBy: index must be an integer from 0 to 2, got 3/],
+    ['segmentsAffectedBy of a Bézier control point that is not there', () => bezier([[0, 0], [1, 1], [2, 1], [3, 0]]).segmentsAffectedBy(4), RangeError, /index must be an integer from 0 to 3, got 4/],
+    ['segmentsAffectedBy NaN', () => graph(Math.cos, 0, 1, 4).segmentsAffectedBy(NaN), RangeError, /index must be an integer from 0 to 4, got NaN/],
+    ['graph wider than a double', () => graph((x) => x, -1e308, 1e308, 2), RangeError, /x1 − x0 must be a finite, positive width/],
+    ['arcLengthBetween without a curve', () => arcLengthBetween(null as never), TypeError, /arcLengthBetween: curve must be a Curve/],
+    ['updateArcLengthPath without a path', () => updateArcLengthPath(null as never, polyline(good), 0, 1), TypeError, /updateArcLengthPath: path must be an ArcLengthPath/],
+    ['s given as text', () => arcLengthPath(polyline(good)).pointAt('0.5' as never), TypeError, /pointAt: s must be a number, got "0.5"/],
+    ['profile time given as text', () => uniform().distance('0.5' as never), TypeError, /time must be a number, got "0.5"/],
     ['motion with duration 0', () => motion({ path: arcLengthPath(polyline(good)), profile: uniform(), duration: 0 }), RangeError, /duration must be more than 0 seconds, got 0/],
   ] as const)('%s', (_name, build, type, message) => {
     expect(build).toThrow(type);
@@ -78,6 +87,13 @@ describe('NaN queries are errors; out-of-range ones are clamped', () => {
 });
 
 describe('degenerate curves give finite results', () => {
+  it('a graph over a very narrow range still measures its length without a given derivative', () => {
+    for (const w of [1e-6, 1e-9, 1e-12]) {
+      const estimated = arcLengthPath(graph(Math.cos, 1, 1 + w, 4)).length;
+      const exact = arcLengthPath(graph(Math.cos, 1, 1 + w, 4, { derivative: (x) => -Math.sin(x) })).length;
+      expect(Math.abs(estimated - exact) / exact).toBeLessThan(1e-6);
+    }
+  });
   const finite = (p: number[]) => p.every(Number.isFinite);
   it('coincident consecutive keyframes', () => {
     const keys = [[0, 0], [1, 1], [1, 1], [1, 1], [3, 0]];
