@@ -8,7 +8,7 @@
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
 //   4. sizes: `parabolicEase` alone ≤ 1 kB min+gz (tree-shaking works), and the whole core against two
-//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet yet (about 11.2 kB: the exact
+//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet yet (about 11.5 kB: the exact
 //      method's specialised quadrature kernels and the validation messages are most of it) and which is
 //      printed as a target, not failed on; and a regression budget of 12 kB that fails the check, so the
 //      core cannot grow unnoticed while the trade-off between size and speed is open.
