@@ -35,19 +35,5 @@ export function referenceTotal(curve: Curve): number {
   return total;
 }
 
-/** A small seeded generator (mulberry32) so random curves are reproducible. */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-export function randomKeyframes(count: number, seed: number, size = 1000): number[][] {
-  const r = rng(seed);
-  return Array.from({ length: count }, () => [r() * size, r() * size]);
-}
+// The seeded keyframes are the benchmark's (bench/curves.ts shares no code with src/core either).
+export { randomKeyframes } from '../bench/curves.js';

@@ -146,7 +146,9 @@ let lastDerived: Derived | null = null;
 export function derive(doc: Doc): Derived {
   if (lastDerived && lastDerived.doc === doc) return lastDerived;
   const g = geometry(doc);
-  const reuseProfile = lastDerived && lastDerived.doc.profile === doc.profile && lastDerived.path === g.path;
+  // Only keyframe timing depends on the path; the other profiles (and their guideline check) survive a drag.
+  const reuseProfile = lastDerived && lastDerived.doc.profile === doc.profile
+    && (doc.profile.kind !== 'keyframes' || lastDerived.path === g.path);
   const built = reuseProfile
     ? { profile: lastDerived!.profile, error: lastDerived!.profileError, timingHandles: lastDerived!.timingHandles }
     : buildProfile(doc, g.path);

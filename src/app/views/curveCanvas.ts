@@ -112,12 +112,14 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     ctx.lineWidth = 2.5;
     ctx.beginPath(); ctx.arc(x, y, 8, 0, Math.PI * 2); ctx.stroke();
   }
+  // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables.
+  ctx.beginPath();
   for (let r = 0; r < rows; r += stride) {
     const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
-    ctx.beginPath();
+    ctx.moveTo(x + 2.3, y);
     ctx.arc(x, y, 2.3, 0, Math.PI * 2);
-    ctx.fill();
   }
+  ctx.fill();
 
   // Ghost trails: where each Watson is at equal time steps. Uneven spacing is the speed-control problem.
   const duration = d.doc.duration;
