@@ -37,13 +37,12 @@ test('dragging a keyframe changes its Sample table rows and Keyframes values, li
   // Rows 10..14 are segment 2 (4 samples per segment with ends): they move when p2 moves.
   const before = await rowCells(page, 12);
   const g = await drag(page, 'Keyframe p2', 0, -60);
-  const during = await rowCells(page, 12);
-  expect(during[5]).not.toBe(before[5]);
+  // The view updates on the next animation frame: poll for it.
+  await expect.poll(async () => (await rowCells(page, 12))[5]).not.toBe(before[5]);
   await g.finish();
-  const after = await rowCells(page, 12);
-  expect(after[3]).not.toBe(before[3]);
-  expect(Number(await page.getByLabel('p2 y').inputValue())).toBeGreaterThan(1.3);
-  expect(await page.getByLabel('p2 x').inputValue()).toBe('4');
+  await expect.poll(async () => (await rowCells(page, 12))[3]).not.toBe(before[3]);
+  await expect.poll(async () => Number(await page.getByLabel('p2 y').inputValue())).toBeGreaterThan(1.3);
+  await expect(page.getByLabel('p2 x')).toHaveValue('4');
   await page.screenshot({ path: `${shots}/after-drag.png` });
 });
 
@@ -57,7 +56,7 @@ test('typing a keyframe moves it; Escape during a drag cancels it; undo reverts 
   await expect(page.getByLabel('p3 x')).toHaveValue('4.6');
   const h = await drag(page, 'Keyframe p3', 50, 0);
   await h.finish();
-  expect(Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
+  await expect.poll(async () => Number(await page.getByLabel('p3 x').inputValue())).toBeGreaterThan(4.7);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.getByLabel('p3 x')).toHaveValue('4.6');
   await page.keyboard.press('Control+Shift+Z');
@@ -72,7 +71,7 @@ test('keyboard: arrows nudge the focused keyframe, Delete removes it, double-cli
   const p1 = page.getByRole('button', { name: 'Keyframe p1' });
   await p1.focus();
   await page.keyboard.press('ArrowUp');
-  expect(Number(await page.getByLabel('p1 y').inputValue())).toBeGreaterThan(0.85);
+  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeGreaterThan(0.85);
   await page.keyboard.press('Delete');
   await expect(page.getByRole('button', { name: 'Keyframe p4' })).toHaveCount(0);
   await expect(page.locator('#row-count')).toHaveText('15 rows');
@@ -148,9 +147,9 @@ test('dragging a profile handle changes the plot and the motion; a broken guidel
   const pixelsBefore = await plot.screenshot();
   const g = await drag(page, 'Profile handle t1', 60, 0);
   await g.finish();
-  expect((await plot.screenshot()).equals(pixelsBefore)).toBe(false);
+  await expect.poll(async () => (await plot.screenshot()).equals(pixelsBefore)).toBe(false);
   await expect(page.locator('#formula')).toContainText('vMax = 2 / (1 +');
-  expect(await page.locator('#spd-s').textContent()).not.toBe(sBefore);
+  await expect(page.locator('#spd-s')).not.toHaveText(sBefore ?? '');
   await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('custom');
   const h = await drag(page, 'Profile handle 3', 0, 150);
   await h.finish();
@@ -249,8 +248,8 @@ test('per-frame work while dragging a keyframe of the 200-keyframe curve (report
 test('a dragged keyframe is saved when the drag ends, and survives a reload', async ({ page }) => {
   const g = await drag(page, 'Keyframe p2', 0, -60);
   await g.finish();
+  await expect.poll(async () => Number(await page.getByLabel('p2 y').inputValue())).toBeGreaterThan(1.3);
   const y = await page.getByLabel('p2 y').inputValue();
-  expect(Number(y)).toBeGreaterThan(1.3);
   await page.waitForTimeout(300);
   await page.reload();
   await expect(page.getByLabel('p2 y')).toHaveValue(y);
