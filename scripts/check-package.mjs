@@ -8,10 +8,9 @@
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
 //   4. sizes: `parabolicEase` alone ≤ 1 kB min+gz (tree-shaking works), and the whole core against two
-//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet yet (about 11.5 kB: the exact
-//      method's specialised quadrature kernels and the validation messages are most of it) and which is
-//      printed as a target, not failed on; and a regression budget of 12 kB that fails the check, so the
-//      core cannot grow unnoticed while the trade-off between size and speed is open.
+//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet (about 11.5 kB; even with
+//      every string literal emptied it is about 9.5 kB, also printed) and which is printed as a target, not
+//      failed on; and a regression budget of 12 kB that fails the check, so the core cannot grow unnoticed.
 // Prints one line per check and the figures; `--report <file>` also writes them as JSON (npm test uses
 // reports/package-check.json). Exits non-zero if any check fails. The scratch project is always removed.
 import { spawnSync } from 'node:child_process';
@@ -234,12 +233,15 @@ try {
         });
         const code = r.outputFiles[0].contents;
         const inputs = Object.values(r.metafile.outputs)[0].inputs;
-        return { min: code.length, gz: gzipSync(code, { level: 9 }).length, inputs };
+        // The same bundle with every string literal emptied: what the code would weigh with no error message
+        // (and no option names) at all — a floor under any wording of the messages.
+        const bare = Buffer.from(r.outputFiles[0].text.replace(/`(?:[^`\\]|\\.)*`|"(?:[^"\\]|\\.)*"|'(?:[^'\\]|\\.)*'/g, '""'));
+        return { min: code.length, gz: gzipSync(code, { level: 9 }).length, bareGz: gzipSync(bare, { level: 9 }).length, inputs };
       };
       const short = (f) => f.replace(/^.*node_modules\/arcpace\/dist\//, '');
       const core = await measure("export * from 'arcpace';");
       const ease = await measure("export { parabolicEase } from 'arcpace';");
-      sizes.core = { min: core.min, gzip: core.gz, budget: BUDGET_CORE, target: TARGET_CORE, targetMet: core.gz <= TARGET_CORE };
+      sizes.core = { min: core.min, gzip: core.gz, gzipWithoutStrings: core.bareGz, budget: BUDGET_CORE, target: TARGET_CORE, targetMet: core.gz <= TARGET_CORE };
       sizes.parabolicEase = { min: ease.min, gzip: ease.gz, budget: BUDGET_EASE };
       const biggest = Object.entries(core.inputs).map(([f, { bytesInOutput }]) => [short(f), bytesInOutput]).sort((a, b) => b[1] - a[1]);
       sizes.biggestModules = Object.fromEntries(biggest.slice(0, 6));
@@ -247,6 +249,7 @@ try {
       measured = { core, ease };
       console.log(`        core: ${kB(core.gz)} min+gz, ${kB(core.min)} min (regression budget ${kB(BUDGET_CORE)}; target ${kB(TARGET_CORE)}: ${core.gz <= TARGET_CORE ? 'met' : 'NOT MET'}); ` +
         `parabolicEase alone: ${kB(ease.gz)} min+gz, ${kB(ease.min)} min (budget ${kB(BUDGET_EASE)})`);
+      console.log(`        the core with every string literal emptied (no error message at all): ${kB(core.bareGz)} min+gz`);
       console.log(`        biggest modules (minified bytes in the core bundle): ${biggest.slice(0, 6).map(([f, b]) => `${f} ${b}`).join(', ')}`);
       console.log(`        parabolicEase alone pulls in: ${sizes.parabolicEaseModules.join(', ')}`);
     });
