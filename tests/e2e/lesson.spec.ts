@@ -219,3 +219,23 @@ test('leaving the lesson brings back the user\'s own document, and its undo stil
   await page.getByRole('button', { name: 'Leave lesson' }).first().click();
   await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
 });
+
+test('on a 1280×720 or 1366×768 projector no step scrolls: the text panel and the page both fit', async ({ page }) => {
+  for (const [width, height] of [[1280, 720], [1366, 768]] as const) {
+    await page.setViewportSize({ width, height });
+    for (let n = 1; n <= 9; n++) {
+      await open(page, n);
+      const overflow = await page.evaluate(() => {
+        const panel = document.querySelector<HTMLElement>('.lesson')!;
+        const table = document.querySelector<HTMLElement>('.side-table .table-scroll');
+        return {
+          panel: panel.scrollHeight - panel.clientHeight,
+          page: document.documentElement.scrollHeight - window.innerHeight,
+          tableWidth: table && table.offsetParent ? table.scrollWidth - table.clientWidth : 0,
+        };
+      });
+      expect(overflow, `step ${n} at ${width}×${height}`).toEqual({ panel: 0, page: expect.any(Number) as number, tableWidth: 0 });
+      expect(overflow.page, `step ${n} at ${width}×${height}: page overflow`).toBeLessThanOrEqual(1);
+    }
+  }
+});
