@@ -488,13 +488,21 @@ handleLayer.addEventListener('focusin', (e) => {
 
 handleLayer.addEventListener('keydown', (e) => {
   const el = (e.target as HTMLElement).closest<HTMLElement>('.handle');
-  if (!el || el.dataset.kind !== 'key') return;
+  if (!el || (el.dataset.kind !== 'key' && el.dataset.kind !== 'tangent')) return;
   const i = Number(el.dataset.index);
   const doc = store.doc;
-  const k = doc.keyframes[i]!;
   const step = ((doc.view.xmax - doc.view.xmin) / 200) * (e.shiftKey ? 10 : 1);
   const moves: Record<string, [number, number]> = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, step], ArrowDown: [0, -step] };
   const mv = moves[e.key];
+  if (el.dataset.kind === 'tangent') {
+    // The handle sits at p + m/3, so moving it by one step changes the tangent m by three.
+    const m = doc.tangents[i];
+    if (!mv || !m) return;
+    e.preventDefault();
+    dispatch({ type: 'setTangent', index: i, vector: [m[0] + 3 * mv[0], m[1] + 3 * mv[1]] });
+    return;
+  }
+  const k = doc.keyframes[i]!;
   if (mv) {
     e.preventDefault();
     dispatch({ type: 'moveKeyframe', index: i, point: [k[0] + mv[0], k[1] + mv[1]] });

@@ -82,6 +82,29 @@ test('keyboard: arrows nudge the focused keyframe, Delete removes it, double-cli
   await expect(page.locator('#row-count')).toHaveText('20 rows');
 });
 
+test('Hermite: a tangent handle is dragged or nudged with the arrow keys, and Undo takes it back', async ({ page }) => {
+  await page.getByLabel('Curve type').selectOption('hermite');
+  const tangent = async (i: number) => page.evaluate((k) => (window as unknown as { __arcpace: { store: () => { doc: { tangents: number[][] } } } }).__arcpace.store().doc.tangents[k]!, i);
+  const m = page.getByRole('button', { name: 'Tangent m2', exact: true });
+  await expect(m).toBeVisible();
+  const before = await tangent(2);
+  const row = await rowCells(page, 12);
+  await m.focus();
+  await page.keyboard.press('ArrowUp');
+  // One step of the handle (1/200 of the view's width) is three of the tangent, which sits at p + m/3.
+  await expect.poll(async () => (await tangent(2))[1]! - before[1]!).toBeGreaterThan(0);
+  const after = await tangent(2);
+  expect(after[0]).toBe(before[0]);
+  await expect.poll(async () => (await rowCells(page, 12))[5]).not.toBe(row[5]);
+  await page.keyboard.press('Shift+ArrowLeft');
+  await expect.poll(async () => (await tangent(2))[0]!).toBeLessThan(before[0]!);
+  const g = await drag(page, 'Tangent m2', 30, 0);
+  await g.finish();
+  await expect.poll(async () => (await tangent(2))[0]!).toBeGreaterThan(before[0]!);
+  for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(() => tangent(2)).toEqual(before);
+});
+
 test('samples per segment sets the row count: segments × (n + 1) with segment ends, × n + 1 without', async ({ page }) => {
   for (const n of [1, 7, 16, 256]) {
     await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill(String(n));

@@ -234,8 +234,10 @@ test('on a 1280×720 or 1366×768 projector no step scrolls: the text panel and 
           tableWidth: table && table.offsetParent ? table.scrollWidth - table.clientWidth : 0,
         };
       });
-      expect(overflow, `step ${n} at ${width}×${height}`).toEqual({ panel: 0, page: expect.any(Number) as number, tableWidth: 0 });
-      expect(overflow.page, `step ${n} at ${width}×${height}: page overflow`).toBeLessThanOrEqual(1);
+      const at = `step ${n} at ${width}×${height}`;
+      expect(overflow.panel, `${at}: the text panel scrolls`).toBe(0);
+      expect(overflow.tableWidth, `${at}: the sample table scrolls sideways`).toBe(0);
+      expect(overflow.page, `${at}: the page scrolls`).toBeLessThanOrEqual(1);
     }
   }
 });
