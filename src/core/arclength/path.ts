@@ -156,7 +156,8 @@ function newton(table: SampleTable, lengths: Integrator, i: number, s: number): 
   const ta = table.t[i]!, tb = table.t[i + 1]!;
   const la = table.arcLength[i]!, span = table.arcLength[i + 1]! - la;
   if (s >= 1) return tb;
-  if (!(span > 0)) return ta;
+  // A row with no length (a curve that stands still): t by the lookup's fraction, as Method 2 would.
+  if (!(span > 0)) return ta + (tb - ta) * fractionAt(table, i, s);
   const target = s * table.totalLength - la;
   if (target <= 0) return ta;
   if (target >= span) return tb;

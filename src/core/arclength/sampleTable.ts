@@ -34,7 +34,10 @@ export interface SampleTable {
   readonly segment: Int32Array;
   readonly t: Float64Array;
   readonly arcLength: Float64Array;
-  /** arcLength / totalLength (row / (rows − 1) when the curve has no length at all). */
+  /**
+   * arcLength / totalLength; when the curve has no length at all, (segment + t) / segmentCount (row / (rows − 1)
+   * for a table made from given rows).
+   */
   readonly normalized: Float64Array;
   /** rows × dimension sample coordinates. */
   readonly samples: Float64Array;
@@ -256,13 +259,18 @@ function fill(curve: Curve, table: MutableTable, first: number, last: number): v
 
 /**
  * totalLength, the normalized column (arc length past the first row's, over the total) and the bucket index.
+ * A curve with no length at all has no arc length to normalize: its rows are spread by parameter instead,
+ * (segment + t) / segments, so every segment still gets an equal share of s and sAt inverts paramAt.
  */
 function index(table: MutableTable): void {
-  const { rows, arcLength: arc, normalized: norm } = table;
+  const { rows, arcLength: arc, normalized: norm, segment, t } = table;
   const a0 = arc[0]!;
   const total = arc[rows - 1]! - a0;
   table.totalLength = total;
-  for (let r = 0; r < rows; r++) norm[r] = total > 0 ? (arc[r]! - a0) / total : r / (rows - 1);
+  const byParam = table.samplesPerSegment > 0;
+  for (let r = 0; r < rows; r++) {
+    norm[r] = total > 0 ? (arc[r]! - a0) / total : byParam ? (segment[r]! + t[r]!) / table.segmentCount : r / (rows - 1);
+  }
   norm[rows - 1] = 1;
   let i = 0;
   for (let b = 0; b <= rows; b++) {

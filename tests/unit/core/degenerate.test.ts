@@ -114,6 +114,13 @@ describe('degenerate curves give finite results', () => {
         expect(path.length).toBe(0);
         for (const s of [0, 0.3, 1]) expect(path.pointAt(s)).toEqual([2, 3]);
         expect(path.tangentAt(0.5)).toEqual([0, 0]);
+        // No length to share out: each segment gets an equal share of s, and sAt inverts paramAt.
+        const n = curve.segmentCount;
+        expect(Array.from(path.segmentStarts)).toEqual(Array.from({ length: n + 1 }, (_, k) => k / n));
+        for (const s of [0, 0.1, 0.3, 0.5, 0.77, 1]) {
+          const p = path.paramAt(s);
+          expect(Math.abs(path.sAt(p.segment, p.t) - s)).toBeLessThan(1e-12);
+        }
         const m = motion({ path, profile: parabolicEase(0.2, 0.8), duration: 1 });
         expect(m.pointAt(0.5)).toEqual([2, 3]);
         expect(m.speedAt(0.5)).toBe(0);
