@@ -14,6 +14,7 @@ import type { Curve, SampleRow } from '../types.js';
 import {
   checkBetween, checkBoolean, checkChoice, checkFinite, checkInteger, checkList, checkOptions, rangeError, typeError,
 } from '../validate.js';
+import { CubicCurve } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 
 export interface SampleTable {
@@ -209,6 +210,8 @@ function segmentRows(table: MutableTable, k: number): [number, number] {
  */
 function fill(curve: Curve, table: MutableTable, first: number, last: number): void {
   const scratch = new Array<number>(curve.dimension).fill(0);
+  // A cubic chain is sampled without re-checking each (segment, t): this loop makes them.
+  const cubic = curve instanceof CubicCurve ? curve : null;
   const lengths = integratorFor(curve);
   const n = table.samplesPerSegment;
   const dim = table.dimension;
@@ -223,7 +226,7 @@ function fill(curve: Curve, table: MutableTable, first: number, last: number): v
     let step = 0;
     for (let j = 0; j <= n; j++) {
       const t = j === n ? 1 : j / n;
-      curve.point(k, t, scratch);
+      if (cubic) cubic.at(k, t, scratch); else curve.point(k, t, scratch);
       if (j > 0) {
         if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
         else {

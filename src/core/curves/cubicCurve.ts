@@ -35,9 +35,13 @@ export class CubicCurve implements Curve {
   }
 
   point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
+    const o = (out ?? new Array<number>(this.dimension)) as O;
+    return this.at(segment, segmentParam(this.name, 'point', this.segmentCount, segment, t), o);
+  }
+
+  /** point() for trusted arguments (an integer segment of this curve, t in [0, 1]): what a table fills with. */
+  at<O extends MutablePoint>(segment: number, tt: number, o: O): O {
     const dim = this.dimension;
-    const o = (out ?? new Array<number>(dim)) as O;
-    const tt = segmentParam(`${this.name}.point`, this.segmentCount, segment, t);
     const c = this.coefficients;
     const base = segment * 4 * dim;
     for (let k = 0; k < dim; k++) {
@@ -52,7 +56,7 @@ export class CubicCurve implements Curve {
 
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
     const o = (out ?? new Array<number>(this.dimension)) as O;
-    const tt = segmentParam(`${this.name}.derivative`, this.segmentCount, segment, t);
+    const tt = segmentParam(this.name, 'derivative', this.segmentCount, segment, t);
     for (let k = 0; k < this.dimension; k++) o[k] = this.velocity(segment, k, tt);
     return o;
   }
@@ -83,13 +87,14 @@ export class CubicCurve implements Curve {
 }
 
 /**
- * A curve's (segment, t) argument: the segment must be one of the curve's `count`, t is clamped to [0, 1]
- * and NaN is an error.
+ * A curve's (segment, t) argument to `curve.method`: the segment must be one of the curve's `count`, t is
+ * clamped to [0, 1] and NaN is an error. The function's name is only put together for an error: this runs
+ * at every point a curve evaluates.
  */
-export function segmentParam(fn: string, count: number, segment: number, t: number): number {
-  checkSegment(fn, 'segment', segment, count);
+export function segmentParam(curve: string, method: string, count: number, segment: number, t: number): number {
+  if (!(Number.isInteger(segment) && segment >= 0 && segment < count)) checkSegment(`${curve}.${method}`, 'segment', segment, count);
   if (t >= 0) return t > 1 ? 1 : t;
-  if (t !== t) rangeError(fn, 't must be a number', t);
+  if (t !== t) rangeError(`${curve}.${method}`, 't must be a number', t);
   return 0;
 }
 

@@ -47,7 +47,7 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
         return (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
       };
   const xAt = (segment: number, t: number): number => {
-    const tt = segmentParam(`${fn}.point`, segments, segment, t);
+    const tt = segmentParam(fn, 'point', segments, segment, t);
     return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
   };
   return {
