@@ -140,6 +140,8 @@ function frame(now: number): void {
 
 const tableView = new SampleTableView($('table-scroll'), $('sample-table') as HTMLTableElement, $('row-count') as HTMLOutputElement);
 
+const legendItems = Array.from(document.querySelectorAll<HTMLElement>('.legend [data-legend]'));
+
 function render(d: Derived): void {
   const doc = d.doc;
   session.time = Math.min(session.time, doc.duration);
@@ -151,6 +153,9 @@ function render(d: Derived): void {
   const L = session.lensOn && !step ? lens(d) : null;
 
   session.curveFrame = drawCurve($<HTMLCanvasElement>('curve'), { derived: d, time, lookupS, selected: session.selected, overlay, lens: L }, requestRender);
+  // The legend names only what the canvas draws (a lesson step may leave out the Watsons or the ticks).
+  const drawn = { ticks: !overlay || overlay.ticks, segment: !overlay || overlay.watsons !== 'none', speed: !overlay || overlay.watsons === 'both' };
+  for (const el of legendItems) el.hidden = !drawn[el.dataset.legend as keyof typeof drawn];
   renderKeyframeHandles(d);
   const tf = Math.min(1, time / doc.duration);
   session.profileFrame = drawProfile($<HTMLCanvasElement>('profile'), d, tf);

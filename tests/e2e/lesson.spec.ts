@@ -132,6 +132,19 @@ test('step 5: Method 1 on the printed table gives 0.3975 and (4.21, 1.24); the r
   await expect(page.locator('#sample-table tr[data-row="9"] td').nth(5)).toHaveText('(4.150, 1.250)');
 });
 
+test('the curve legend names only what a step draws', async ({ page }) => {
+  const legend = page.locator('.legend');
+  await open(page, 5);
+  await expect(legend.getByText('segment-wise')).toBeHidden();
+  await expect(legend.getByText('speed-controlled')).toBeHidden();
+  await expect(legend.getByText('equal arc length')).toBeVisible();
+  await open(page, 2);
+  await expect(legend.getByText('segment-wise')).toBeVisible();
+  await expect(legend.getByText('speed-controlled')).toBeHidden();
+  await open(page, 7);
+  await expect(legend.getByText('speed-controlled')).toBeVisible();
+});
+
 test('step 6: Method 2 gives t′ ≈ 0.3494 on segment 2 (the lecture prints 0.349375), then Catmull-Rom there', async ({ page }) => {
   await open(page, 6);
   await expect(val(page, 't-prime')).toHaveText('0.3494');
