@@ -14,7 +14,7 @@ import type { Curve, SampleRow } from '../types.js';
 import {
   checkBetween, checkBoolean, checkChoice, checkFinite, checkInteger, checkList, checkOptions, rangeError, typeError,
 } from '../validate.js';
-import { CubicCurve } from '../curves/cubicCurve.js';
+import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 
 export interface SampleTable {
@@ -226,7 +226,7 @@ function fill(curve: Curve, table: MutableTable, first: number, last: number): v
     let step = 0;
     for (let j = 0; j <= n; j++) {
       const t = j === n ? 1 : j / n;
-      if (cubic) cubic.at(k, t, scratch); else curve.point(k, t, scratch);
+      if (cubic) cubicPoint(cubic, k, t, scratch); else curve.point(k, t, scratch);
       if (j > 0) {
         if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
         else {

@@ -36,22 +36,7 @@ export class CubicCurve implements Curve {
 
   point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
     const o = (out ?? new Array<number>(this.dimension)) as O;
-    return this.at(segment, segmentParam(this.name, 'point', this.segmentCount, segment, t), o);
-  }
-
-  /** point() for trusted arguments (an integer segment of this curve, t in [0, 1]): what a table fills with. */
-  at<O extends MutablePoint>(segment: number, tt: number, o: O): O {
-    const dim = this.dimension;
-    const c = this.coefficients;
-    const base = segment * 4 * dim;
-    for (let k = 0; k < dim; k++) {
-      const i = base + k;
-      // The ends are exact: C(0) = a, and C(1) the end point as given; Horner in between.
-      o[k] = tt === 1 ? this.ends[segment * dim + k]!
-        : tt === 0 ? c[i]!
-          : c[i]! + tt * (c[i + dim]! + tt * (c[i + 2 * dim]! + tt * c[i + 3 * dim]!));
-    }
-    return o;
+    return cubicPoint(this, segment, segmentParam(this.name, 'point', this.segmentCount, segment, t), o);
   }
 
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
@@ -84,6 +69,24 @@ export class CubicCurve implements Curve {
     const i = segment * 4 * dim + k;
     return c[i + dim]! + t * (2 * c[i + 2 * dim]! + 3 * t * c[i + 3 * dim]!);
   }
+}
+
+/**
+ * point() for trusted arguments (an integer segment of the curve, t in [0, 1]), what a table fills with.
+ * Internal: the package's entry point does not export it.
+ */
+export function cubicPoint<O extends MutablePoint>(curve: CubicCurve, segment: number, t: number, o: O): O {
+  const dim = curve.dimension;
+  const c = curve.coefficients;
+  const base = segment * 4 * dim;
+  for (let k = 0; k < dim; k++) {
+    const i = base + k;
+    // The ends are exact: C(0) = a, and C(1) the end point as given; Horner in between.
+    o[k] = t === 1 ? curve.ends[segment * dim + k]!
+      : t === 0 ? c[i]!
+        : c[i]! + t * (c[i + dim]! + t * (c[i + 2 * dim]! + t * c[i + 3 * dim]!));
+  }
+  return o;
 }
 
 /**

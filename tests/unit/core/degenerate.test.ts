@@ -108,7 +108,10 @@ describe('degenerate curves give finite results', () => {
     }
   });
   it('all-identical keyframes: zero length, and every query returns the point', () => {
-    for (const curve of [catmullRom([[2, 3], [2, 3], [2, 3]], { alpha: 0.5 }), polyline([[2, 3], [2, 3]]), hermite([[2, 3], [2, 3]], [[0, 0], [0, 0]]), bezier([[2, 3], [2, 3], [2, 3], [2, 3]])]) {
+    for (const curve of [
+      catmullRom([[2, 3], [2, 3], [2, 3]], { alpha: 0.5 }), catmullRom([[2, 3], [2, 3], [2, 3], [2, 3]], { closed: true }),
+      polyline([[2, 3], [2, 3]]), hermite([[2, 3], [2, 3]], [[0, 0], [0, 0]]), bezier([[2, 3], [2, 3], [2, 3], [2, 3]]),
+    ]) {
       for (const method of ['lerp', 'spline', 'exact'] as const) {
         const path = arcLengthPath(curve, { method });
         expect(path.length).toBe(0);
@@ -124,6 +127,14 @@ describe('degenerate curves give finite results', () => {
         const m = motion({ path, profile: parabolicEase(0.2, 0.8), duration: 1 });
         expect(m.pointAt(0.5)).toEqual([2, 3]);
         expect(m.speedAt(0.5)).toBe(0);
+      }
+      for (const segmentEnds of [true, false]) {
+        // Spread by parameter: (segment + t) / segments, never decreasing, from 0 to exactly 1.
+        const { normalized, segment, t, segmentCount } = buildSampleTable(curve, { samplesPerSegment: 3, segmentEnds });
+        const spread = Array.from(normalized, (_, r) => (segment[r]! + t[r]!) / segmentCount);
+        expect(Array.from(normalized)).toEqual(spread);
+        expect(normalized[0]).toBe(0);
+        expect(normalized[normalized.length - 1]).toBe(1);
       }
       const table = buildSampleTable(curve, { samplesPerSegment: 3 });
       expect(Array.from(table.normalized).every(Number.isFinite)).toBe(true);
