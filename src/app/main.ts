@@ -418,6 +418,8 @@ function renderKeyframeHandles(d: Derived): void {
     if (b.getAttribute('aria-label') !== name) b.setAttribute('aria-label', name);
     b.dataset.index = String(i);
     b.dataset.kind = 'key';
+    // A button that was a tangent handle before keyframes were added takes the keyframe's look.
+    b.classList.remove('tangent');
     b.title = `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})`;
     b.classList.toggle('selected', session.selected === i);
     b.disabled = !editable;
@@ -429,8 +431,10 @@ function renderKeyframeHandles(d: Derived): void {
       place(b, frame.toScreen(k[0] + m[0] / 3, k[1] + m[1] / 3));
       b.className = 'handle tangent';
       b.setAttribute('aria-label', `Tangent m${i}`);
+      b.title = `Tangent m${i}: (${fmt(m[0], 3)}, ${fmt(m[1], 3)})`;
       b.dataset.index = String(i);
       b.dataset.kind = 'tangent';
+      b.disabled = false;
     });
   }
 }

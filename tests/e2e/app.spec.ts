@@ -7,6 +7,8 @@ import { expect, openFresh, shots, test } from './support.js';
 test.beforeEach(async ({ page }) => {
   await openFresh(page);
   await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
+  // The first render has happened: tests read its values as their starting point.
+  await expect(page.locator('#row-count')).toHaveText('20 rows');
 });
 
 const table = (page: Page) => page.getByRole('table', { name: 'Sample table' });
@@ -98,11 +100,20 @@ test('Hermite: a tangent handle is dragged or nudged with the arrow keys, and Un
   await expect.poll(async () => (await rowCells(page, 12))[5]).not.toBe(row[5]);
   await page.keyboard.press('Shift+ArrowLeft');
   await expect.poll(async () => (await tangent(2))[0]!).toBeLessThan(before[0]!);
+  // The handle moves on the next frame: wait for it there before grabbing it.
+  const nudged = await tangent(2);
+  await expect(m).toHaveAttribute('title', `Tangent m2: (${nudged[0]!.toFixed(3)}, ${nudged[1]!.toFixed(3)})`);
   const g = await drag(page, 'Tangent m2', 30, 0);
   await g.finish();
-  await expect.poll(async () => (await tangent(2))[0]!).toBeGreaterThan(before[0]!);
+  await expect.poll(async () => (await tangent(2))[0]!).toBeGreaterThan(nudged[0]!);
   for (let i = 0; i < 3; i++) await page.getByRole('button', { name: 'Undo' }).click();
   await expect.poll(() => tangent(2)).toEqual(before);
+  // A keyframe added by double-click gets its own tangent; no keyframe button keeps a tangent's look.
+  const canvas = page.getByRole('img', { name: 'Curve editor' });
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.dblclick(box.x + box.width * 0.35, box.y + box.height * 0.3);
+  await expect(page.getByRole('button', { name: /^Tangent m\d+$/ })).toHaveCount(6);
+  for (let i = 0; i <= 5; i++) await expect(page.getByRole('button', { name: `Keyframe p${i}`, exact: true })).not.toHaveClass(/tangent/);
 });
 
 test('samples per segment sets the row count: segments × (n + 1) with segment ends, × n + 1 without', async ({ page }) => {
@@ -165,6 +176,9 @@ test('scrubbing shows the exact frame', async ({ page }) => {
 test('dragging a profile handle changes the plot and the motion; a broken guideline is named', async ({ page }) => {
   await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('parabolic');
   await page.getByRole('slider', { name: 'Time' }).fill('1');
+  // Read the starting values once the parabolic profile at time 1 is on screen.
+  await expect(page.locator('#time-out')).toHaveText('1.00 s / 6.00 s');
+  await expect(page.locator('#formula')).toContainText('(1 + 0.750 − 0.250) = 1.3333; now: t = 0.167');
   const sBefore = await page.locator('#spd-s').textContent();
   const plot = page.getByRole('img', { name: 'Speed profile' });
   const pixelsBefore = await plot.screenshot();
