@@ -436,11 +436,15 @@ export const STEPS: LessonStep[] = [
 export const STEP_COUNT = STEPS.length;
 
 /** Step number (1-based) from a location hash, or null when the hash is not a lesson. */
+/**
+ * The step a hash asks for: #lesson/N, clamped to 1 … STEP_COUNT; #lesson, or #lesson/ followed by anything
+ * that is not a whole number, is step 1. Any other hash is no lesson (null).
+ */
 export function stepFromHash(hash: string): number | null {
-  const m = /^#lesson(?:\/(\d+))?$/.exec(hash);
+  const m = /^#lesson(?:\/(.*))?$/.exec(hash);
   if (!m) return null;
-  const n = m[1] === undefined ? 1 : Number(m[1]);
-  return Math.max(1, Math.min(STEP_COUNT, Number.isFinite(n) ? n : 1));
+  const n = m[1] !== undefined && /^\d+$/.test(m[1]) ? Number(m[1]) : 1;
+  return Math.max(1, Math.min(STEP_COUNT, n));
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -15,6 +15,11 @@ import { drawProfile, drawSpeedPlot, drawVelocity, type PlotFrame } from './view
 import { SampleTableView, renderLookup } from './views/sampleTable.js';
 
 const STORAGE_KEY = 'arcpace.document.v1';
+/** Where this browser notes the last document it put in the address bar. */
+const OWN_URL_KEY = `${STORAGE_KEY}.url`;
+/** Timers of the address-bar update and of a confirmation's fading (declared before the start-up uses them). */
+let saveTimer = 0;
+let messageTimer = 0;
 const $ = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
 
 // ---------------------------------------------------------------------------------------------------------
@@ -35,9 +40,13 @@ const session = {
   lensEps: 1e-3,
 };
 
-function startingDocument(): { doc: Doc; message: string | null; displaced: Doc | null } {
+function startingDocument(): { doc: Doc; message: string | null; displaced: Doc | null; staleUrl?: boolean } {
   const param = new URLSearchParams(location.search).get('doc');
   const stored = fromStorage();
+  let own: string | null = null;
+  try { own = localStorage.getItem(OWN_URL_KEY); } catch { /* storage may be blocked */ }
+  // The address holds the copy this browser last put there: the saved work is as new or newer.
+  if (param && param === own && localStorageHas()) return { ...stored, displaced: null, staleUrl: true };
   if (param) {
     const parsed = decodeFromUrl(param);
     if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: null };
@@ -70,6 +79,7 @@ function fromStorage(): { doc: Doc; message: string | null } {
 const start = startingDocument();
 let store: Store = start.displaced ? { ...initialStore(start.doc), past: [start.displaced] } : initialStore(start.doc);
 if (start.message) showMessage(start.message, !!start.displaced);
+if (start.staleUrl) save(store.doc);
 
 function dispatch(action: Action): void {
   const before = store;
@@ -79,32 +89,44 @@ function dispatch(action: Action): void {
   // A drag saves once, when it is committed (its moves change the document while dragStart is set).
   const committedDrag = action.type === 'dragCommit' && before.dragStart !== null && before.dragStart !== store.doc;
   if ((committedDrag || (store.doc !== before.doc && !store.dragStart)) && !session.lesson) save(store.doc);
+  if (store.doc !== before.doc && !$('message').hidden && !$('message').classList.contains('ok')) hideMessage();
   if (action.type === 'preset' || action.type === 'load') session.selected = null;
   if (session.selected !== null && session.selected >= store.doc.keyframes.length) session.selected = null;
   requestRender();
 }
 
-let saveTimer = 0;
 function save(doc: Doc): void {
   try { localStorage.setItem(STORAGE_KEY, serialize(doc)); } catch { /* quota or privacy mode: the URL still has it */ }
-  // The address bar carries the document too, so a reload or a shared link restores it.
+  // The address bar carries the document too, so a reload or a shared link restores it. Its update waits
+  // for a pause in the edits (browsers limit how often it may change); the copy it writes is noted, so a
+  // reload before the next update knows the address holds this browser's own older copy, not a shared link.
   window.clearTimeout(saveTimer);
   saveTimer = window.setTimeout(() => {
     const url = new URL(location.href);
-    url.searchParams.set('doc', encodeForUrl(doc));
+    const encoded = encodeForUrl(doc);
+    url.searchParams.set('doc', encoded);
     history.replaceState(null, '', url);
+    try { localStorage.setItem(OWN_URL_KEY, encoded); } catch { /* ignore */ }
   }, 150);
 }
 
+/**
+ * A message above the page: a confirmation (ok) goes after 4 s; an error stays until it is dismissed or the
+ * document changes (the user has moved on), so it cannot be missed but does not linger.
+ */
 function showMessage(text: string, ok = false): void {
   const el = $('message');
-  el.textContent = text;
+  $('message-text').textContent = text;
   el.className = ok ? 'ok' : '';
   el.hidden = false;
   window.clearTimeout(messageTimer);
-  if (ok) messageTimer = window.setTimeout(() => { el.hidden = true; }, 4000);
+  if (ok) messageTimer = window.setTimeout(hideMessage, 4000);
 }
-let messageTimer = 0;
+function hideMessage(): void {
+  window.clearTimeout(messageTimer);
+  $('message').hidden = true;
+}
+$('message-close').addEventListener('click', hideMessage);
 
 // ---------------------------------------------------------------------------------------------------------
 // Rendering: at most once per animation frame, only when something changed or playback runs.
@@ -147,6 +169,8 @@ function render(d: Derived): void {
   session.time = Math.min(session.time, doc.duration);
   const time = session.time;
   const lookupS = doc.lookup ?? d.controlled.sAt(Math.min(time, doc.duration * (1 - 1e-9)));
+  // Following Watson, the field shows the s being looked up.
+  if (doc.lookup === null) setValue('lookup-s', lookupS.toFixed(4));
   const step = currentStep();
   const lesson = session.lesson;
   const overlay = step && lesson ? { ...step.overlay, rows: step.rowByRow ? Math.min(lesson.rows, d.table.rows) : step.overlay.rows } : null;
@@ -233,8 +257,10 @@ function closeLesson(): void {
 
 function syncLessonFromHash(): void {
   const n = stepFromHash(location.hash);
-  if (n === null) closeLesson();
-  else if (session.lesson?.step !== n) openStep(n);
+  if (n === null) { closeLesson(); return; }
+  // #lesson/0, #lesson/12 or #lesson/abc open the nearest step; the address then names that step.
+  if (location.hash !== `#lesson/${n}`) history.replaceState(null, '', `#lesson/${n}`);
+  if (session.lesson?.step !== n) openStep(n);
 }
 
 function goToStep(n: number): void {
@@ -487,7 +513,16 @@ handleLayer.addEventListener('pointerdown', (e) => {
   }
   session.selected = i;
   const k = doc.keyframes[i]!;
-  gesture(el, e, (dx, dy) => ({ type: 'moveKeyframe', index: i, point: [k[0] + dx / scale, k[1] - dy / scale] }));
+  // A keyframe stays on the canvas (8 px inside its edges): dragged past an edge, it waits there, where it
+  // can still be grabbed, instead of leaving the view.
+  const canvas = $<HTMLCanvasElement>('curve');
+  const frame = session.curveFrame!;
+  const [left, top] = frame.toWorld(8, 8), [right, bottom] = frame.toWorld(canvas.clientWidth - 8, canvas.clientHeight - 8);
+  const within = (v: number, a: number, b: number) => Math.min(Math.max(v, Math.min(a, b)), Math.max(a, b));
+  gesture(el, e, (dx, dy) => ({
+    type: 'moveKeyframe', index: i,
+    point: [within(k[0] + dx / scale, left, right), within(k[1] - dy / scale, top, bottom)],
+  }));
 });
 
 handleLayer.addEventListener('focusin', (e) => {
@@ -700,17 +735,41 @@ const on = (id: string, event: string, fn: (el: HTMLInputElement & HTMLSelectEle
 on('curve-type', 'change', (el) => dispatch({ type: 'curveType', value: el.value as Doc['curve']['type'] }));
 on('ends', 'change', (el) => dispatch({ type: 'ends', value: el.value as 'duplicate' | 'reflect' }));
 on('closed', 'change', (el) => dispatch({ type: 'closed', value: el.checked }));
-on('spp', 'change', (el) => dispatch({ type: 'samplesPerSegment', value: Number(el.value) }));
+/**
+ * A number field. The reducer keeps values in range (clamping them); the field then shows the value in use
+ * at once, even while it has focus, and a note says when that is not what was typed. Text that is not a
+ * number changes nothing and is named.
+ */
+function numberField(id: string, label: string, used: () => number | null, toAction: (v: number) => Action): void {
+  on(id, 'change', (el) => {
+    const typed = el.value.trim();
+    const v = Number(typed);
+    if (typed === '' || !Number.isFinite(v)) {
+      const kept = used();
+      if (kept !== null) el.value = String(kept);
+      showMessage(`${label} must be a number${kept !== null ? `; kept ${kept}` : ''}.`);
+      return;
+    }
+    dispatch(toAction(v));
+    const now = used();
+    if (now === null) return;
+    el.value = String(now);
+    if (now !== v) showMessage(`${label}: ${typed} is out of range, so ${now} is used.`, true);
+  });
+}
+numberField('spp', 'Samples per segment', () => store.doc.samplesPerSegment, (v) => ({ type: 'samplesPerSegment', value: v }));
 on('spp-range', 'input', (el) => dispatch({ type: 'samplesPerSegment', value: Number(el.value) }));
 on('segment-ends', 'change', (el) => dispatch({ type: 'segmentEnds', value: el.checked }));
 on('method', 'change', (el) => dispatch({ type: 'method', value: el.value as Doc['method'] }));
 on('profile-kind', 'change', (el) => dispatch({ type: 'profileKind', value: el.value as Doc['profile']['kind'] }));
-on('duration', 'change', (el) => dispatch({ type: 'duration', value: Number(el.value) }));
+numberField('duration', 'Duration', () => store.doc.duration, (v) => ({ type: 'duration', value: v }));
 on('loop', 'change', (el) => dispatch({ type: 'loop', value: el.checked }));
 on('lookup-s', 'input', (el) => {
   const v = Number(el.value);
   if (el.value.trim() !== '' && Number.isFinite(v)) dispatch({ type: 'lookup', value: v });
 });
+// Live while typing (above); when the field is left or Enter is pressed, it shows the s in use.
+numberField('lookup-s', 'Look up arc length', () => store.doc.lookup, (v) => ({ type: 'lookup', value: v }));
 on('follow', 'change', (el) => dispatch({ type: 'lookup', value: el.checked ? null : Number(store.doc.lookup ?? derive(store.doc).controlled.sAt(session.time).toFixed(4)) }));
 on('preset', 'change', (el) => {
   if (!el.value) return;
@@ -749,7 +808,8 @@ window.addEventListener('keydown', (e) => {
   if ((e.ctrlKey || e.metaKey) && !typing && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
     e.preventDefault();
     dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
-  } else if (e.key === ' ' && !typing && !(target instanceof HTMLButtonElement) && !(target instanceof HTMLSelectElement)) {
+  } else if (e.key === ' ' && !target.closest('input, select, textarea, button, a, [contenteditable]')) {
+    // Space plays and pauses, except where it already means something (ticking a box, pressing a button).
     e.preventDefault();
     togglePlay();
   }
@@ -794,11 +854,14 @@ on('import-json', 'change', (el) => {
 });
 $('copy-link').addEventListener('click', () => {
   const url = new URL(location.href);
-  url.hash = '';
-  url.searchParams.set('doc', encodeForUrl(store.doc));
+  // In a lesson, the link opens the lesson at this step (and carries none of the user's own work).
+  const step = session.lesson?.step;
+  if (step) url.search = '';
+  else url.searchParams.set('doc', encodeForUrl(store.doc));
+  url.hash = step ? `lesson/${step}` : '';
   const text = url.toString();
   navigator.clipboard?.writeText(text).then(
-    () => showMessage('Link copied: it opens this exact document.', true),
+    () => showMessage(step ? `Link copied: it opens step ${step} of the lesson.` : 'Link copied: it opens this exact document.', true),
     () => showMessage(`Copy this link: ${text}`, true),
   ) ?? showMessage(`Copy this link: ${text}`, true);
 });

@@ -329,3 +329,104 @@ test('choosing a preset during a lesson leaves the lesson and keeps the preset a
   await page.reload();
   await expect(page.getByLabel('Curve type')).toHaveValue('graph');
 });
+
+test('Space ticks a focused checkbox instead of starting playback; elsewhere it plays and pauses', async ({ page }) => {
+  const loop = page.getByLabel('Loop playback');
+  await expect(loop).toBeChecked();
+  await loop.focus();
+  await page.keyboard.press(' ');
+  await expect(loop).not.toBeChecked();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  await page.locator('h1').click();
+  await page.keyboard.press(' ');
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await page.keyboard.press(' ');
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+});
+
+test('number fields show the value in use: out of range is clamped and said, not a number is refused', async ({ page }) => {
+  const spp = page.getByRole('spinbutton', { name: 'Samples per segment' });
+  await spp.fill('100000');
+  await spp.press('Enter');
+  await expect(spp).toHaveValue('4096');
+  await expect(page.getByRole('alert')).toContainText('Samples per segment: 100000 is out of range, so 4096 is used.');
+  await expect(page.locator('#row-count')).toHaveText(`${4 * 4097} rows`);
+  await spp.fill('');
+  await spp.press('Enter');
+  await expect(spp).toHaveValue('4096');
+  await expect(page.getByRole('alert')).toContainText('Samples per segment must be a number; kept 4096.');
+  const duration = page.getByLabel('Duration (s)');
+  await duration.fill('0');
+  await duration.press('Enter');
+  await expect(duration).toHaveValue('0.5');
+  await expect(page.locator('#time-out')).toHaveText('0.00 s / 0.50 s');
+  const lookup = page.getByLabel('Look up arc length');
+  await lookup.fill('2');
+  await lookup.press('Enter');
+  await expect(lookup).toHaveValue('1');
+});
+
+test('an error message can be dismissed, and goes by itself when the document next changes', async ({ page }) => {
+  const spp = page.getByRole('spinbutton', { name: 'Samples per segment' });
+  await spp.fill('');
+  await spp.press('Enter');
+  const alert = page.getByRole('alert');
+  await expect(alert).toContainText('must be a number');
+  await page.getByRole('button', { name: 'Dismiss message' }).click();
+  await expect(alert).toBeHidden();
+  await spp.fill('');
+  await spp.press('Enter');
+  await expect(alert).toBeVisible();
+  await page.getByLabel('Method').selectOption('lerp');
+  await expect(alert).toBeHidden();
+});
+
+test('a keyframe dragged past the canvas edge stays on the canvas, where it can be grabbed again', async ({ page }) => {
+  const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
+  const g = await drag(page, 'Keyframe p2', -2000, -2000, 12);
+  await g.finish();
+  const handle = page.getByRole('button', { name: 'Keyframe p2', exact: true });
+  await expect.poll(async () => (await handle.boundingBox())!.x).toBeLessThan(canvas.x + 30);
+  const box = (await handle.boundingBox())!;
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  expect(cx).toBeGreaterThanOrEqual(canvas.x);
+  expect(cy).toBeGreaterThanOrEqual(canvas.y);
+  // And back: it can be dragged onto the curve again.
+  const h = await drag(page, 'Keyframe p2', 200, 150);
+  await h.finish();
+  await expect.poll(async () => (await handle.boundingBox())!.x).toBeGreaterThan(cx + 150);
+});
+
+test('a reload straight after an edit keeps the edit', async ({ page }) => {
+  const p1 = page.getByRole('button', { name: 'Keyframe p1' });
+  await p1.focus();
+  await page.keyboard.press('Shift+ArrowUp');
+  // The address bar now carries this first edit…
+  await expect(page).toHaveURL(/[?&]doc=/);
+  const first = page.url();
+  // …and a second edit, reloaded at once, must not lose out to that older copy.
+  await page.keyboard.press('Shift+ArrowUp');
+  const y = await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { keyframes: number[][] } } } }).__arcpace.store().doc.keyframes[1]![1]!);
+  await page.reload();
+  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeCloseTo(y, 6);
+  // The address is brought up to date too.
+  await expect.poll(() => page.url()).not.toBe(first);
+  // No "Opened the document in the link" either: the link and the saved work agree.
+  await expect(page.getByRole('alert')).toBeHidden();
+});
+
+test('Copy link in a lesson copies the step; an odd lesson address opens the nearest step and names it', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.goto('/#lesson/5');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 5 of 9');
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await expect(page.getByRole('alert')).toContainText('it opens step 5 of the lesson');
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  expect(new URL(link).hash).toBe('#lesson/5');
+  expect(new URL(link).search).toBe('');
+  for (const [hash, step] of [['#lesson/0', 1], ['#lesson/12', 9], ['#lesson/abc', 1]] as const) {
+    await page.goto(`/${hash}`);
+    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${step} of 9`);
+    await expect(page).toHaveURL(new RegExp(`#lesson/${step}$`));
+  }
+});
