@@ -104,15 +104,31 @@ export function lens(d: Derived): Lens {
     exact.pointAt(s, q);
     rowErrors[r] = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
   }
-  // Speed ripple: the speed-controlled Watson under the uniform profile, position measured frame to frame.
+  // Speed ripple: the speed-controlled Watson under the uniform profile, by the distance it truly travels
+  // each frame. Methods 2 and exact move along the curve, so that is arc length (the exact sAt of where the
+  // method puts Watson; a straight line between frames would cut every bend and report a ripple that is not
+  // there). Method 1 moves along the chords, where the straight line between frames is the distance.
   const frames = Math.max(240, Math.round(d.doc.duration * 60));
+  const onCurve = d.path.method !== 'lerp';
+  const along = (s: number): number => {
+    const at = d.path.paramAt(s);
+    return exact.sAt(at.segment, at.t) * exact.length;
+  };
   let lo = Infinity, hi = 0, total = 0;
+  let before = onCurve ? along(0) : 0;
   d.path.pointAt(0, q);
   for (let i = 1; i <= frames; i++) {
-    d.path.pointAt(i / frames, p);
-    const v = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
+    let v: number;
+    if (onCurve) {
+      const now = along(i / frames);
+      v = now - before;
+      before = now;
+    } else {
+      d.path.pointAt(i / frames, p);
+      v = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
+      q[0] = p[0]!; q[1] = p[1]!;
+    }
     lo = Math.min(lo, v); hi = Math.max(hi, v); total += v;
-    q[0] = p[0]!; q[1] = p[1]!;
   }
   const mean = total / frames;
   const ripple = mean > 0 ? (hi - lo) / mean : 0;
