@@ -190,6 +190,7 @@ function render(d: Derived): void {
   const enclosing = renderLookup($('lookup-steps') as HTMLOListElement, d, lookupS);
   const shown = step?.table ? step.table() : d.table;
   $('err-col').hidden = !L;
+  $('sample-table').classList.toggle('with-error', !!L);
   if (step && lesson && step.rowByRow) {
     tableView.render(shown, Math.min(lesson.rows, shown.rows) - 1, true, { limit: lesson.rows });
   } else if (step?.table) {

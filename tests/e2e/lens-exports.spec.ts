@@ -22,6 +22,8 @@ test('the lens: error column, colour legend, ripple, and samples needed that mee
   await page.getByRole('checkbox', { name: 'Accuracy lens' }).check();
   await expect(page.getByRole('region', { name: 'Accuracy lens figures' })).toBeVisible();
   await expect(page.locator('#lens-legend')).toBeVisible();
+  // All seven columns, the Error column included, fit the side panel at 1280×720.
+  await expect.poll(() => page.locator('.side-table .table-scroll').evaluate((el) => el.scrollWidth - el.clientWidth)).toBe(0);
   await expect(page.locator('#err-col')).toBeVisible();
   await expect(page.locator('#sample-table tr[data-row="2"] td.error')).toHaveText(/^\d\.\d\de[-+]\d+$/);
   const figures: Record<string, unknown> = {};

@@ -233,7 +233,7 @@ test('leaving the lesson brings back the user\'s own document, and its undo stil
   await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
 });
 
-test('on a 1280×720 or 1366×768 projector no step scrolls: the text panel and the page both fit', async ({ page }) => {
+test('on a 1280×720 or 1366×768 projector no step scrolls, and at 1024×768 none scrolls sideways', async ({ page }) => {
   for (const [width, height] of [[1280, 720], [1366, 768]] as const) {
     await page.setViewportSize({ width, height });
     for (let n = 1; n <= 9; n++) {
@@ -252,5 +252,12 @@ test('on a 1280×720 or 1366×768 projector no step scrolls: the text panel and 
       expect(overflow.tableWidth, `${at}: the sample table scrolls sideways`).toBe(0);
       expect(overflow.page, `${at}: the page scrolls`).toBeLessThanOrEqual(1);
     }
+  }
+  // A 1024-pixel laptop stacks the table under the lesson and the curve: it may scroll down, never sideways.
+  await page.setViewportSize({ width: 1024, height: 768 });
+  for (let n = 1; n <= 9; n++) {
+    await open(page, n);
+    const sideways = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    expect(sideways, `step ${n} at 1024×768 scrolls sideways`).toBeLessThanOrEqual(0);
   }
 });
