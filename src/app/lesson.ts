@@ -326,6 +326,7 @@ export const STEPS: LessonStep[] = [
       const ep = ex.paramAt(s);
       return [
         { p: ['Method 2 keeps the curve: the table also stores each segment\'s end (its t = 1 row repeats the next segment\'s first sample), ', String(P.rows), ' rows in all.'] },
+        { note: ['The lecture prints this table with its arc lengths already divided by the total, so here the Arc length column runs from 0 to 1, like Normalized.'] },
         { p: ['The lookup is the same: 0.7 lies between rows ', K('rows', `${i} and ${i + 1}`), ', fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
         { note: ['The lecture prints t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), ', from the fraction rounded to ', fmt(fRounded, 4), ' first.'] },
         { p: ['Then evaluate Catmull-Rom on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, d.keyframes.length), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (pointAtSpline: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
@@ -418,8 +419,8 @@ export const STEPS: LessonStep[] = [
         uniform: 'Uniform: the same speed all the way.',
         parabolic: 'Parabolic ease: speed up, cruise, slow down.',
         sine: `Sine ease (t1 = ${fmt(p.t1, 2)}, t2 = ${fmt(p.t2, 2)}): like the parabolic ease, with the velocity ramps shaped by a quarter sine, so the acceleration starts and ends smoothly.`,
-        custom: `Custom: a monotone cubic through ${p.handles.length} handles you drag (double-click the plot to add one).`,
-        keyframes: 'Keyframe timing: arrive at each keyframe at its handle\'s time; between keyframes the distance follows a monotone cubic.',
+        custom: `Custom: a piecewise cubic through the ${p.handles.length} handles you drag (double-click the plot to add one) that never overshoots them (Fritsch–Carlson): it goes down where they go down, and jumps where two share a time.`,
+        keyframes: 'Keyframe timing: arrive at each keyframe at its handle\'s time; in between, the distance follows a piecewise cubic that never overshoots the handles.',
       }[p.kind];
       const c = d.check;
       const mark = (ok: boolean) => (ok ? 'yes' : 'NO');

@@ -403,7 +403,7 @@ function formula(d: Derived): string {
   if (p.kind === 'parabolic') return `Parabolic ease: vMax = 2 / (1 + t2 − t1) = 2 / (1 + ${fmt(p.t2, 3)} − ${fmt(p.t1, 3)}) = ${fmt(2 / (1 + p.t2 - p.t1), 4)}; ${now}`;
   if (p.kind === 'sine') return `Sine ease, t1 = ${fmt(p.t1, 3)}, t2 = ${fmt(p.t2, 3)}; ${now}`;
   if (p.kind === 'uniform') return `Uniform: s(t) = t, v(t) = 1; ${now}`;
-  if (p.kind === 'custom') return `Custom: a monotone cubic through ${p.handles.length} handles (double-click the plot to add one); ${now}`;
+  if (p.kind === 'custom') return `Custom: a piecewise cubic through the ${p.handles.length} handles that never overshoots them (double-click the plot to add one); ${now}`;
   return `Keyframe timing: keyframe k is reached at its handle's time; ${now}`;
 }
 
@@ -733,7 +733,13 @@ keyBody.addEventListener('click', (e) => {
 const on = (id: string, event: string, fn: (el: HTMLInputElement & HTMLSelectElement) => void) =>
   $(id).addEventListener(event, (e) => fn(e.currentTarget as HTMLInputElement & HTMLSelectElement));
 
-on('curve-type', 'change', (el) => dispatch({ type: 'curveType', value: el.value as Doc['curve']['type'] }));
+on('curve-type', 'change', (el) => {
+  const before = store.doc.keyframes;
+  dispatch({ type: 'curveType', value: el.value as Doc['curve']['type'] });
+  if (el.value === 'graph' && store.doc.keyframes !== before) {
+    showMessage('A graph y = f(x) puts its keyframes on f, so your keyframes were replaced: Undo brings them back.', true);
+  }
+});
 on('ends', 'change', (el) => dispatch({ type: 'ends', value: el.value as 'duplicate' | 'reflect' }));
 on('closed', 'change', (el) => dispatch({ type: 'closed', value: el.checked }));
 /**
@@ -869,7 +875,32 @@ $('copy-link').addEventListener('click', () => {
 
 $('export-css').addEventListener('click', () => download(fileName(store.doc, 'css'), 'text/css', cssAnimation(derive(store.doc))));
 $('export-png').addEventListener('click', () => {
-  const canvas = $<HTMLCanvasElement>('curve');
+  // The canvas as drawn, on an opaque background, with the keyframes it does not draw itself (on screen
+  // they are the buttons over it).
+  const shown = $<HTMLCanvasElement>('curve');
+  const canvas = document.createElement('canvas');
+  canvas.width = shown.width;
+  canvas.height = shown.height;
+  const ctx = canvas.getContext('2d')!;
+  ctx.fillStyle = '#fcfdfe';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.drawImage(shown, 0, 0);
+  const frame = session.curveFrame;
+  if (frame) {
+    const dpr = shown.width / Math.max(1, shown.clientWidth);
+    const keys = store.doc.keyframes;
+    const radius = (keys.length > 40 ? 4.5 : 8) * dpr;
+    ctx.lineWidth = 2 * dpr;
+    ctx.strokeStyle = COLORS.ink;
+    ctx.fillStyle = '#ffffff';
+    for (const k of keys) {
+      const [x, y] = frame.toScreen(k[0], k[1]);
+      ctx.beginPath();
+      ctx.arc(x * dpr, y * dpr, radius, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
+  }
   canvas.toBlob((blob) => {
     if (!blob) { showMessage('The canvas could not be turned into a PNG.'); return; }
     const a = document.createElement('a');

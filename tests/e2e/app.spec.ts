@@ -430,3 +430,11 @@ test('Copy link in a lesson copies the step; an odd lesson address opens the nea
     await expect(page).toHaveURL(new RegExp(`#lesson/${step}$`));
   }
 });
+
+test('switching to a graph y = f(x) says the keyframes were replaced, and Undo brings them back', async ({ page }) => {
+  await page.getByLabel('Curve type').selectOption('graph');
+  await expect(page.getByRole('alert')).toContainText('your keyframes were replaced: Undo brings them back');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('p2 x')).toHaveValue('4');
+  await expect(page.getByLabel('Curve type')).toHaveValue('catmullRom');
+});

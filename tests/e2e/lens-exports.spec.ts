@@ -143,4 +143,22 @@ test('Export PNG: the curve canvas as a PNG file', async ({ page }) => {
   expect(name).toMatch(/\.png$/);
   expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   expect(bytes.length).toBeGreaterThan(5000);
+  // Opaque, and the keyframes are in it: p0's centre is white, ringed with ink, where its button sits.
+  const pixels = await page.evaluate(async (b64) => {
+    const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const shown = document.getElementById('curve') as HTMLCanvasElement;
+    const dpr = img.width / shown.clientWidth;
+    const handle = document.querySelector<HTMLElement>('.handle[aria-label="Keyframe p0"]')!;
+    const x = Math.round(parseFloat(handle.style.left) * dpr), y = Math.round(parseFloat(handle.style.top) * dpr);
+    const at = (px: number, py: number) => Array.from(ctx.getImageData(px, py, 1, 1).data);
+    const ring = [...Array(12).keys()].map((i) => at(x + i, y)).find((p) => p[0]! < 100);
+    return { corner: at(1, 1), centre: at(x, y), ring: ring ?? null };
+  }, Buffer.from(bytes).toString('base64'));
+  expect(pixels.corner[3]).toBe(255);
+  expect(pixels.centre).toEqual([255, 255, 255, 255]);
+  expect(pixels.ring).not.toBeNull();
 });
