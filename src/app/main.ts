@@ -700,8 +700,11 @@ function renderKeyframesList(d: Derived): void {
       const input = tr.cells[axis + 1]!.firstElementChild as HTMLInputElement;
       input.setAttribute('aria-label', `${label} ${axis === 0 ? 'x' : 'y'}`);
       input.disabled = !editable;
-      const v = String(Number(k[axis].toFixed(6)));
+      // Four decimals fit the field (a drag makes many more); the full value is in the tooltip.
+      const v = String(Number(k[axis].toFixed(4)));
       if (document.activeElement !== input && input.value !== v) input.value = v;
+      const full = String(k[axis]);
+      if (input.title !== full) input.title = full;
     }
     const del = tr.cells[3]!.firstElementChild as HTMLButtonElement;
     del.setAttribute('aria-label', `Remove ${label}`);

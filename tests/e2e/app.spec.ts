@@ -408,7 +408,7 @@ test('a reload straight after an edit keeps the edit', async ({ page }) => {
   await page.keyboard.press('Shift+ArrowUp');
   const y = await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { keyframes: number[][] } } } }).__arcpace.store().doc.keyframes[1]![1]!);
   await page.reload();
-  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeCloseTo(y, 6);
+  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeCloseTo(y, 4);
   // The address is brought up to date too.
   await expect.poll(() => page.url()).not.toBe(first);
   // No "Opened the document in the link" either: the link and the saved work agree.

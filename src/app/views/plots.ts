@@ -4,18 +4,27 @@
  */
 import type { Derived } from '../derive.js';
 import { speedSeries } from '../derive.js';
-import { COLORS, fmt, plotFrame, surface } from './canvas.js';
+import { COLORS, fmt, niceStep, plotFrame, surface } from './canvas.js';
 
 export type PlotFrame = ReturnType<typeof plotFrame>;
 
-function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, lo: number, hi: number, yLabel: string, ticks: number[]): void {
+/** Round values from lo to hi, about `target` of them (0 among them when it is in range), and their decimals. */
+function niceTicks(lo: number, hi: number, target = 3): { values: number[]; digits: number } {
+  const step = niceStep(hi - lo, target);
+  const values: number[] = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) values.push(Math.abs(v) < 1e-9 * step ? 0 : v);
+  return { values, digits: Math.max(0, -Math.floor(Math.log10(step) + 1e-9)) };
+}
+
+function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, lo: number, hi: number, yLabel: string, ticks: number[] | { values: number[]; digits: number }): void {
   ctx.strokeStyle = COLORS.grid;
   ctx.fillStyle = COLORS.muted;
   ctx.font = '11px system-ui, sans-serif';
   ctx.lineWidth = 1;
-  for (const v of ticks) {
+  const list = Array.isArray(ticks) ? ticks : ticks.values;
+  for (const v of list) {
     ctx.beginPath(); ctx.moveTo(f.x(0), f.y(v)); ctx.lineTo(f.x(1), f.y(v)); ctx.stroke();
-    ctx.fillText(fmt(v, v % 1 === 0 ? 0 : 1), 4, f.y(v) + 4);
+    ctx.fillText(fmt(v, Array.isArray(ticks) ? (v % 1 === 0 ? 0 : 1) : ticks.digits), 4, f.y(v) + 4);
   }
   for (let i = 0; i <= 4; i++) {
     const t = i / 4;
@@ -81,7 +90,8 @@ export function drawVelocity(canvas: HTMLCanvasElement, d: Derived, timeFraction
     if (Number.isFinite(v[i])) { hi = Math.max(hi, v[i]! * 1.1); lo = Math.min(lo, v[i]!); }
   }
   const f = plotFrame(width, height, lo, hi, { l: 34, r: 10, t: 8, b: 18 });
-  axes(ctx, f, lo, hi, 'v(t)  velocity', [0, 1]);
+  // Labels spaced for the plot's range: a spiky custom profile can reach far above 1.
+  axes(ctx, f, lo, hi, 'v(t)  velocity', niceTicks(lo, hi, Math.max(2, Math.floor((height - 26) / 28))));
   ctx.strokeStyle = COLORS.seg0;
   ctx.lineWidth = 2;
   ctx.beginPath();
@@ -100,7 +110,7 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, d: Derived, timeFractio
   for (const s of [a, b]) for (const v of s) hi = Math.max(hi, v);
   hi = hi > 0 ? hi * 1.1 : 1;
   const f = plotFrame(width, height, 0, hi, { l: 40, r: 10, t: 8, b: 18 });
-  axes(ctx, f, 0, hi, 'speed (units/s) over time', [0, Number((hi / 2).toPrecision(2))]);
+  axes(ctx, f, 0, hi, 'speed (units/s) over time', niceTicks(0, hi, Math.max(2, Math.floor((height - 26) / 28))));
   for (const [s, color] of [[a, COLORS.wseg], [b, COLORS.wspd]] as const) {
     ctx.strokeStyle = color;
     ctx.lineWidth = 2;
