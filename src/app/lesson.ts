@@ -135,7 +135,18 @@ function profileButtons(api: LessonApi, options: { label: string; apply: (d: Doc
   wrap.className = 'lesson-buttons';
   wrap.setAttribute('role', 'group');
   wrap.setAttribute('aria-label', 'Profiles to try');
-  for (const o of options) wrap.append(button(o.label, () => api.dispatch({ type: 'load', doc: o.apply(api.store().doc) })));
+  // The button of the profile on show is pressed (aria-pressed, styled), so the class can see which it is.
+  const same = (o: { apply: (d: Doc) => Doc }) => {
+    const doc = api.store().doc;
+    return JSON.stringify(o.apply(doc).profile) === JSON.stringify(doc.profile);
+  };
+  const buttons = options.map((o) => button(o.label, () => {
+    api.dispatch({ type: 'load', doc: o.apply(api.store().doc) });
+    mark();
+  }));
+  const mark = () => buttons.forEach((b, i) => b.setAttribute('aria-pressed', String(same(options[i]!))));
+  mark();
+  wrap.append(...buttons);
   return [wrap];
 }
 

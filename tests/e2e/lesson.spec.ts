@@ -186,7 +186,10 @@ test('step 8: uniform, then parabolic ease with draggable t1 and t2 and live vMa
   expect(t1).toBeGreaterThan(0.3);
   await expect(val(page, 't1')).toHaveText(t1.toFixed(3));
   await expect(val(page, 'vmax')).toHaveText(f4(parabolicEase(t1, t2).vMax));
+  await expect(page.getByRole('button', { name: 'Parabolic ease' })).toHaveAttribute('aria-pressed', 'true');
   await page.getByRole('button', { name: 'Uniform' }).click();
+  await expect(page.getByRole('button', { name: 'Uniform' })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByRole('button', { name: 'Parabolic ease' })).toHaveAttribute('aria-pressed', 'false');
   await expect(page.locator('#lesson-text')).toContainText('s(t) = t');
   await expect(val(page, 'v')).toHaveText('1.0000');
 });

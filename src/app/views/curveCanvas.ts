@@ -112,14 +112,20 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     ctx.lineWidth = 2.5;
     ctx.beginPath(); ctx.arc(x, y, 8, 0, Math.PI * 2); ctx.stroke();
   }
-  // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables.
-  ctx.beginPath();
-  for (let r = 0; r < rows; r += stride) {
-    const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
-    ctx.moveTo(x + 2.3, y);
-    ctx.arc(x, y, 2.3, 0, Math.PI * 2);
+  // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables. The
+  // dots shrink as they crowd (256 samples per segment would otherwise paint the curve black) and are left
+  // out below 3 px apart, where they could not be told apart anyway.
+  const spacing = (Math.max(table.totalLength, d.path.length) * frame.scale * stride) / Math.max(1, rows);
+  const radius = Math.max(0.8, Math.min(2.3, spacing * 0.18));
+  if (spacing >= 3 || ov.rows !== null) {
+    ctx.beginPath();
+    for (let r = 0; r < rows; r += stride) {
+      const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+      ctx.moveTo(x + radius, y);
+      ctx.arc(x, y, radius, 0, Math.PI * 2);
+    }
+    ctx.fill();
   }
-  ctx.fill();
 
   // Ghost trails: where each Watson is at equal time steps. Uneven spacing is the speed-control problem.
   const duration = d.doc.duration;
