@@ -385,7 +385,7 @@ function renderControls(d: Derived): void {
   notice.hidden = !noticeText;
   setText('notice', noticeText);
   const exactNote = d.path.method === 'exact' ? 'exact' : `sum of chords, ${fmt(d.path.length, 4)}`;
-  setText('stats', `${d.curve.segmentCount} segments · ${d.path.table.rows} rows per path table · length ${d.path.method === 'exact' ? fmt(d.path.length, 6) : exactNote}`);
+  setText('stats', `${d.curve.segmentCount} segment${d.curve.segmentCount === 1 ? '' : 's'} · ${d.path.table.rows} rows per path table · length ${d.path.method === 'exact' ? fmt(d.path.length, 6) : exactNote}`);
   // Profile guidelines, in words.
   const warnings = $('profile-warnings');
   const problems = d.check.problems;

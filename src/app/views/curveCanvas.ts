@@ -165,12 +165,42 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   // Keyframe labels (the handles themselves are DOM buttons).
   ctx.font = '600 13px system-ui, sans-serif';
   ctx.fillStyle = COLORS.ink;
-  const labelEvery = d.keyframes.length > 40 ? 10 * Math.ceil(d.keyframes.length / 400) : 1;
-  d.keyframes.forEach((k, i) => {
-    if (i % labelEvery !== 0) return;
-    const [x, y] = frame.toScreen(k[0], k[1]);
-    ctx.fillText(d.doc.curve.type === 'bezier' ? `b${i * 3}` : `p${i}`, x + 9, y - 9);
-  });
+  if (d.doc.curve.type === 'bezier') {
+    // Every control point, and the control polygon: each on-curve point b(3k) joined to the two points that
+    // pull the curve out of it and into the next, b(3k+1) and b(3k+2). Points the chain does not use are grey.
+    const all = d.doc.keyframes;
+    const used = Math.min(all.length, (d.keyframes.length - 1) * 3 + (d.doc.curve.closed ? 3 : 1));
+    const pairs = d.doc.curve.closed ? used : used - 1;
+    ctx.save();
+    ctx.strokeStyle = COLORS.muted;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    for (let i = 0; i < pairs; i++) {
+      if (i % 3 === 1) continue; // b(3k+1) to b(3k+2) is not a handle
+      const a = all[i]!, b = all[(i + 1) % used]!;
+      const [x0, y0] = frame.toScreen(a[0], a[1]), [x1, y1] = frame.toScreen(b[0], b[1]);
+      ctx.moveTo(x0, y0); ctx.lineTo(x1, y1);
+    }
+    ctx.stroke();
+    ctx.restore();
+    all.forEach((k, i) => {
+      const [x, y] = frame.toScreen(k[0], k[1]);
+      ctx.fillStyle = i < used ? COLORS.ink : COLORS.muted;
+      const text = i < used ? `b${i}` : `b${i} (unused)`;
+      // Near the right edge the label goes to the point's left, so it is not cut off.
+      const w = ctx.measureText(text).width;
+      ctx.fillText(text, x + 9 + w > width - 2 ? x - 9 - w : x + 9, y - 9);
+    });
+    ctx.fillStyle = COLORS.ink;
+  } else {
+    const labelEvery = d.keyframes.length > 40 ? 10 * Math.ceil(d.keyframes.length / 400) : 1;
+    d.keyframes.forEach((k, i) => {
+      if (i % labelEvery !== 0) return;
+      const [x, y] = frame.toScreen(k[0], k[1]);
+      ctx.fillText(`p${i}`, x + 9, y - 9);
+    });
+  }
 
   // The two Watsons, feet on the curve.
   const t = Math.min(time, duration * (1 - 1e-9));
