@@ -27,7 +27,7 @@ export interface Lens {
   relative: number;
   /** Error of the chosen method at each displayed table row's normalized s. */
   rowErrors: Float64Array;
-  /** (max − min) / mean of the measured frame-to-frame speed under the uniform profile at 60 frames per second. */
+  /** (max − min) / mean of the distance travelled per frame under the uniform profile, over `frames` frames. */
   ripple: number;
   frames: number;
   /** Colours of the curve pieces between consecutive exact points. */
@@ -108,7 +108,8 @@ export function lens(d: Derived): Lens {
   // each frame. Methods 2 and exact move along the curve, so that is arc length (the exact sAt of where the
   // method puts Watson; a straight line between frames would cut every bend and report a ripple that is not
   // there). Method 1 moves along the chords, where the straight line between frames is the distance.
-  const frames = Math.max(240, Math.round(d.doc.duration * 60));
+  // 60 frames a second, at least 240 and at most 3600 (a 600-second playback would be 36 000 lookups).
+  const frames = Math.min(3600, Math.max(240, Math.round(d.doc.duration * 60)));
   const onCurve = d.path.method !== 'lerp';
   const along = (s: number): number => {
     const at = d.path.paramAt(s);

@@ -144,8 +144,13 @@ function profileButtons(api: LessonApi, options: { label: string; apply: (d: Doc
     api.dispatch({ type: 'load', doc: o.apply(api.store().doc) });
     mark();
   }));
-  const mark = () => buttons.forEach((b, i) => b.setAttribute('aria-pressed', String(same(options[i]!))));
+  const mark = () => buttons.forEach((b, i) => {
+    const pressed = String(same(options[i]!));
+    if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
+  });
   mark();
+  // The page asks again at every render: undo, redo or a dragged handle change the profile too.
+  wrap.addEventListener('lesson-render', mark);
   wrap.append(...buttons);
   return [wrap];
 }
@@ -447,7 +452,6 @@ export const STEPS: LessonStep[] = [
 
 export const STEP_COUNT = STEPS.length;
 
-/** Step number (1-based) from a location hash, or null when the hash is not a lesson. */
 /**
  * The step a hash asks for: #lesson/N, clamped to 1 … STEP_COUNT; #lesson, or #lesson/ followed by anything
  * that is not a whole number, is step 1. Any other hash is no lesson (null).

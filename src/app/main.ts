@@ -7,8 +7,10 @@ import { derive, measuredSpeed, type Derived } from './derive.js';
 import { cssAnimation } from './exports.js';
 import { lens, samplesNeeded, VIRIDIS } from './lens.js';
 import { STEPS, STEP_COUNT, renderBlocks, stepFromHash, type LessonApi, type LessonStep } from './lesson.js';
-import { initialStore, reduce, type Action, type Edit, type Store } from './reduce.js';
-import { decodeFromUrl, defaultDoc, encodeForUrl, parseDocument, serialize, type Doc, type Parsed, type Point, type PresetName } from './state.js';
+import { initialStore, reduce, samplesPerSegmentCap, type Action, type Edit, type Store } from './reduce.js';
+import {
+  LIMITS, decodeFromUrl, defaultDoc, encodeForUrl, parseDocument, serialize, type Doc, type Parsed, type Point, type PresetName,
+} from './state.js';
 import { COLORS, fmt, type Frame } from './views/canvas.js';
 import { drawCurve } from './views/curveCanvas.js';
 import { drawProfile, drawSpeedPlot, drawVelocity, type PlotFrame } from './views/plots.js';
@@ -38,6 +40,8 @@ const session = {
   lesson: null as { step: number; saved: Store; rows: number } | null,
   lensOn: false,
   lensEps: 1e-3,
+  /** The s the Lookup panel follows when it follows Watson (as last rendered). */
+  followS: 0,
 };
 
 function startingDocument(): { doc: Doc; message: string | null; displaced: Doc | null; staleUrl?: boolean } {
@@ -46,7 +50,7 @@ function startingDocument(): { doc: Doc; message: string | null; displaced: Doc 
   let own: string | null = null;
   try { own = localStorage.getItem(OWN_URL_KEY); } catch { /* storage may be blocked */ }
   // The address holds the copy this browser last put there: the saved work is as new or newer.
-  if (param && param === own && localStorageHas()) return { ...stored, displaced: null, staleUrl: true };
+  if (param && param === own && localStorageHas() && stored.message === null) return { ...stored, displaced: null, staleUrl: true };
   if (param) {
     const parsed = decodeFromUrl(param);
     if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: null };
@@ -114,13 +118,13 @@ function save(doc: Doc): void {
  * A message above the page: a confirmation (ok) goes after 4 s; an error stays until it is dismissed or the
  * document changes (the user has moved on), so it cannot be missed but does not linger.
  */
-function showMessage(text: string, ok = false): void {
+function showMessage(text: string, ok = false, sticky = false): void {
   const el = $('message');
   $('message-text').textContent = text;
   el.className = ok ? 'ok' : '';
   el.hidden = false;
   window.clearTimeout(messageTimer);
-  if (ok) messageTimer = window.setTimeout(hideMessage, 4000);
+  if (ok && !sticky) messageTimer = window.setTimeout(hideMessage, 4000);
 }
 function hideMessage(): void {
   window.clearTimeout(messageTimer);
@@ -170,6 +174,7 @@ function render(d: Derived): void {
   const time = session.time;
   const lookupS = doc.lookup ?? d.controlled.sAt(Math.min(time, doc.duration * (1 - 1e-9)));
   // Following Watson, the field shows the s being looked up.
+  session.followS = lookupS;
   if (doc.lookup === null) setValue('lookup-s', lookupS.toFixed(4));
   const step = currentStep();
   const lesson = session.lesson;
@@ -288,6 +293,7 @@ function renderLesson(d: Derived, step: LessonStep | null): void {
   if (slider && document.activeElement !== slider) slider.value = String(d.doc.samplesPerSegment);
   const time = Math.min(1, session.time / d.doc.duration);
   renderBlocks($('lesson-text'), step.text(d, { time, rows: session.lesson.rows }));
+  for (const el of $('lesson-controls').children) el.dispatchEvent(new Event('lesson-render'));
 }
 
 $('lesson-toggle').addEventListener('click', () => (session.lesson ? leaveLesson() : goToStep(1)));
@@ -310,6 +316,7 @@ function renderLens(d: Derived, L: ReturnType<typeof lens> | null): void {
   setText('lens-rel', e(L.relative));
   setText('lens-mean', e(L.meanError));
   setText('lens-ripple', fmt(100 * L.ripple, 3));
+  setText('lens-ripple-note', `(uniform profile, ${L.frames} equal time steps)`);
   $('lens-ripple').dataset.for = `${d.doc.method} ${d.doc.samplesPerSegment}`;
   setText('lens-legend-hi', e(L.maxError));
   const apply = $<HTMLButtonElement>('lens-apply');
@@ -518,11 +525,13 @@ handleLayer.addEventListener('pointerdown', (e) => {
   // can still be grabbed, instead of leaving the view.
   const canvas = $<HTMLCanvasElement>('curve');
   const frame = session.curveFrame!;
+  // A keyframe already outside (typed there) may stay where it is: the bounds include where it starts.
   const [left, top] = frame.toWorld(8, 8), [right, bottom] = frame.toWorld(canvas.clientWidth - 8, canvas.clientHeight - 8);
-  const within = (v: number, a: number, b: number) => Math.min(Math.max(v, Math.min(a, b)), Math.max(a, b));
+  const within = (v: number, a: number, b: number, start: number) =>
+    Math.min(Math.max(v, Math.min(a, b, start)), Math.max(a, b, start));
   gesture(el, e, (dx, dy) => ({
     type: 'moveKeyframe', index: i,
-    point: [within(k[0] + dx / scale, left, right), within(k[1] - dy / scale, top, bottom)],
+    point: [within(k[0] + dx / scale, left, right, k[0]), within(k[1] - dy / scale, top, bottom, k[1])],
   }));
 });
 
@@ -750,36 +759,37 @@ on('closed', 'change', (el) => dispatch({ type: 'closed', value: el.checked }));
  * at once, even while it has focus, and a note says when that is not what was typed. Text that is not a
  * number changes nothing and is named.
  */
-function numberField(id: string, label: string, used: () => number | null, toAction: (v: number) => Action): void {
+function numberField(id: string, label: string, used: () => number, allowed: () => string, toAction: (v: number) => Action): void {
   on(id, 'change', (el) => {
     const typed = el.value.trim();
     const v = Number(typed);
     if (typed === '' || !Number.isFinite(v)) {
-      const kept = used();
-      if (kept !== null) el.value = String(kept);
-      showMessage(`${label} must be a number${kept !== null ? `; kept ${kept}` : ''}.`);
+      el.value = String(used());
+      showMessage(`${label} must be a number; kept ${used()}.`);
       return;
     }
     dispatch(toAction(v));
     const now = used();
-    if (now === null) return;
     el.value = String(now);
-    if (now !== v) showMessage(`${label}: ${typed} is out of range, so ${now} is used.`, true);
+    if (now !== v) showMessage(`${label} takes ${allowed()}: ${typed} became ${now}.`, true);
   });
 }
-numberField('spp', 'Samples per segment', () => store.doc.samplesPerSegment, (v) => ({ type: 'samplesPerSegment', value: v }));
+numberField('spp', 'Samples per segment', () => store.doc.samplesPerSegment,
+  () => `a whole number from 1 to ${samplesPerSegmentCap(store.doc)}`,
+  (v) => ({ type: 'samplesPerSegment', value: v }));
 on('spp-range', 'input', (el) => dispatch({ type: 'samplesPerSegment', value: Number(el.value) }));
 on('segment-ends', 'change', (el) => dispatch({ type: 'segmentEnds', value: el.checked }));
 on('method', 'change', (el) => dispatch({ type: 'method', value: el.value as Doc['method'] }));
 on('profile-kind', 'change', (el) => dispatch({ type: 'profileKind', value: el.value as Doc['profile']['kind'] }));
-numberField('duration', 'Duration', () => store.doc.duration, (v) => ({ type: 'duration', value: v }));
+numberField('duration', 'Duration', () => store.doc.duration, () => `${LIMITS.durationMin} to ${LIMITS.duration} seconds`, (v) => ({ type: 'duration', value: v }));
 on('loop', 'change', (el) => dispatch({ type: 'loop', value: el.checked }));
 on('lookup-s', 'input', (el) => {
   const v = Number(el.value);
   if (el.value.trim() !== '' && Number.isFinite(v)) dispatch({ type: 'lookup', value: v });
 });
 // Live while typing (above); when the field is left or Enter is pressed, it shows the s in use.
-numberField('lookup-s', 'Look up arc length', () => store.doc.lookup, (v) => ({ type: 'lookup', value: v }));
+numberField('lookup-s', 'Look up arc length', () => store.doc.lookup ?? Number(session.followS.toFixed(4)), () => 'an s from 0 to 1',
+  (v) => ({ type: 'lookup', value: v }));
 on('follow', 'change', (el) => dispatch({ type: 'lookup', value: el.checked ? null : Number(store.doc.lookup ?? derive(store.doc).controlled.sAt(session.time).toFixed(4)) }));
 on('preset', 'change', (el) => {
   if (!el.value) return;
@@ -818,8 +828,9 @@ window.addEventListener('keydown', (e) => {
   if ((e.ctrlKey || e.metaKey) && !typing && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
     e.preventDefault();
     dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
-  } else if (e.key === ' ' && !target.closest('input, select, textarea, button, a, [contenteditable]')) {
-    // Space plays and pauses, except where it already means something (ticking a box, pressing a button).
+  } else if (e.key === ' ' && !target.closest('input:not([type=range]), select, textarea, button, a, [contenteditable]')) {
+    // Space plays and pauses (on the Time slider too), except where it already means something: ticking a
+    // box, pressing a button, typing.
     e.preventDefault();
     togglePlay();
   }
@@ -872,8 +883,8 @@ $('copy-link').addEventListener('click', () => {
   const text = url.toString();
   navigator.clipboard?.writeText(text).then(
     () => showMessage(step ? `Link copied: it opens step ${step} of the lesson.` : 'Link copied: it opens this exact document.', true),
-    () => showMessage(`Copy this link: ${text}`, true),
-  ) ?? showMessage(`Copy this link: ${text}`, true);
+    () => showMessage(`Copy this link: ${text}`, true, true),
+  ) ?? showMessage(`Copy this link: ${text}`, true, true);
 });
 
 $('export-css').addEventListener('click', () => download(fileName(store.doc, 'css'), 'text/css', cssAnimation(derive(store.doc))));

@@ -50,6 +50,11 @@ export type Action =
   | { type: 'dragCommit' }
   | { type: 'dragCancel' };
 
+/** The most samples per segment a document may ask for: at most LIMITS.rows table rows, segments × (n + 1). */
+export function samplesPerSegmentCap(doc: Doc): number {
+  return Math.max(1, Math.min(LIMITS.samplesPerSegment, Math.floor(LIMITS.rows / doc.keyframes.length) - 1));
+}
+
 export function initialStore(doc: Doc): Store {
   return { doc, past: [], future: [], dragStart: null };
 }
@@ -157,9 +162,7 @@ export function edit(doc: Doc, e: Edit): Doc {
       if (doc.curve.closed === e.value || doc.curve.type === 'graph') return doc;
       return withTimes({ ...doc, curve: { ...doc.curve, closed: e.value } });
     case 'samplesPerSegment': {
-      // At most LIMITS.rows table rows: segments × (n + 1) ≤ rows.
-      const cap = Math.max(1, Math.min(LIMITS.samplesPerSegment, Math.floor(LIMITS.rows / doc.keyframes.length) - 1));
-      const v = clamp(Math.round(e.value), 1, cap);
+      const v = clamp(Math.round(e.value), 1, samplesPerSegmentCap(doc));
       return !finite(e.value) || v === doc.samplesPerSegment ? doc : { ...doc, samplesPerSegment: v };
     }
     case 'segmentEnds':
@@ -207,7 +210,7 @@ export function edit(doc: Doc, e: Edit): Doc {
     }
     case 'duration': {
       if (!finite(e.value)) return doc;
-      const v = clamp(e.value, 0.5, LIMITS.duration);
+      const v = clamp(e.value, LIMITS.durationMin, LIMITS.duration);
       return v === doc.duration ? doc : { ...doc, duration: v };
     }
     case 'loop':

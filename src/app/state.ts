@@ -29,7 +29,7 @@ export interface Doc {
   view: View;
 }
 
-export const LIMITS = { keyframes: 2000, coordinate: 1e6, samplesPerSegment: 4096, handles: 64, title: 120, duration: 600, rows: 200_000 } as const;
+export const LIMITS = { keyframes: 2000, coordinate: 1e6, samplesPerSegment: 4096, handles: 64, title: 120, durationMin: 0.5, duration: 600, rows: 200_000 } as const;
 
 export const LECTURE_KEYFRAMES: Point[] = [[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]];
 
@@ -260,7 +260,7 @@ export function validateDocument(input: unknown): Doc {
     segmentEnds: bool(d.segmentEnds, 'segmentEnds'),
     method: oneOf(d.method, 'method', ['lerp', 'spline', 'exact'] as const),
     profile: { kind: oneOf(p.kind, 'profile.kind', ['uniform', 'parabolic', 'sine', 'custom', 'keyframes'] as const), t1, t2, handles, times },
-    duration: num(d.duration, 'duration', 0.5, LIMITS.duration),
+    duration: num(d.duration, 'duration', LIMITS.durationMin, LIMITS.duration),
     loop: bool(d.loop, 'loop'),
     lookup,
     view,

@@ -336,6 +336,13 @@ test('Space ticks a focused checkbox instead of starting playback; elsewhere it 
   await loop.focus();
   await page.keyboard.press(' ');
   await expect(loop).not.toBeChecked();
+  // The keydown handler runs at once, so playback would already be on if Space had reached it.
+  expect(await page.evaluate(() => (window as unknown as { __arcpace: { session: { playing: boolean } } }).__arcpace.session.playing)).toBe(false);
+  // On the Time slider Space still plays.
+  await page.getByRole('slider', { name: 'Time' }).focus();
+  await page.keyboard.press(' ');
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await page.keyboard.press(' ');
   await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
   await page.locator('h1').click();
   await page.keyboard.press(' ');
@@ -349,7 +356,7 @@ test('number fields show the value in use: out of range is clamped and said, not
   await spp.fill('100000');
   await spp.press('Enter');
   await expect(spp).toHaveValue('4096');
-  await expect(page.getByRole('alert')).toContainText('Samples per segment: 100000 is out of range, so 4096 is used.');
+  await expect(page.getByRole('alert')).toContainText('Samples per segment takes a whole number from 1 to 4096: 100000 became 4096.');
   await expect(page.locator('#row-count')).toHaveText(`${4 * 4097} rows`);
   await spp.fill('');
   await spp.press('Enter');
@@ -359,6 +366,7 @@ test('number fields show the value in use: out of range is clamped and said, not
   await duration.fill('0');
   await duration.press('Enter');
   await expect(duration).toHaveValue('0.5');
+  await expect(page.getByRole('alert')).toContainText('Duration takes 0.5 to 600 seconds: 0 became 0.5.');
   await expect(page.locator('#time-out')).toHaveText('0.00 s / 0.50 s');
   const lookup = page.getByLabel('Look up arc length');
   await lookup.fill('2');
@@ -404,15 +412,23 @@ test('a reload straight after an edit keeps the edit', async ({ page }) => {
   // The address bar now carries this first edit…
   await expect(page).toHaveURL(/[?&]doc=/);
   const first = page.url();
-  // …and a second edit, reloaded at once, must not lose out to that older copy.
-  await page.keyboard.press('Shift+ArrowUp');
-  const y = await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { keyframes: number[][] } } } }).__arcpace.store().doc.keyframes[1]![1]!);
-  await page.reload();
-  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeCloseTo(y, 4);
+  const firstY = Number(await page.getByLabel('p1 y').inputValue());
+  // …and a second edit, reloaded in the same task (before the address's 150 ms update can run), must not
+  // lose out to that older copy.
+  await Promise.all([
+    page.waitForEvent('load'),
+    page.evaluate(() => {
+      document.querySelector('.handle[aria-label="Keyframe p1"]')!.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowUp', shiftKey: true, bubbles: true }));
+      location.reload();
+    }).catch(() => { /* the reload ends the evaluation */ }),
+  ]);
+  const saved = await page.evaluate(() => (JSON.parse(localStorage.getItem('arcpace.document.v1')!) as { keyframes: number[][] }).keyframes[1]![1]!);
+  expect(saved - firstY).toBeGreaterThan(0.1);
+  // No "Opened the document in the link, Undo brings back…": the address held this browser's own copy.
+  expect(await page.getByRole('alert').isHidden()).toBe(true);
+  await expect.poll(async () => Number(await page.getByLabel('p1 y').inputValue())).toBeCloseTo(saved, 3);
   // The address is brought up to date too.
   await expect.poll(() => page.url()).not.toBe(first);
-  // No "Opened the document in the link" either: the link and the saved work agree.
-  await expect(page.getByRole('alert')).toBeHidden();
 });
 
 test('Copy link in a lesson copies the step; an odd lesson address opens the nearest step and names it', async ({ page, context }) => {

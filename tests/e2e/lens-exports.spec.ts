@@ -155,7 +155,8 @@ test('Export PNG: the curve canvas as a PNG file', async ({ page }) => {
     const handle = document.querySelector<HTMLElement>('.handle[aria-label="Keyframe p0"]')!;
     const x = Math.round(parseFloat(handle.style.left) * dpr), y = Math.round(parseFloat(handle.style.top) * dpr);
     const at = (px: number, py: number) => Array.from(ctx.getImageData(px, py, 1, 1).data);
-    const ring = [...Array(12).keys()].map((i) => at(x + i, y)).find((p) => p[0]! < 100);
+    // The ink ring (#1d232b: every channel dark, unlike the blue or pink curve) within 12 CSS px of the centre.
+    const ring = [...Array(Math.ceil(12 * dpr)).keys()].map((i) => at(x + i, y)).find((p) => p[0]! < 100 && p[1]! < 100 && p[2]! < 100);
     return { corner: at(1, 1), centre: at(x, y), ring: ring ?? null };
   }, Buffer.from(bytes).toString('base64'));
   expect(pixels.corner[3]).toBe(255);

@@ -114,10 +114,11 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   }
   // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables. The
   // dots shrink as they crowd (256 samples per segment would otherwise paint the curve black) and are left
-  // out below 3 px apart, where they could not be told apart anyway.
+  // out below 3 px apart, where they could not be told apart anyway (except where a lesson step is about
+  // the samples themselves).
   const spacing = (Math.max(table.totalLength, d.path.length) * frame.scale * stride) / Math.max(1, rows);
   const radius = Math.max(0.8, Math.min(2.3, spacing * 0.18));
-  if (spacing >= 3 || ov.rows !== null) {
+  if (spacing >= 3 || ov.rows !== null || ov.chords) {
     ctx.beginPath();
     for (let r = 0; r < rows; r += stride) {
       const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
@@ -165,7 +166,10 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   // Keyframe labels (the handles themselves are DOM buttons).
   ctx.font = '600 13px system-ui, sans-serif';
   ctx.fillStyle = COLORS.ink;
-  if (d.doc.curve.type === 'bezier') {
+  const labelEvery = (n: number) => (n > 40 ? 10 * Math.ceil(n / 400) : 1);
+  // A Bézier chain of too few points is drawn as a polyline (see derive): then it has no control polygon.
+  const chain = d.doc.curve.type === 'bezier' && d.doc.keyframes.length >= (d.doc.curve.closed ? 3 : 4);
+  if (chain) {
     // Every control point, and the control polygon: each on-curve point b(3k) joined to the two points that
     // pull the curve out of it and into the next, b(3k+1) and b(3k+2). Points the chain does not use are grey.
     const all = d.doc.keyframes;
@@ -176,7 +180,7 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     ctx.lineWidth = 1;
     ctx.setLineDash([4, 3]);
     ctx.beginPath();
-    for (let i = 0; i < pairs; i++) {
+    for (let i = 0; i < pairs && all.length <= 400; i++) {
       if (i % 3 === 1) continue; // b(3k+1) to b(3k+2) is not a handle
       const a = all[i]!, b = all[(i + 1) % used]!;
       const [x0, y0] = frame.toScreen(a[0], a[1]), [x1, y1] = frame.toScreen(b[0], b[1]);
@@ -184,7 +188,9 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     }
     ctx.stroke();
     ctx.restore();
+    const every = labelEvery(all.length);
     all.forEach((k, i) => {
+      if (i % every !== 0 && i < used) return;
       const [x, y] = frame.toScreen(k[0], k[1]);
       ctx.fillStyle = i < used ? COLORS.ink : COLORS.muted;
       const text = i < used ? `b${i}` : `b${i} (unused)`;
@@ -194,11 +200,12 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     });
     ctx.fillStyle = COLORS.ink;
   } else {
-    const labelEvery = d.keyframes.length > 40 ? 10 * Math.ceil(d.keyframes.length / 400) : 1;
+    const every = labelEvery(d.keyframes.length);
+    const name = d.doc.curve.type === 'bezier' ? 'b' : 'p';
     d.keyframes.forEach((k, i) => {
-      if (i % labelEvery !== 0) return;
+      if (i % every !== 0) return;
       const [x, y] = frame.toScreen(k[0], k[1]);
-      ctx.fillText(`p${i}`, x + 9, y - 9);
+      ctx.fillText(`${name}${i}`, x + 9, y - 9);
     });
   }
 
