@@ -19,6 +19,11 @@ import { SampleTableView, renderLookup } from './views/sampleTable.js';
 const STORAGE_KEY = 'arcpace.document.v1';
 /** Where this browser notes the last document it put in the address bar. */
 const OWN_URL_KEY = `${STORAGE_KEY}.url`;
+/**
+ * The work a shared link displaced, oldest first (at most 10): kept in storage, not only in memory, so that
+ * Undo still brings it back after a reload. An entry goes when it is the document again.
+ */
+const DISPLACED_KEY = `${STORAGE_KEY}.displaced`;
 /** Timers of the address-bar update and of a confirmation's fading (declared before the start-up uses them). */
 let saveTimer = 0;
 let messageTimer = 0;
@@ -44,25 +49,62 @@ const session = {
   followS: 0,
 };
 
-function startingDocument(): { doc: Doc; message: string | null; displaced: Doc | null; staleUrl?: boolean } {
+function startingDocument(): { doc: Doc; message: string | null; displaced: Doc[]; staleUrl?: boolean; note?: boolean; link?: string } {
   const param = new URLSearchParams(location.search).get('doc');
   const stored = fromStorage();
   let own: string | null = null;
   try { own = localStorage.getItem(OWN_URL_KEY); } catch { /* storage may be blocked */ }
   // The address holds the copy this browser last put there: the saved work is as new or newer.
-  if (param && param === own && localStorageHas() && stored.message === null) return { ...stored, displaced: null, staleUrl: true };
+  if (param && param === own && localStorageHas() && stored.message === null) {
+    return { ...stored, displaced: displacedWork(stored.doc), staleUrl: true };
+  }
   if (param) {
     const parsed = decodeFromUrl(param);
-    if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: null };
-    // A shared link opens its own document; the work saved in this browser, if it differs, stays one Undo away.
-    const differs = localStorageHas() && serialize(stored.doc) !== serialize(parsed.doc);
+    if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: displacedWork(stored.doc) };
+    // A shared link opens its own document; the work saved in this browser, if it differs, is kept aside
+    // (in storage too) and stays one Undo away.
+    const differs = localStorageHas() && stored.message === null && serialize(stored.doc) !== serialize(parsed.doc);
+    if (differs) keepDisplaced(stored.doc);
     return {
       doc: parsed.doc,
-      message: differs ? 'Opened the document in the link. Undo brings back the work saved in this browser.' : null,
-      displaced: differs ? stored.doc : null,
+      message: differs ? 'Opened the document in the link. Undo brings back the work saved in this browser (after a reload too).' : null,
+      displaced: displacedWork(parsed.doc),
+      note: true,
+      link: param,
     };
   }
-  return { ...stored, displaced: null };
+  const displaced = displacedWork(stored.doc);
+  return {
+    ...stored,
+    message: stored.message ?? (displaced.length ? 'Undo brings back the work you had before opening a shared link.' : null),
+    displaced,
+    note: stored.message === null,
+  };
+}
+
+function displacedList(): string[] {
+  try {
+    const list: unknown = JSON.parse(localStorage.getItem(DISPLACED_KEY) ?? '[]');
+    return Array.isArray(list) ? list.filter((x): x is string => typeof x === 'string') : [];
+  } catch { return []; }
+}
+
+function writeDisplaced(list: string[]): void {
+  try {
+    if (list.length) localStorage.setItem(DISPLACED_KEY, JSON.stringify(list.slice(-10)));
+    else localStorage.removeItem(DISPLACED_KEY);
+  } catch { /* quota or privacy mode */ }
+}
+
+function keepDisplaced(doc: Doc): void {
+  const text = serialize(doc);
+  writeDisplaced([...displacedList().filter((t) => t !== text), text]);
+}
+
+/** The displaced documents that can be read and differ from `current`, oldest first: the start of Undo. */
+function displacedWork(current: Doc): Doc[] {
+  const now = serialize(current);
+  return displacedList().filter((t) => t !== now).map((t) => parseDocument(t)).flatMap((p) => (p.ok ? [p.doc] : []));
 }
 
 function localStorageHas(): boolean {
@@ -81,8 +123,16 @@ function fromStorage(): { doc: Doc; message: string | null } {
 }
 
 const start = startingDocument();
-let store: Store = start.displaced ? { ...initialStore(start.doc), past: [start.displaced] } : initialStore(start.doc);
-if (start.message) showMessage(start.message, !!start.displaced);
+let store: Store = start.displaced.length ? { ...initialStore(start.doc), past: start.displaced } : initialStore(start.doc);
+if (start.message) showMessage(start.message, !!start.note);
+if (start.link) {
+  // The link's document is now this browser's: saved, and its address noted as this browser's own copy, so
+  // a reload (even straight after an edit) keeps working on it instead of opening the link afresh.
+  try {
+    localStorage.setItem(STORAGE_KEY, serialize(store.doc));
+    localStorage.setItem(OWN_URL_KEY, start.link);
+  } catch { /* storage may be blocked: the address still has it */ }
+}
 if (start.staleUrl) save(store.doc);
 
 function dispatch(action: Action): void {
@@ -100,7 +150,11 @@ function dispatch(action: Action): void {
 }
 
 function save(doc: Doc): void {
-  try { localStorage.setItem(STORAGE_KEY, serialize(doc)); } catch { /* quota or privacy mode: the URL still has it */ }
+  const text = serialize(doc);
+  try { localStorage.setItem(STORAGE_KEY, text); } catch { /* quota or privacy mode: the URL still has it */ }
+  // Displaced work that is the document again (brought back by Undo) no longer needs keeping aside.
+  const displaced = displacedList();
+  if (displaced.includes(text)) writeDisplaced(displaced.filter((t) => t !== text));
   // The address bar carries the document too, so a reload or a shared link restores it. Its update waits
   // for a pause in the edits (browsers limit how often it may change); the copy it writes is noted, so a
   // reload before the next update knows the address holds this browser's own older copy, not a shared link.
@@ -745,13 +799,33 @@ keyBody.addEventListener('click', (e) => {
 const on = (id: string, event: string, fn: (el: HTMLInputElement & HTMLSelectElement) => void) =>
   $(id).addEventListener(event, (e) => fn(e.currentTarget as HTMLInputElement & HTMLSelectElement));
 
-on('curve-type', 'change', (el) => {
+/**
+ * A select whose choice replaces work (a preset, or a curve type that may replace the keyframes): a closed
+ * select changes its value at every arrow key or typed letter, so a choice made from the keyboard waits
+ * for Enter (or for leaving the field, which puts the select back); a mouse or touch choice applies at once.
+ */
+function deliberateSelect(id: string, apply: (el: HTMLSelectElement) => void, current: () => string): void {
+  const el = $<HTMLSelectElement>(id);
+  el.title = 'Arrow keys choose, Enter applies';
+  let browsing = false;
+  el.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' && browsing) { browsing = false; e.preventDefault(); apply(el); return; }
+    if (e.key.startsWith('Arrow') || e.key === 'Home' || e.key === 'End' || e.key === 'PageUp' || e.key === 'PageDown' || e.key.length === 1) browsing = true;
+  });
+  el.addEventListener('pointerdown', () => { browsing = false; });
+  el.addEventListener('change', () => { if (!browsing) apply(el); });
+  el.addEventListener('blur', () => {
+    if (browsing) { browsing = false; el.value = current(); }
+  });
+}
+
+deliberateSelect('curve-type', (el) => {
   const before = store.doc.keyframes;
   dispatch({ type: 'curveType', value: el.value as Doc['curve']['type'] });
   if (el.value === 'graph' && store.doc.keyframes !== before) {
     showMessage('A graph y = f(x) puts its keyframes on f, so your keyframes were replaced: Undo brings them back.', true);
   }
-});
+}, () => store.doc.curve.type);
 on('ends', 'change', (el) => dispatch({ type: 'ends', value: el.value as 'duplicate' | 'reflect' }));
 on('closed', 'change', (el) => dispatch({ type: 'closed', value: el.checked }));
 /**
@@ -791,14 +865,14 @@ on('lookup-s', 'input', (el) => {
 numberField('lookup-s', 'Look up arc length', () => store.doc.lookup ?? Number(session.followS.toFixed(4)), () => 'an s from 0 to 1',
   (v) => ({ type: 'lookup', value: v }));
 on('follow', 'change', (el) => dispatch({ type: 'lookup', value: el.checked ? null : Number(store.doc.lookup ?? derive(store.doc).controlled.sAt(session.time).toFixed(4)) }));
-on('preset', 'change', (el) => {
+deliberateSelect('preset', (el) => {
   if (!el.value) return;
   // A preset or an import is the user's own document: leave the lesson first, so it is kept.
   if (session.lesson) leaveLesson();
   dispatch({ type: 'preset', name: el.value as PresetName });
   session.time = 0;
   el.value = '';
-});
+}, () => '');
 on('time', 'input', (el) => {
   session.time = Number(el.value);
   session.playing = false;

@@ -454,3 +454,51 @@ test('switching to a graph y = f(x) says the keyframes were replaced, and Undo b
   await expect(page.getByLabel('p2 x')).toHaveValue('4');
   await expect(page.getByLabel('Curve type')).toHaveValue('catmullRom');
 });
+
+test('work displaced by a shared link survives an edit and a reload: Undo still brings it back', async ({ page }) => {
+  // A link to another document (made here by choosing a preset and reading the address).
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
+  await expect(page).toHaveURL(/[?&]doc=/);
+  const link = page.url();
+  // This browser's own work: the lecture example with Method 1.
+  await openFresh(page);
+  await page.getByLabel('Method').selectOption('lerp');
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('arcpace.document.v1') ?? '')).toContain('"lerp"');
+  await page.goto(link);
+  await expect(page.getByRole('alert')).toContainText('Undo brings back the work saved in this browser');
+  await page.getByLabel('Method').selectOption('exact');
+  await expect(page).toHaveURL(/[?&]doc=/);
+  await page.reload();
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('Method')).toHaveValue('lerp');
+  await expect(page.getByLabel('p2 x')).toHaveValue('4');
+  // Back to one's own work, nothing is kept aside any more.
+  await expect.poll(() => page.evaluate(() => localStorage.getItem('arcpace.document.v1.displaced'))).toBeNull();
+});
+
+test('from the keyboard, Preset and Curve type apply on Enter, not at every arrow key', async ({ page }) => {
+  const preset = page.getByRole('combobox', { name: 'Preset' });
+  await preset.focus();
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  // Browsing past 'Lecture example' to 'cos(x)' has loaded nothing yet.
+  expect(await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { past: unknown[] } } }).__arcpace.store().past.length)).toBe(0);
+  await page.keyboard.press('Enter');
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('Curve type')).toHaveValue('catmullRom');
+  const type = page.getByLabel('Curve type');
+  await type.focus();
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('ArrowDown');
+  await page.getByLabel('Method').focus();
+  // Left without Enter: nothing applied, and the select shows the type in use again.
+  await expect(type).toHaveValue('catmullRom');
+  await expect(page.getByRole('button', { name: 'Redo' })).toBeEnabled();
+  await type.focus();
+  await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('Enter');
+  await expect(type).toHaveValue('centripetal');
+  await expect(page.getByRole('button', { name: 'Redo' })).toBeDisabled();
+});
