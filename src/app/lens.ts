@@ -105,30 +105,25 @@ export function lens(d: Derived): Lens {
     rowErrors[r] = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
   }
   // Speed ripple: the speed-controlled Watson under the uniform profile, by the distance it truly travels
-  // each frame. Methods 2 and exact move along the curve, so that is arc length (the exact sAt of where the
-  // method puts Watson; a straight line between frames would cut every bend and report a ripple that is not
-  // there). Method 1 moves along the chords, where the straight line between frames is the distance.
+  // each frame along the path it follows. Methods 2 and exact move along the curve, so that is arc length
+  // (the exact sAt of where the method puts Watson; a straight line between frames would cut every bend and
+  // report a ripple that is not there).
   // 60 frames a second, at least 240 and at most 3600 (a 600-second playback would be 36 000 lookups).
   const frames = Math.min(3600, Math.max(240, Math.round(d.doc.duration * 60)));
-  const onCurve = d.path.method !== 'lerp';
-  const along = (s: number): number => {
-    const at = d.path.paramAt(s);
-    return exact.sAt(at.segment, at.t) * exact.length;
-  };
+  // Method 1's distance along its chords at s is s × the chords' total, by construction: it keeps an even
+  // speed (off the curve, which its position error shows).
+  const along = d.path.method === 'lerp'
+    ? (s: number): number => s * d.path.length
+    : (s: number): number => {
+      const at = d.path.paramAt(s);
+      return exact.sAt(at.segment, at.t) * exact.length;
+    };
   let lo = Infinity, hi = 0, total = 0;
-  let before = onCurve ? along(0) : 0;
-  d.path.pointAt(0, q);
+  let before = along(0);
   for (let i = 1; i <= frames; i++) {
-    let v: number;
-    if (onCurve) {
-      const now = along(i / frames);
-      v = now - before;
-      before = now;
-    } else {
-      d.path.pointAt(i / frames, p);
-      v = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
-      q[0] = p[0]!; q[1] = p[1]!;
-    }
+    const now = along(i / frames);
+    const v = now - before;
+    before = now;
     lo = Math.min(lo, v); hi = Math.max(hi, v); total += v;
   }
   const mean = total / frames;

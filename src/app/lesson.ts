@@ -65,9 +65,15 @@ const FULL: CurveOverlay = { rows: null, chords: false, watsons: 'both', lookup:
 // Memoized core results (by curve identity).
 
 const exactPaths = new WeakMap<Curve, ArcLengthPath>();
+/**
+ * The reference of the lesson and the lens: the exact method on a table of its own, 61 samples per segment
+ * (a density nobody picks by default), so the exact method chosen in the app is compared with an
+ * independent solve rather than with itself, and its error shows as what it is (about 1e-14), not 0.
+ */
+export const REFERENCE_SAMPLES = 61;
 export function exactPath(curve: Curve): ArcLengthPath {
   let p = exactPaths.get(curve);
-  if (!p) { p = arcLengthPath(curve); exactPaths.set(curve, p); }
+  if (!p) { p = arcLengthPath(curve, { samplesPerSegment: REFERENCE_SAMPLES }); exactPaths.set(curve, p); }
   return p;
 }
 

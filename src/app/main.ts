@@ -196,6 +196,40 @@ function requestRender(): void {
   requestAnimationFrame(frame);
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// Focus: a control that disables, hides or replaces itself (Next on the last step, the last Undo, Dismiss,
+// Leave lesson, a lesson step's own buttons) must not drop keyboard users back at the top of the page.
+
+/** The two elements focused last: [before, latest]. */
+const focusTrail: [HTMLElement | null, HTMLElement | null] = [null, null];
+document.addEventListener('focusin', (e) => {
+  const el = e.target as HTMLElement;
+  if (el !== focusTrail[1]) { focusTrail[0] = focusTrail[1]; focusTrail[1] = el; }
+});
+/** Where focus goes when the element with this id can no longer hold it. */
+const FOCUS_NEXT: Record<string, string> = {
+  'lesson-next': 'lesson-prev', 'lesson-prev': 'lesson-next', 'lesson-leave': 'lesson-toggle', 'lesson-toggle': 'lesson-toggle',
+  undo: 'redo', redo: 'undo',
+};
+function usable(el: HTMLElement | null): boolean {
+  return !!el && el.isConnected && !(el as HTMLButtonElement).disabled && el.offsetParent !== null;
+}
+function rescueFocus(): void {
+  // Focus is lost when it fell back to the page, or still sits on a control that is now disabled or hidden.
+  const active = document.activeElement as HTMLElement | null;
+  const lost = active && active !== document.body ? active : focusTrail[1];
+  if (!lost || usable(lost)) return;
+  const candidates = [
+    FOCUS_NEXT[lost.id] ? $(FOCUS_NEXT[lost.id]!) : null,
+    // Dismiss: back to where the user was before the message took focus.
+    lost.id === 'message-close' ? focusTrail[0] : null,
+    // A lesson step's own control, replaced by the next step's: the step's Next (or Previous) button.
+    !lost.isConnected && session.lesson ? $('lesson-next') : null,
+    !lost.isConnected && session.lesson ? $('lesson-prev') : null,
+  ];
+  candidates.find((c): c is HTMLElement => usable(c))?.focus();
+}
+
 function frame(now: number): void {
   renderQueued = false;
   const doc = store.doc;
@@ -212,6 +246,7 @@ function frame(now: number): void {
   const started = performance.now();
   const d = derive(doc);
   render(d);
+  rescueFocus();
   const ms = performance.now() - started;
   session.frameTimes.push({ ms, rebuilt: d.rebuilt });
   if (session.frameTimes.length > 600) session.frameTimes.shift();
@@ -394,6 +429,8 @@ $('lens-eps').addEventListener('change', (e) => {
     return;
   }
   session.lensEps = v;
+  // ε is not part of the document, so its own good value clears its error.
+  hideMessage();
   requestRender();
 });
 $('lens-apply').addEventListener('click', (e) => {
@@ -592,6 +629,8 @@ handleLayer.addEventListener('pointerdown', (e) => {
 handleLayer.addEventListener('focusin', (e) => {
   const el = (e.target as HTMLElement).closest<HTMLElement>('.handle');
   if (el?.dataset.kind === 'key') { session.selected = Number(el.dataset.index); requestRender(); }
+  // A tangent handle is not a keyframe: focusing one leaves no keyframe highlighted.
+  else if (el?.dataset.kind === 'tangent' && session.selected !== null) { session.selected = null; requestRender(); }
 });
 
 handleLayer.addEventListener('keydown', (e) => {
@@ -779,13 +818,24 @@ keyBody.addEventListener('change', (e) => {
   const input = e.target as HTMLInputElement;
   const tr = input.closest('tr');
   if (!tr || input.dataset.axis === undefined) return;
-  const value = Number(input.value);
-  if (input.value.trim() === '' || !Number.isFinite(value)) {
-    showMessage(`${input.getAttribute('aria-label')} must be a number; kept ${store.doc.keyframes[Number(tr.dataset.index)]![Number(input.dataset.axis) as 0 | 1]}.`);
-    requestRender();
+  const typed = input.value.trim();
+  const value = Number(typed);
+  const index = Number(tr.dataset.index), axis = Number(input.dataset.axis) as 0 | 1;
+  const label = input.getAttribute('aria-label');
+  // The field shows the value in use at once, even while it has focus (as the number fields do).
+  const inUse = () => store.doc.keyframes[index]?.[axis];
+  const show = (v: number | undefined) => { if (v !== undefined) input.value = String(Number(v.toFixed(4))); };
+  if (typed === '' || !Number.isFinite(value)) {
+    show(inUse());
+    showMessage(`${label} must be a number; kept ${inUse()}.`);
     return;
   }
-  dispatch({ type: 'setKeyframe', index: Number(tr.dataset.index), axis: Number(input.dataset.axis) as 0 | 1, value });
+  dispatch({ type: 'setKeyframe', index, axis, value });
+  const now = inUse();
+  show(now);
+  if (now !== undefined && now !== value) {
+    showMessage(`${label} takes −${LIMITS.coordinate} to ${LIMITS.coordinate}: ${typed} became ${now}.`, true);
+  } else if (!$('message').hidden) hideMessage();
 });
 keyBody.addEventListener('click', (e) => {
   const b = (e.target as HTMLElement).closest('button');
@@ -846,6 +896,7 @@ function numberField(id: string, label: string, used: () => number, allowed: () 
     const now = used();
     el.value = String(now);
     if (now !== v) showMessage(`${label} takes ${allowed()}: ${typed} became ${now}.`, true);
+    else if (!$('message').hidden) hideMessage();
   });
 }
 numberField('spp', 'Samples per segment', () => store.doc.samplesPerSegment,

@@ -5,7 +5,7 @@
  */
 import {
   type CurveType, type Doc, type Method, type Point, type PresetName, type ProfileKind, type View,
-  LIMITS, PRESETS, defaultTangents, evenTimes, graphKeyframes,
+  LIMITS, PRESETS, defaultTangents, evenTimes, fitView, graphKeyframes,
 } from './state.js';
 
 export interface Store {
@@ -125,7 +125,11 @@ export function edit(doc: Doc, e: Edit): Doc {
       if (!old || !finite(e.value)) return doc;
       const p: Point = [old[0], old[1]];
       p[e.axis] = e.value;
-      return edit(doc, { type: 'moveKeyframe', index: e.index, point: p });
+      const moved = edit(doc, { type: 'moveKeyframe', index: e.index, point: p });
+      // A typed keyframe outside the view widens the view to show every keyframe (in the same step of Undo).
+      const k = moved.keyframes[e.index]!, v = moved.view;
+      const inside = k[0] >= v.xmin && k[0] <= v.xmax && k[1] >= v.ymin && k[1] <= v.ymax;
+      return inside ? moved : { ...moved, view: fitView(moved.keyframes) };
     }
     case 'addKeyframe': {
       if (doc.curve.type === 'graph' || doc.keyframes.length >= LIMITS.keyframes || !e.point.every(finite)) return doc;

@@ -502,3 +502,45 @@ test('from the keyboard, Preset and Curve type apply on Enter, not at every arro
   await expect(type).toHaveValue('centripetal');
   await expect(page.getByRole('button', { name: 'Redo' })).toBeDisabled();
 });
+
+test('focus stays on the page when a control disables itself: the last Undo, Next on the last step', async ({ page }) => {
+  await page.getByLabel('Method').selectOption('lerp');
+  const undo = page.getByRole('button', { name: 'Undo' });
+  await undo.focus();
+  await page.keyboard.press('Enter');
+  await expect(undo).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Redo' })).toBeFocused();
+  await page.goto('/#lesson/8');
+  await page.getByRole('button', { name: 'Next', exact: true }).focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 9');
+  await expect(page.getByRole('button', { name: 'Previous', exact: true })).toBeFocused();
+  await page.locator('#lesson-leave').focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#lesson-toggle')).toBeFocused();
+});
+
+test('a Keyframes field shows the value in use: a cleared field refills, a huge one is clamped, said, and kept in view', async ({ page }) => {
+  const y = page.getByLabel('p1 y');
+  await y.fill('');
+  await y.press('Enter');
+  await expect(y).toHaveValue('0.85');
+  await expect(page.getByRole('alert')).toContainText('p1 y must be a number; kept 0.85.');
+  await y.fill('1e9');
+  await y.press('Enter');
+  await expect(y).toHaveValue('1000000');
+  await expect(page.getByRole('alert')).toContainText('p1 y takes −1000000 to 1000000: 1e9 became 1000000.');
+  // The view widens to show it: the handle is on the canvas.
+  const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
+  await expect.poll(async () => (await page.getByRole('button', { name: 'Keyframe p1' }).boundingBox())!.y).toBeGreaterThanOrEqual(canvas.y);
+  const handle = (await page.getByRole('button', { name: 'Keyframe p1' }).boundingBox())!;
+  expect(handle.y + handle.height / 2).toBeLessThanOrEqual(canvas.y + canvas.height);
+  // And ε's own error goes once ε is good again.
+  await page.getByRole('checkbox', { name: 'Accuracy lens' }).check();
+  await page.getByLabel('ε, largest position error allowed').fill('0');
+  await page.getByLabel('ε, largest position error allowed').press('Enter');
+  await expect(page.getByRole('alert')).toContainText('ε must be a positive number');
+  await page.getByLabel('ε, largest position error allowed').fill('0.01');
+  await page.getByLabel('ε, largest position error allowed').press('Enter');
+  await expect(page.getByRole('alert')).toBeHidden();
+});

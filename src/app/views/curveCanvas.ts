@@ -163,6 +163,23 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
     ctx.stroke();
   }
 
+  // Hermite: each tangent handle (at p + m/3, a DOM button) joined to its keyframe.
+  if (d.doc.curve.type === 'hermite') {
+    ctx.save();
+    ctx.strokeStyle = COLORS.muted;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    d.doc.keyframes.forEach((k, i) => {
+      const m = d.doc.tangents[i];
+      if (!m) return;
+      const [x0, y0] = frame.toScreen(k[0], k[1]), [x1, y1] = frame.toScreen(k[0] + m[0] / 3, k[1] + m[1] / 3);
+      ctx.moveTo(x0, y0); ctx.lineTo(x1, y1);
+    });
+    ctx.stroke();
+    ctx.restore();
+  }
+
   // Keyframe labels (the handles themselves are DOM buttons).
   ctx.font = '600 13px system-ui, sans-serif';
   ctx.fillStyle = COLORS.ink;
