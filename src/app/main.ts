@@ -674,10 +674,16 @@ $('curve').addEventListener('dblclick', (e) => {
     const dd = (t.samples[2 * r]! - x) ** 2 + (t.samples[2 * r + 1]! - y) ** 2;
     if (dd < bestD) { bestD = dd; best = r; }
   }
-  const segment = tableRow(t, best).segment;
-  const after = store.doc.curve.type === 'bezier' ? segment * 3 + 1 : segment;
-  dispatch({ type: 'addKeyframe', point: [x, y], after });
-  session.selected = after + 1;
+  const row = tableRow(t, best);
+  const keys = store.doc.keyframes.length, closed = store.doc.curve.closed;
+  if (store.doc.curve.type === 'bezier' && keys >= (closed ? 3 : 4)) {
+    // A Bézier chain gains a whole on-curve point with its two handles (three points), so its end stays put.
+    dispatch({ type: 'splitBezier', segment: row.segment, t: Math.min(0.9, Math.max(0.1, row.t)), point: [x, y] });
+    session.selected = row.segment * 3 + 3;
+    return;
+  }
+  dispatch({ type: 'addKeyframe', point: [x, y], after: row.segment });
+  session.selected = row.segment + 1;
 });
 
 // ---------------------------------------------------------------------------------------------------------

@@ -20,6 +20,8 @@ export type Edit =
   | { type: 'moveKeyframe'; index: number; point: Point }
   | { type: 'setKeyframe'; index: number; axis: 0 | 1; value: number }
   | { type: 'addKeyframe'; point: Point; after: number }
+  /** Bézier chains: a new on-curve point on `segment` at `t`, then moved to `point` (see splitBezier). */
+  | { type: 'splitBezier'; segment: number; t: number; point: Point }
   | { type: 'deleteKeyframe'; index: number }
   | { type: 'setTangent'; index: number; vector: Point }
   | { type: 'curveType'; value: CurveType }
@@ -108,6 +110,22 @@ function withTimes(doc: Doc): Doc {
   return doc.profile.times.length === need ? doc : { ...doc, profile: { ...doc.profile, times: evenTimes(need) } };
 }
 
+/**
+ * De Casteljau's split of the cubic b0 b1 b2 b3 at t: the five points that replace b1 and b2, so that the
+ * chain keeps its 3k + 1 structure and its shape, with a new on-curve point m = C(t) in the middle. That
+ * point and its two handles then move together to `to` (where the user double-clicked), as dragging an
+ * on-curve point does in a drawing program; the rest of the chain, its end included, stays where it was.
+ */
+function splitBezier(b0: Point, b1: Point, b2: Point, b3: Point, t: number, to: Point): Point[] {
+  const lerp = (a: Point, b: Point): Point => [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+  const p01 = lerp(b0, b1), p12 = lerp(b1, b2), p23 = lerp(b2, b3);
+  const p012 = lerp(p01, p12), p123 = lerp(p12, p23);
+  const m = lerp(p012, p123);
+  const dx = to[0] - m[0], dy = to[1] - m[1];
+  const shift = (p: Point): Point => [p[0] + dx, p[1] + dy];
+  return [p01, shift(p012), to, shift(p123), p23];
+}
+
 /** Applies one edit; returns the same document when nothing changes or the edit is not valid. */
 export function edit(doc: Doc, e: Edit): Doc {
   switch (e.type) {
@@ -137,6 +155,17 @@ export function edit(doc: Doc, e: Edit): Doc {
       const keyframes = [...doc.keyframes.slice(0, at), e.point, ...doc.keyframes.slice(at)];
       const around = defaultTangents(keyframes)[at]!;
       const tangents = [...doc.tangents.slice(0, at), around, ...doc.tangents.slice(at)];
+      return withTimes({ ...doc, keyframes, tangents });
+    }
+    case 'splitBezier': {
+      const keys = doc.keyframes, n = keys.length, closed = doc.curve.closed;
+      const segments = closed ? Math.floor(n / 3) : Math.floor((n - 1) / 3);
+      if (doc.curve.type !== 'bezier' || segments < 1 || n + 3 > LIMITS.keyframes || !Number.isInteger(e.segment)
+        || e.segment < 0 || e.segment >= segments || !(e.t > 0 && e.t < 1) || !e.point.every(finite)) return doc;
+      const i = 3 * e.segment;
+      const inserted = splitBezier(keys[i]!, keys[i + 1]!, keys[i + 2]!, keys[(i + 3) % (closed ? 3 * segments : n)]!, e.t, e.point);
+      const keyframes = [...keys.slice(0, i + 1), ...inserted, ...keys.slice(i + 3)];
+      const tangents = [...doc.tangents.slice(0, i + 1), ...defaultTangents(keyframes).slice(i + 1, i + 6), ...doc.tangents.slice(i + 3)];
       return withTimes({ ...doc, keyframes, tangents });
     }
     case 'deleteKeyframe': {

@@ -544,3 +544,23 @@ test('a Keyframes field shows the value in use: a cleared field refills, a huge 
   await page.getByLabel('ε, largest position error allowed').press('Enter');
   await expect(page.getByRole('alert')).toBeHidden();
 });
+
+test('double-click on a Bézier chain adds an on-curve point with its two handles, and the chain keeps its end', async ({ page }) => {
+  await page.getByLabel('Curve type').selectOption('bezier');
+  // The lecture's five points: b0…b3 make one segment, b4 is unused.
+  await expect(page.locator('#stats')).toContainText('1 segment ·');
+  const keys = () => page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { keyframes: number[][] } } } }).__arcpace.store().doc.keyframes);
+  const before = await keys();
+  const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
+  const p1 = (await page.getByRole('button', { name: 'Keyframe p1', exact: true }).boundingBox())!;
+  await page.mouse.dblclick(p1.x + p1.width / 2 + 20, Math.min(canvas.y + canvas.height - 10, p1.y + 40));
+  await expect(page.locator('#stats')).toContainText('2 segments ·');
+  const after = await keys();
+  expect(after).toHaveLength(before.length + 3);
+  // The old end b3 is now b6, unchanged, and the unused point stays unused after it.
+  expect(after[6]).toEqual(before[3]);
+  expect(after[7]).toEqual(before[4]);
+  expect(after[0]).toEqual(before[0]);
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.locator('#stats')).toContainText('1 segment ·');
+});
