@@ -220,7 +220,7 @@ function missNotes(r: Results): string[] {
   if (table && !table.reached) {
     const missed = table.figures.filter((f) => !f.ok).map((f) => f.where).join(', ');
     const rows = r.curves.map((c) => `${c.name} ${(c.segments * 17).toLocaleString('en-US')}`).join(', ');
-    notes.push(`Method 2 build (${missed}): per row, arcpace's chord table is cheaper than three.js's chords, but every table has a fixed cost (allocating its six typed-array columns and the curve's coefficient arrays, validating the options) that three.js does not pay, and on small curves that cost is most of the build (rows: ${rows}). The table is built in src/core/arclength/sampleTable.ts, outside the files this benchmark's work may change; one ArrayBuffer for all columns and a fill loop specialised for cubic segments are the likely fixes.`);
+    notes.push(`Method 2 build (${missed}): per row, arcpace's chord table is cheaper than three.js's chords, but every table has a fixed cost (allocating its six typed-array columns and the curve's coefficient arrays, validating the options) that three.js does not pay, and on small curves that cost is most of the build (rows: ${rows}). The fill loop already evaluates cubic segments without re-checking each (segment, t); one ArrayBuffer for all columns is the likely next fix (src/core/arclength/sampleTable.ts).`);
   }
   const exactQuery = byName('Exact method, 16 per segment: pointAt');
   if (exactQuery && !exactQuery.reached) {
@@ -231,7 +231,7 @@ function missNotes(r: Results): string[] {
   const exactDrag = r.drag.arcpace.find((d) => d.method === 'exact');
   const splineDrag = r.drag.arcpace.find((d) => d.method === 'spline');
   if (drag && !drag.reached && exactDrag && splineDrag) {
-    notes.push(`Keyframe drag: the partial update rebuilds only segments ${exactDrag.segments[0]}–${exactDrag.segments[1]}, but then copies, renormalizes and re-indexes the whole table (rebuildSegments in src/core/arclength/sampleTable.ts, outside this work's files), work proportional to all ${r.curves.find((c) => c.name === r.drag.curve)?.segments.toLocaleString('en-US')} segments. The Method 2 table's update, which does no quadrature at all, costs ${sig(splineDrag.partialUpdate)} ms against the exact table's ${sig(exactDrag.partialUpdate)} ms: the update's time is that bookkeeping, not the four segments. Keeping arc lengths local to each segment with a per-segment prefix (and the bucket index per segment) would make an update proportional to the segments it touches.`);
+    notes.push(`Keyframe drag: the partial update rebuilds only segments ${exactDrag.segments[0]}–${exactDrag.segments[1]}, but then copies, renormalizes and re-indexes the whole table (rebuildSegments in src/core/arclength/sampleTable.ts), work proportional to all ${r.curves.find((c) => c.name === r.drag.curve)?.segments.toLocaleString('en-US')} segments. The Method 2 table's update, which does no quadrature at all, costs ${sig(splineDrag.partialUpdate)} ms against the exact table's ${sig(exactDrag.partialUpdate)} ms: the update's time is that bookkeeping, not the four segments. Keeping arc lengths local to each segment with a per-segment prefix (and the bucket index per segment) would make an update proportional to the segments it touches.`);
   }
   const build = byName('The same from keyframes');
   if (build && !build.reached && table?.reached) {
