@@ -40,18 +40,21 @@ const sSet = (() => {
   return s;
 })();
 
-const exactPoints = new WeakMap<Curve, Float64Array>();
-function exactPointsOf(curve: Curve): Float64Array {
-  let pts = exactPoints.get(curve);
+/** The reference's points at the lens's s values, per curve and per reference table (see exactPath's avoid). */
+const exactPoints = new WeakMap<Curve, Map<number, Float64Array>>();
+function exactPointsOf(curve: Curve, avoid: number): Float64Array {
+  const exact = exactPath(curve, avoid);
+  let byTable = exactPoints.get(curve);
+  if (!byTable) exactPoints.set(curve, (byTable = new Map()));
+  let pts = byTable.get(exact.table.samplesPerSegment);
   if (!pts) {
-    const exact = exactPath(curve);
     pts = new Float64Array(2 * LENS_SAMPLES);
     const p = [0, 0];
     for (let i = 0; i < LENS_SAMPLES; i++) {
       exact.pointAt(sSet[i]!, p);
       pts[2 * i] = p[0]!; pts[2 * i + 1] = p[1]!;
     }
-    exactPoints.set(curve, pts);
+    byTable.set(exact.table.samplesPerSegment, pts);
   }
   return pts;
 }
@@ -69,7 +72,7 @@ function errorsOf(path: ArcLengthPath, exact: Float64Array): Float64Array {
 
 export function maxErrorOf(path: ArcLengthPath): number {
   let m = 0;
-  for (const e of errorsOf(path, exactPointsOf(path.curve))) m = Math.max(m, e);
+  for (const e of errorsOf(path, exactPointsOf(path.curve, path.table.samplesPerSegment))) m = Math.max(m, e);
   return m;
 }
 
@@ -90,8 +93,8 @@ const lenses = new WeakMap<Derived, Lens>();
 export function lens(d: Derived): Lens {
   const known = lenses.get(d);
   if (known) return known;
-  const exact = exactPath(d.curve);
-  const points = exactPointsOf(d.curve);
+  const exact = exactPath(d.curve, d.doc.samplesPerSegment);
+  const points = exactPointsOf(d.curve, d.doc.samplesPerSegment);
   const errors = errorsOf(d.path, points);
   let maxError = 0, sum = 0;
   for (const e of errors) { maxError = Math.max(maxError, e); sum += e; }

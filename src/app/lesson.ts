@@ -65,15 +65,20 @@ const FULL: CurveOverlay = { rows: null, chords: false, watsons: 'both', lookup:
 // Memoized core results (by curve identity).
 
 const exactPaths = new WeakMap<Curve, ArcLengthPath>();
+const otherExactPaths = new WeakMap<Curve, ArcLengthPath>();
 /**
- * The reference of the lesson and the lens: the exact method on a table of its own, 61 samples per segment
- * (a density nobody picks by default), so the exact method chosen in the app is compared with an
- * independent solve rather than with itself, and its error shows as what it is (about 1e-14), not 0.
+ * The reference of the lesson and the lens: the exact method on a table of its own, 31 samples per segment
+ * (twice the default's density, and never the app's own: see `avoid`), so the exact method chosen in the
+ * app is compared with an independent solve rather than with itself, and its error shows as what it is
+ * (about 1e-14), not 0.
  */
-export const REFERENCE_SAMPLES = 61;
-export function exactPath(curve: Curve): ArcLengthPath {
-  let p = exactPaths.get(curve);
-  if (!p) { p = arcLengthPath(curve, { samplesPerSegment: REFERENCE_SAMPLES }); exactPaths.set(curve, p); }
+export const REFERENCE_SAMPLES = 31;
+export function exactPath(curve: Curve, avoid?: number): ArcLengthPath {
+  // Never the very table the app uses: a document at 31 samples per segment is compared with 29.
+  const n = avoid === REFERENCE_SAMPLES ? REFERENCE_SAMPLES - 2 : REFERENCE_SAMPLES;
+  const cache = n === REFERENCE_SAMPLES ? exactPaths : otherExactPaths;
+  let p = cache.get(curve);
+  if (!p) { p = arcLengthPath(curve, { samplesPerSegment: n }); cache.set(curve, p); }
   return p;
 }
 

@@ -24,6 +24,10 @@ const OWN_URL_KEY = `${STORAGE_KEY}.url`;
  * Undo still brings it back after a reload. An entry goes when it is the document again.
  */
 const DISPLACED_KEY = `${STORAGE_KEY}.displaced`;
+/** The last shared link opened here, as its address had it: its document, unedited, need not be kept aside. */
+const LINK_KEY = `${STORAGE_KEY}.link`;
+/** The longest encoded document put in an address: servers commonly refuse requests over 8 kB. */
+const URL_DOC_LIMIT = 6000;
 /** Timers of the address-bar update and of a confirmation's fading (declared before the start-up uses them). */
 let saveTimer = 0;
 let messageTimer = 0;
@@ -61,22 +65,36 @@ function startingDocument(): { doc: Doc; message: string | null; displaced: Doc[
   if (param) {
     const parsed = decodeFromUrl(param);
     if (!parsed.ok) return { ...stored, message: `The link's document could not be opened: ${parsed.error}`, displaced: displacedWork(stored.doc) };
-    // A shared link opens its own document; the work saved in this browser, if it differs, is kept aside
-    // (in storage too) and stays one Undo away.
+    // A shared link opens its own document. The work saved in this browser, if it differs (and is not just an
+    // earlier link, unedited), is kept aside in storage and in this session's Undo, even if storage is full.
+    let lastLink: string | null = null;
+    try { lastLink = localStorage.getItem(LINK_KEY); } catch { /* storage may be blocked */ }
+    const earlier = lastLink ? decodeFromUrl(lastLink) : null;
+    const uneditedLink = !!earlier?.ok && serialize(earlier.doc) === serialize(stored.doc);
     const differs = localStorageHas() && stored.message === null && serialize(stored.doc) !== serialize(parsed.doc);
-    if (differs) keepDisplaced(stored.doc);
+    const kept = differs && !uneditedLink ? keepDisplaced(stored.doc) : true;
+    const displaced = displacedWork(parsed.doc);
+    if (differs && !displaced.some((d) => serialize(d) === serialize(stored.doc))) displaced.push(stored.doc);
+    const notes = [
+      stored.message,
+      differs ? 'Opened the document in the link. Undo brings back the work saved in this browser (after a reload too).' : null,
+    ].filter(Boolean);
     return {
       doc: parsed.doc,
-      message: differs ? 'Opened the document in the link. Undo brings back the work saved in this browser (after a reload too).' : null,
-      displaced: displacedWork(parsed.doc),
-      note: true,
-      link: param,
+      message: notes.length ? notes.join(' ') : null,
+      displaced,
+      note: stored.message === null,
+      // Saved as this browser's only when that cannot lose anything: the old work was kept, and was readable.
+      ...(kept && stored.message === null ? { link: param } : {}),
     };
   }
   const displaced = displacedWork(stored.doc);
+  // Said once per browser session, not at every reload.
+  let noted = false;
+  try { noted = sessionStorage.getItem(`${DISPLACED_KEY}.noted`) !== null; sessionStorage.setItem(`${DISPLACED_KEY}.noted`, '1'); } catch { /* ignore */ }
   return {
     ...stored,
-    message: stored.message ?? (displaced.length ? 'Undo brings back the work you had before opening a shared link.' : null),
+    message: stored.message ?? (displaced.length && !noted ? 'Undo brings back the work you had before opening a shared link.' : null),
     displaced,
     note: stored.message === null,
   };
@@ -89,16 +107,19 @@ function displacedList(): string[] {
   } catch { return []; }
 }
 
-function writeDisplaced(list: string[]): void {
+/** Writes the list (the first entry, usually the user's own work, is never the one dropped); false if it failed. */
+function writeDisplaced(list: string[]): boolean {
+  const capped = list.length > 10 ? [list[0]!, ...list.slice(-9)] : list;
   try {
-    if (list.length) localStorage.setItem(DISPLACED_KEY, JSON.stringify(list.slice(-10)));
+    if (capped.length) localStorage.setItem(DISPLACED_KEY, JSON.stringify(capped));
     else localStorage.removeItem(DISPLACED_KEY);
-  } catch { /* quota or privacy mode */ }
+    return true;
+  } catch { return false; /* quota or privacy mode */ }
 }
 
-function keepDisplaced(doc: Doc): void {
+function keepDisplaced(doc: Doc): boolean {
   const text = serialize(doc);
-  writeDisplaced([...displacedList().filter((t) => t !== text), text]);
+  return writeDisplaced([...displacedList().filter((t) => t !== text), text]);
 }
 
 /** The displaced documents that can be read and differ from `current`, oldest first: the start of Undo. */
@@ -131,6 +152,7 @@ if (start.link) {
   try {
     localStorage.setItem(STORAGE_KEY, serialize(store.doc));
     localStorage.setItem(OWN_URL_KEY, start.link);
+    localStorage.setItem(LINK_KEY, start.link);
   } catch { /* storage may be blocked: the address still has it */ }
 }
 if (start.staleUrl) save(store.doc);
@@ -152,9 +174,8 @@ function dispatch(action: Action): void {
 function save(doc: Doc): void {
   const text = serialize(doc);
   try { localStorage.setItem(STORAGE_KEY, text); } catch { /* quota or privacy mode: the URL still has it */ }
-  // Displaced work that is the document again (brought back by Undo) no longer needs keeping aside.
-  const displaced = displacedList();
-  if (displaced.includes(text)) writeDisplaced(displaced.filter((t) => t !== text));
+  // Displaced work stays kept even when Undo brings it back: a Redo and a reload must not lose it. It is only
+  // left out of Undo while it is the document itself (displacedWork).
   // The address bar carries the document too, so a reload or a shared link restores it. Its update waits
   // for a pause in the edits (browsers limit how often it may change); the copy it writes is noted, so a
   // reload before the next update knows the address holds this browser's own older copy, not a shared link.
@@ -162,9 +183,15 @@ function save(doc: Doc): void {
   saveTimer = window.setTimeout(() => {
     const url = new URL(location.href);
     const encoded = encodeForUrl(doc);
-    url.searchParams.set('doc', encoded);
+    // A document too large for an address (servers refuse those over about 8 kB, and the page would not load
+    // again) is not put there: the address loses its ?doc=, and the saved copy is what a reload opens.
+    if (encoded.length > URL_DOC_LIMIT) url.searchParams.delete('doc');
+    else url.searchParams.set('doc', encoded);
     history.replaceState(null, '', url);
-    try { localStorage.setItem(OWN_URL_KEY, encoded); } catch { /* ignore */ }
+    try {
+      if (encoded.length > URL_DOC_LIMIT) localStorage.removeItem(OWN_URL_KEY);
+      else localStorage.setItem(OWN_URL_KEY, encoded);
+    } catch { /* ignore */ }
   }, 150);
 }
 
@@ -206,6 +233,10 @@ document.addEventListener('focusin', (e) => {
   const el = e.target as HTMLElement;
   if (el !== focusTrail[1]) { focusTrail[0] = focusTrail[1]; focusTrail[1] = el; }
 });
+// A click on the canvas or the page puts focus on the page on purpose: nothing to rescue after that.
+document.addEventListener('pointerdown', (e) => {
+  if (!(e.target as HTMLElement).closest('button, input, select, textarea, a, [tabindex]')) focusTrail[1] = null;
+}, true);
 /** Where focus goes when the element with this id can no longer hold it. */
 const FOCUS_NEXT: Record<string, string> = {
   'lesson-next': 'lesson-prev', 'lesson-prev': 'lesson-next', 'lesson-leave': 'lesson-toggle', 'lesson-toggle': 'lesson-toggle',
@@ -246,8 +277,8 @@ function frame(now: number): void {
   const started = performance.now();
   const d = derive(doc);
   render(d);
-  rescueFocus();
   const ms = performance.now() - started;
+  rescueFocus();
   session.frameTimes.push({ ms, rebuilt: d.rebuilt });
   if (session.frameTimes.length > 600) session.frameTimes.shift();
   if (session.playing) requestRender();
@@ -864,15 +895,19 @@ function deliberateSelect(id: string, apply: (el: HTMLSelectElement) => void, cu
   const el = $<HTMLSelectElement>(id);
   el.title = 'Arrow keys choose, Enter applies';
   let browsing = false;
+  const revert = () => { browsing = false; el.value = current(); };
   el.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter' && browsing) { browsing = false; e.preventDefault(); apply(el); return; }
+    if (e.ctrlKey || e.metaKey) return; // Ctrl+Z and the like are not browsing
+    // Keys that open the list: choices made in the open list arrive as a change and apply.
+    if (e.altKey || e.key === 'F4' || e.key === ' ') { if (browsing) revert(); return; }
+    if (e.key === 'Escape') { if (browsing) revert(); return; }
+    if (e.key === 'Enter') { if (browsing) { browsing = false; e.preventDefault(); apply(el); } return; }
     if (e.key.startsWith('Arrow') || e.key === 'Home' || e.key === 'End' || e.key === 'PageUp' || e.key === 'PageDown' || e.key.length === 1) browsing = true;
   });
-  el.addEventListener('pointerdown', () => { browsing = false; });
+  // A pointer opens the list afresh: what the keys browsed to is put back first.
+  el.addEventListener('pointerdown', () => { if (browsing) revert(); });
   el.addEventListener('change', () => { if (!browsing) apply(el); });
-  el.addEventListener('blur', () => {
-    if (browsing) { browsing = false; el.value = current(); }
-  });
+  el.addEventListener('blur', () => { if (browsing) revert(); });
 }
 
 deliberateSelect('curve-type', (el) => {
@@ -1008,8 +1043,13 @@ $('copy-link').addEventListener('click', () => {
   const url = new URL(location.href);
   // In a lesson, the link opens the lesson at this step (and carries none of the user's own work).
   const step = session.lesson?.step;
+  const encoded = step ? '' : encodeForUrl(store.doc);
+  if (encoded.length > URL_DOC_LIMIT) {
+    showMessage(`This document is too large for a link (${store.doc.keyframes.length} keyframes): share it with Export JSON instead.`);
+    return;
+  }
   if (step) url.search = '';
-  else url.searchParams.set('doc', encodeForUrl(store.doc));
+  else url.searchParams.set('doc', encoded);
   url.hash = step ? `lesson/${step}` : '';
   const text = url.toString();
   navigator.clipboard?.writeText(text).then(

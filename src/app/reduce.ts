@@ -105,9 +105,16 @@ export function timeCount(doc: Doc): number {
   return doc.keyframes.length + (doc.curve.closed ? 1 : 0);
 }
 
+/**
+ * A document whose keyframes were added or removed, made consistent again: one keyframe time per keyframe,
+ * and no more samples per segment than the row limit allows (more keyframes lower that limit; a document
+ * over it could not be read back after a reload).
+ */
 function withTimes(doc: Doc): Doc {
   const need = timeCount(doc);
-  return doc.profile.times.length === need ? doc : { ...doc, profile: { ...doc.profile, times: evenTimes(need) } };
+  const cap = samplesPerSegmentCap(doc);
+  const timed = doc.profile.times.length === need ? doc : { ...doc, profile: { ...doc.profile, times: evenTimes(need) } };
+  return timed.samplesPerSegment <= cap ? timed : { ...timed, samplesPerSegment: cap };
 }
 
 /**

@@ -467,14 +467,20 @@ test('work displaced by a shared link survives an edit and a reload: Undo still 
   await page.goto(link);
   await expect(page.getByRole('alert')).toContainText('Undo brings back the work saved in this browser');
   await page.getByLabel('Method').selectOption('exact');
-  await expect(page).toHaveURL(/[?&]doc=/);
   await page.reload();
   await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  // The edit made on the link's document survived the reload too.
+  await expect(page.getByLabel('Method')).toHaveValue('exact');
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.getByLabel('Method')).toHaveValue('lerp');
   await expect(page.getByLabel('p2 x')).toHaveValue('4');
-  // Back to one's own work, nothing is kept aside any more.
-  await expect.poll(() => page.evaluate(() => localStorage.getItem('arcpace.document.v1.displaced'))).toBeNull();
+  // Undo, Redo, reload: one's own work is still one Undo away.
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect(page.getByLabel('Method')).toHaveValue('exact');
+  await page.reload();
+  await expect(page.getByLabel('Method')).toHaveValue('exact');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(page.getByLabel('Method')).toHaveValue('lerp');
 });
 
 test('from the keyboard, Preset and Curve type apply on Enter, not at every arrow key', async ({ page }) => {
@@ -493,9 +499,11 @@ test('from the keyboard, Preset and Curve type apply on Enter, not at every arro
   await page.keyboard.press('ArrowDown');
   await page.keyboard.press('ArrowDown');
   await page.getByLabel('Method').focus();
-  // Left without Enter: nothing applied, and the select shows the type in use again.
+  // Left without Enter: nothing applied (the undone preset is still there to redo), and the select shows the
+  // type in use again.
   await expect(type).toHaveValue('catmullRom');
-  await expect(page.getByRole('button', { name: 'Redo' })).toBeEnabled();
+  expect(await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { future: unknown[]; doc: { curve: { type: string } } } } }).__arcpace.store().future.length)).toBe(1);
+  expect(await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { curve: { type: string } } } } }).__arcpace.store().doc.curve.type)).toBe('catmullRom');
   await type.focus();
   await page.keyboard.press('ArrowDown');
   await page.keyboard.press('Enter');
@@ -506,6 +514,7 @@ test('from the keyboard, Preset and Curve type apply on Enter, not at every arro
 test('focus stays on the page when a control disables itself: the last Undo, Next on the last step', async ({ page }) => {
   await page.getByLabel('Method').selectOption('lerp');
   const undo = page.getByRole('button', { name: 'Undo' });
+  await expect(undo).toBeEnabled();
   await undo.focus();
   await page.keyboard.press('Enter');
   await expect(undo).toBeDisabled();
@@ -530,7 +539,9 @@ test('a Keyframes field shows the value in use: a cleared field refills, a huge 
   await y.press('Enter');
   await expect(y).toHaveValue('1000000');
   await expect(page.getByRole('alert')).toContainText('p1 y takes −1000000 to 1000000: 1e9 became 1000000.');
-  // The view widens to show it: the handle is on the canvas.
+  // The view widens to show it (in the document), and then the handle is drawn on the canvas.
+  const viewTop = () => page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { view: { ymax: number } } } } }).__arcpace.store().doc.view.ymax);
+  await expect.poll(viewTop).toBeGreaterThan(1e6);
   const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
   await expect.poll(async () => (await page.getByRole('button', { name: 'Keyframe p1' }).boundingBox())!.y).toBeGreaterThanOrEqual(canvas.y);
   const handle = (await page.getByRole('button', { name: 'Keyframe p1' }).boundingBox())!;
@@ -563,4 +574,25 @@ test('double-click on a Bézier chain adds an on-curve point with its two handle
   expect(after[0]).toEqual(before[0]);
   await page.getByRole('button', { name: 'Undo' }).click();
   await expect(page.locator('#stats')).toContainText('1 segment ·');
+});
+
+test('a large document stays within the row limit and out of the address, so it opens again after a reload', async ({ page }) => {
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('random');
+  const spp = page.getByRole('spinbutton', { name: 'Samples per segment' });
+  await spp.fill('999');
+  await spp.press('Enter');
+  await expect(spp).toHaveValue('999');
+  const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
+  await page.mouse.dblclick(canvas.x + canvas.width * 0.5, canvas.y + canvas.height * 0.5);
+  await expect(page.getByRole('button', { name: 'Keyframe p200', exact: true })).toHaveCount(1);
+  // 201 keyframes allow at most floor(200 000 / 201) − 1 = 994 samples per segment.
+  await expect(spp).toHaveValue('994');
+  // 201 keyframes are too many for an address (a server would refuse it, and the page would not load):
+  // the address carries no document, the saved copy does, and Copy link says to export instead.
+  await expect.poll(() => new URL(page.url()).searchParams.has('doc')).toBe(false);
+  await page.getByRole('button', { name: 'Copy link' }).click();
+  await expect(page.getByRole('alert')).toContainText('too large for a link (201 keyframes)');
+  await page.reload();
+  await expect(page.getByRole('button', { name: 'Keyframe p200', exact: true })).toHaveCount(1);
+  await expect(spp).toHaveValue('994');
 });

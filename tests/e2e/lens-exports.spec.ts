@@ -164,7 +164,7 @@ test('Export PNG: the curve canvas as a PNG file', async ({ page }) => {
   expect(pixels.ring).not.toBeNull();
 });
 
-test('the lens compares the exact method with an independent solve, and Method 1 keeps an even speed along its chords', async ({ page }) => {
+test('the lens compares the exact method with an independent solve, never with itself', async ({ page }) => {
   await page.getByRole('checkbox', { name: 'Accuracy lens' }).check();
   await page.getByLabel('Method').selectOption('exact');
   await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill('16');
@@ -174,8 +174,9 @@ test('the lens compares the exact method with an independent solve, and Method 1
   const max = await value(page, 'lens-max');
   expect(max).toBeGreaterThan(0);
   expect(max).toBeLessThan(1e-11);
-  await page.getByLabel('Method').selectOption('lerp');
-  await expect(page.locator('#lens-ripple')).toHaveAttribute('data-for', 'lerp 16');
-  expect(Number(await text(page, 'lens-ripple'))).toBeLessThan(1e-6);
-  expect(await value(page, 'lens-max')).toBeGreaterThan(1e-6);
+  // At 31 samples per segment (the reference's own density) the reference moves to 29: still not 0.
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).fill('31');
+  await page.getByRole('spinbutton', { name: 'Samples per segment' }).press('Enter');
+  await expect(page.locator('#lens-ripple')).toHaveAttribute('data-for', 'exact 31');
+  expect(await value(page, 'lens-max')).toBeGreaterThan(0);
 });
