@@ -155,10 +155,16 @@ function profileButtons(api: LessonApi, options: { label: string; apply: (d: Doc
     api.dispatch({ type: 'load', doc: o.apply(api.store().doc) });
     mark();
   }));
-  const mark = () => buttons.forEach((b, i) => {
-    const pressed = String(same(options[i]!));
-    if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
-  });
+  // Asked at every render (during playback, every frame): compares only when the document has changed.
+  let markedFor: Doc | null = null;
+  const mark = () => {
+    if (api.store().doc === markedFor) return;
+    markedFor = api.store().doc;
+    buttons.forEach((b, i) => {
+      const pressed = String(same(options[i]!));
+      if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
+    });
+  };
   mark();
   // The page asks again at every render: undo, redo or a dragged handle change the profile too.
   wrap.addEventListener('lesson-render', mark);

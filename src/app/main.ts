@@ -211,7 +211,7 @@ function hideMessage(): void {
   window.clearTimeout(messageTimer);
   $('message').hidden = true;
 }
-$('message-close').addEventListener('click', hideMessage);
+$('message-close').addEventListener('click', () => { hideMessage(); requestRender(); });
 
 // ---------------------------------------------------------------------------------------------------------
 // Rendering: at most once per animation frame, only when something changed or playback runs.
@@ -233,6 +233,8 @@ document.addEventListener('focusin', (e) => {
   const el = e.target as HTMLElement;
   if (el !== focusTrail[1]) { focusTrail[0] = focusTrail[1]; focusTrail[1] = el; }
 });
+let focusCheckDue = false;
+for (const type of ['keydown', 'click']) document.addEventListener(type, () => { focusCheckDue = true; }, true);
 // A click on the canvas or the page puts focus on the page on purpose: nothing to rescue after that.
 document.addEventListener('pointerdown', (e) => {
   if (!(e.target as HTMLElement).closest('button, input, select, textarea, a, [tabindex]')) focusTrail[1] = null;
@@ -246,6 +248,10 @@ function usable(el: HTMLElement | null): boolean {
   return !!el && el.isConnected && !(el as HTMLButtonElement).disabled && el.offsetParent !== null;
 }
 function rescueFocus(): void {
+  // Only in the frame after a key or a click: that is what can disable or hide the focused control, and the
+  // check reads layout (offsetParent), which playback frames should not pay for.
+  if (!focusCheckDue) return;
+  focusCheckDue = false;
   // Focus is lost when it fell back to the page, or still sits on a control that is now disabled or hidden.
   const active = document.activeElement as HTMLElement | null;
   const lost = active && active !== document.body ? active : focusTrail[1];
