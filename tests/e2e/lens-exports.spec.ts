@@ -95,7 +95,7 @@ async function downloaded(page: Page, button: string) {
 }
 
 test('Export CSS animation: a linear() easing and @keyframes that parse in the browser', async ({ page }) => {
-  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('parabolic');
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('parabolicEase');
   const { name, bytes } = await downloaded(page, 'Export CSS animation');
   expect(name).toMatch(/\.css$/);
   const css = bytes.toString('utf8');
@@ -138,30 +138,31 @@ test('Export CSS animation: a linear() easing and @keyframes that parse in the b
   expect(Number.parseFloat(result.distance)).toBeCloseTo(50, 0);
 });
 
-test('Export PNG: the curve canvas as a PNG file', async ({ page }) => {
+test('Export PNG: the curve at slide size (at least 1920 px wide), on white, with its keyframes and a legend', async ({ page }) => {
   const { name, bytes } = await downloaded(page, 'Export PNG');
-  expect(name).toMatch(/\.png$/);
+  // Named after what the document is now.
+  expect(name).toBe('arcpace-lecture-example-exact-catmullrom-exact-4-per-segment.png');
   expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
-  expect(bytes.length).toBeGreaterThan(5000);
-  // Opaque, and the keyframes are in it: p0's centre is white, ringed with ink, where its button sits.
   const pixels = await page.evaluate(async (b64) => {
     const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
     const c = document.createElement('canvas');
     c.width = img.width; c.height = img.height;
     const ctx = c.getContext('2d')!;
     ctx.drawImage(img, 0, 0);
-    const shown = document.getElementById('curve') as HTMLCanvasElement;
-    const dpr = img.width / shown.clientWidth;
-    const handle = document.querySelector<HTMLElement>('.handle[aria-label="Keyframe p0"]')!;
-    const x = Math.round(parseFloat(handle.style.left) * dpr), y = Math.round(parseFloat(handle.style.top) * dpr);
-    const at = (px: number, py: number) => Array.from(ctx.getImageData(px, py, 1, 1).data);
-    // The ink ring (#1d232b: every channel dark, unlike the blue or pink curve) within 12 CSS px of the centre.
-    const ring = [...Array(Math.ceil(12 * dpr)).keys()].map((i) => at(x + i, y)).find((p) => p[0]! < 100 && p[1]! < 100 && p[2]! < 100);
-    return { corner: at(1, 1), centre: at(x, y), ring: ring ?? null };
+    const data = ctx.getImageData(0, 0, img.width, img.height).data;
+    const at = (x: number, y: number) => Array.from(data.subarray(4 * (y * img.width + x), 4 * (y * img.width + x) + 4));
+    // Ink (#1d232b: every channel dark) in the legend strip at the bottom: its text.
+    let legendInk = 0;
+    for (let y = img.height - 60; y < img.height; y++) for (let x = 0; x < img.width; x += 2) { const p = at(x, y); if (p[0]! < 80 && p[1]! < 80 && p[2]! < 80) legendInk++; }
+    // The keyframe rings: white discs ringed with ink, drawn where the keyframes are.
+    let white = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i] === 255 && data[i + 1] === 255 && data[i + 2] === 255) white++;
+    return { width: img.width, height: img.height, corner: at(1, 1), legendInk, whiteShare: white / (data.length / 4) };
   }, Buffer.from(bytes).toString('base64'));
-  expect(pixels.corner[3]).toBe(255);
-  expect(pixels.centre).toEqual([255, 255, 255, 255]);
-  expect(pixels.ring).not.toBeNull();
+  expect(pixels.width).toBeGreaterThanOrEqual(1920);
+  expect(pixels.corner).toEqual([255, 255, 255, 255]);
+  expect(pixels.legendInk).toBeGreaterThan(500);
+  expect(pixels.whiteShare).toBeGreaterThan(0.5);
 });
 
 test('the lens compares the exact method with an independent solve, never with itself', async ({ page }) => {

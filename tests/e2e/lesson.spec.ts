@@ -7,12 +7,12 @@ import {
   sampleTableFromRows, segmentWiseMotion,
 } from '../../src/core/index.js';
 import { LECTURE_KEYFRAMES, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from '../fixtures/lecture.js';
-import { expect, shots, test } from './support.js';
+import { appState, expect, ready, shots, test } from './support.js';
 
 
 test.beforeEach(async ({ page }) => {
   await page.goto('/');
-  await page.evaluate(() => localStorage.clear());
+  await page.evaluate(() => { localStorage.clear(); sessionStorage.clear(); });
 });
 
 const val = (page: Page, k: string) => page.locator(`#lesson-text output[data-k="${k}"]`).first();
@@ -29,6 +29,7 @@ async function open(page: Page, step: number) {
 
 test('Previous / Next, the arrow keys and the URL walk all nine steps', async ({ page }) => {
   await page.goto('/');
+  await ready(page);
   await page.getByRole('button', { name: 'Lesson', exact: true }).click();
   await expect(page).toHaveURL(/#lesson\/1$/);
   await expect(page.getByRole('region', { name: 'Lesson' })).toBeVisible();
@@ -129,7 +130,9 @@ test('step 5: Method 1 on the printed table gives 0.3975 and (4.21, 1.24); the r
   await expect(val(page, 'real-point')).toHaveText(`(${f4(rp[0]!)}, ${f4(rp[1]!)})`);
   // The Sample table shows the printed table, with rows 9 and 10 highlighted.
   await expect(page.locator('#sample-table tr.enclosing').first()).toHaveAttribute('data-row', '9');
-  await expect(page.locator('#sample-table tr[data-row="9"] td').nth(5)).toHaveText('(4.150, 1.250)');
+  // The Sample column to four places, as the lecture prints it (1.1875 is not rounded to 1.188).
+  await expect(page.locator('#sample-table tr[data-row="9"] td').nth(5)).toHaveText('(4.1500, 1.2500)');
+  await expect(page.locator('#sample-table tr[data-row="14"] td').nth(5)).toHaveText('(5.1000, 1.1875)');
 });
 
 test('the curve legend names only what a step draws', async ({ page }) => {
@@ -182,7 +185,7 @@ test('step 8: uniform, then parabolic ease with draggable t1 and t2 and live vMa
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 40, box.y + box.height / 2, { steps: 6 });
   await page.mouse.up();
-  const { t1, t2 } = await page.evaluate(() => (window as unknown as { __arcpace: { store: () => { doc: { profile: { t1: number; t2: number } } } } }).__arcpace.store().doc.profile);
+  const { t1, t2 } = (await appState(page)).doc.profile;
   expect(t1).toBeGreaterThan(0.3);
   await expect(val(page, 't1')).toHaveText(t1.toFixed(3));
   await expect(val(page, 'vmax')).toHaveText(f4(parabolicEase(t1, t2).vMax));
@@ -213,6 +216,7 @@ test('step 9: other profiles, and the guideline warnings for a non-monotonic and
 
 test('leaving the lesson brings back the user\'s own document, and its undo still works', async ({ page }) => {
   await page.goto('/');
+  await ready(page);
   await page.getByLabel('p1 y').fill('0.5');
   await page.getByLabel('p1 y').press('Enter');
   await page.getByRole('button', { name: 'Lesson', exact: true }).click();
@@ -228,7 +232,8 @@ test('leaving the lesson brings back the user\'s own document, and its undo stil
   await expect(page.getByLabel('p1 y')).toHaveValue('0.85');
   // The saved work survives a reload that lands in a lesson, too.
   await page.getByRole('button', { name: 'Redo' }).click();
-  await page.waitForTimeout(300);
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
+  await expect.poll(() => page.evaluate(() => Object.keys(localStorage).some((k) => k.startsWith('arcpace.work.v2.') && localStorage.getItem(k)!.includes('[3,0.5]')))).toBe(true);
   await page.goto('/#lesson/4');
   await expect(page.locator('#lesson-counter')).toHaveText('Step 4 of 9');
   await page.keyboard.press('Escape');

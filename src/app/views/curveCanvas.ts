@@ -1,127 +1,106 @@
 /**
- * The curve editor: the curve in alternating segment colours, the table's samples, ticks at equal arc length,
- * both Watsons with their ghost trails, the lookup point, and the keyframe handles (focusable DOM buttons over
- * the canvas). Drawing only: every number comes from the core, through Derived.
+ * The curve editor's canvas: the grid, the curve in alternating segment colours, the accuracy lens's colours,
+ * the ticks at equal arc length, the table's samples and chords, both ghost trails, the lookup and picked
+ * points, the handles' guide lines, both Watsons and the keyframe labels. It paints the scene it is given
+ * (world coordinates, mapped with the frame); it computes nothing and keeps nothing.
  */
-import type { SampleTable } from 'arcpace';
-import type { Derived } from '../derive.js';
-import type { CurveOverlay } from '../lesson.js';
-import { COLORS, fitFrame, niceStep, surface, type Frame } from './canvas.js';
+import { gridLines, visibleBox, type Frame } from '../derive/frame.js';
+import type { CurveScene, Sprite } from '../derive/scene.js';
+import { COLORS, surface } from './canvas.js';
 
-const sprites = {
-  segment: loadSprite('/watson-segment.svg'),
-  speed: loadSprite('/watson-speed.svg'),
-};
+export interface Sprites { segment: HTMLImageElement; speed: HTMLImageElement; outline: HTMLImageElement }
 
-function loadSprite(src: string): HTMLImageElement {
-  const img = new Image();
-  img.src = src;
-  return img;
+export interface CurveDrawing {
+  frame: Frame;
+  scene: CurveScene;
+  sprites: Sprites;
+  /** Scale of text, strokes and sprites (presenter mode draws larger). */
+  ui: number;
+  /** Backing-store resolution multiplier (an export draws at more pixels than the screen). */
+  resolution?: number;
+  /** Paint the background (an export has no page behind it). */
+  background?: string;
 }
 
-export interface CurveScene {
-  derived: Derived;
-  time: number;
-  lookupS: number;
-  selected: number | null;
-  /** What a lesson step draws (default: everything). */
-  overlay?: CurveOverlay | null;
-  /** The accuracy lens: the curve painted by position error, as 'rgb()' colours between equal-s points. */
-  lens?: { points: Float64Array; colors: string[] } | null;
-  /** The table whose samples are drawn (default: the document's). */
-  table?: SampleTable | null;
+const SPRITE_W = 30, SPRITE_H = 38;
+
+export function drawCurve(canvas: HTMLCanvasElement, drawing: CurveDrawing): void {
+  const { ctx, width, height } = surface(canvas, drawing.resolution ?? 1);
+  paint(ctx, width, height, drawing);
 }
 
-export const TRAIL_STEPS = 24;
+/** Paints the scene into a context whose units are CSS pixels of a width × height surface. */
+export function paint(ctx: CanvasRenderingContext2D, width: number, height: number, { frame, scene, sprites, ui, background }: CurveDrawing): void {
+  if (background) { ctx.fillStyle = background; ctx.fillRect(0, 0, width, height); }
+  drawGrid(ctx, frame, width, height, ui);
+  const S = (x: number, y: number) => frame.toScreen(x, y);
 
-export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSpriteLoad: () => void): Frame {
-  const { ctx, width, height } = surface(canvas);
-  const { derived: d, time } = scene;
-  const ov: CurveOverlay = scene.overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
-  const frame = fitFrame(d.doc.view, width, height);
-  drawGrid(ctx, frame, width, height);
-
-  // The curve, segment by segment, from the table's samples (dense enough at any n: 24 steps per segment
-  // at least, from the curve itself).
-  const curve = d.curve;
-  const steps = Math.max(8, Math.min(48, Math.round(4000 / curve.segmentCount)));
-  const p = [0, 0];
-  ctx.lineWidth = 3;
+  // The curve, segment by segment.
+  const { points, steps, segments } = scene;
+  ctx.lineWidth = 3 * ui;
   ctx.lineCap = 'round';
-  for (let k = 0; k < curve.segmentCount; k++) {
+  ctx.lineJoin = 'round';
+  for (let k = 0; k < segments; k++) {
     ctx.strokeStyle = k % 2 === 0 ? COLORS.seg0 : COLORS.seg1;
     ctx.beginPath();
     for (let j = 0; j <= steps; j++) {
-      curve.point(k, j / steps, p);
-      const [x, y] = frame.toScreen(p[0]!, p[1]!);
+      const o = 2 * (k * (steps + 1) + j);
+      const [x, y] = S(points[o]!, points[o + 1]!);
       if (j === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
     ctx.stroke();
   }
 
-  // The accuracy lens: the curve repainted by the chosen method's position error.
   if (scene.lens) {
-    const { points, colors } = scene.lens;
-    ctx.lineWidth = 6;
+    const { points: lp, colors } = scene.lens;
+    ctx.lineWidth = 6 * ui;
     for (let i = 0; i < colors.length; i++) {
-      const [x0, y0] = frame.toScreen(points[2 * i]!, points[2 * i + 1]!);
-      const [x1, y1] = frame.toScreen(points[2 * i + 2]!, points[2 * i + 3]!);
+      const [x0, y0] = S(lp[2 * i]!, lp[2 * i + 1]!);
+      const [x1, y1] = S(lp[2 * i + 2]!, lp[2 * i + 3]!);
       ctx.strokeStyle = colors[i]!;
       ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
     }
   }
 
-  // Ticks at equal arc length: 40 along the whole curve, across the curve's direction.
-  const tan = [0, 0];
+  // Ticks at equal arc length, across the curve.
   ctx.strokeStyle = '#3a4350';
-  ctx.lineWidth = 1.5;
-  const ticks = ov.ticks ? 40 : -1;
-  for (let i = 0; i <= ticks; i++) {
-    d.path.pointAt(i / ticks, p);
-    d.path.tangentAt(i / ticks, tan);
-    const [x, y] = frame.toScreen(p[0]!, p[1]!);
-    const nx = -tan[1]!, ny = -tan[0]!;
-    const len = i % 10 === 0 ? 9 : 5;
+  ctx.lineWidth = 1.5 * ui;
+  for (const t of scene.ticks) {
+    const [x, y] = S(t.x, t.y);
+    // The normal in screen space: y flips.
+    const nx = t.nx, ny = -t.ny;
+    const len = (t.major ? 9 : 5) * ui;
     ctx.beginPath();
     ctx.moveTo(x - nx * len, y - ny * len);
     ctx.lineTo(x + nx * len, y + ny * len);
     ctx.stroke();
   }
 
-  // The table's samples as dots (at most a few thousand are drawn; the table keeps them all).
-  const table = scene.table ?? d.table;
-  const rows = ov.rows === null ? table.rows : Math.min(table.rows, ov.rows);
-  const stride = Math.max(1, Math.ceil(rows / 3000));
-  if (ov.chords && rows > 1) {
-    // The chords between neighbouring samples: what the summed arc length measures.
+  // The table's samples, their chords, and the newest sample ringed.
+  const { samples, rows, stride } = scene;
+  if (scene.chords) {
     ctx.strokeStyle = COLORS.lookup;
-    ctx.lineWidth = 2;
+    ctx.lineWidth = 2 * ui;
     ctx.beginPath();
     for (let r = 0; r < rows; r++) {
-      const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+      const [x, y] = S(samples[2 * r]!, samples[2 * r + 1]!);
       if (r === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
     }
     ctx.stroke();
   }
-  ctx.fillStyle = COLORS.ink;
-  if (ov.rows !== null && rows > 0) {
-    // The newest sample, ringed.
-    const r = rows - 1;
-    const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+  if (scene.ring !== null) {
+    const [x, y] = S(samples[2 * scene.ring]!, samples[2 * scene.ring + 1]!);
     ctx.strokeStyle = COLORS.lookup;
-    ctx.lineWidth = 2.5;
-    ctx.beginPath(); ctx.arc(x, y, 8, 0, Math.PI * 2); ctx.stroke();
+    ctx.lineWidth = 2.5 * ui;
+    ctx.beginPath(); ctx.arc(x, y, 8 * ui, 0, Math.PI * 2); ctx.stroke();
   }
-  // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables. The
-  // dots shrink as they crowd (256 samples per segment would otherwise paint the curve black) and are left
-  // out below 3 px apart, where they could not be told apart anyway (except where a lesson step is about
-  // the samples themselves).
-  const spacing = (Math.max(table.totalLength, d.path.length) * frame.scale * stride) / Math.max(1, rows);
-  const radius = Math.max(0.8, Math.min(2.3, spacing * 0.18));
-  if (spacing >= 3 || ov.rows !== null || ov.chords) {
+  if (scene.showDots) {
+    // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables.
+    const radius = scene.dotRadius * ui;
+    ctx.fillStyle = COLORS.ink;
     ctx.beginPath();
     for (let r = 0; r < rows; r += stride) {
-      const [x, y] = frame.toScreen(table.samples[2 * r]!, table.samples[2 * r + 1]!);
+      const [x, y] = S(samples[2 * r]!, samples[2 * r + 1]!);
       ctx.moveTo(x + radius, y);
       ctx.arc(x, y, radius, 0, Math.PI * 2);
     }
@@ -129,137 +108,122 @@ export function drawCurve(canvas: HTMLCanvasElement, scene: CurveScene, onSprite
   }
 
   // Ghost trails: where each Watson is at equal time steps. Uneven spacing is the speed-control problem.
-  const duration = d.doc.duration;
-  const movers = ov.watsons === 'none' ? [] : ov.watsons === 'segment' ? [d.segmentWise] : [d.segmentWise, d.controlled];
-  for (const [m, color, square] of [[d.segmentWise, COLORS.wseg, true], [d.controlled, COLORS.wspd, false]] as const) {
-    if (!movers.includes(m)) continue;
-    for (let i = 0; i <= TRAIL_STEPS; i++) {
-      const tt = Math.min((i / TRAIL_STEPS) * duration, duration * (1 - 1e-9));
-      m.pointAt(tt, p);
-      const [x, y] = frame.toScreen(p[0]!, p[1]!);
-      ctx.globalAlpha = tt <= time + 1e-9 ? 0.85 : 0.25;
+  for (const [marks, color, square] of [[scene.trails.segment, COLORS.wseg, true], [scene.trails.speed, COLORS.wspd, false]] as const) {
+    for (const m of marks) {
+      const [x, y] = S(m.x, m.y);
+      ctx.globalAlpha = m.past ? 0.85 : 0.25;
       ctx.strokeStyle = color;
       ctx.fillStyle = '#ffffff';
-      ctx.lineWidth = 2;
+      ctx.lineWidth = 2 * ui;
       ctx.beginPath();
-      if (square) ctx.rect(x - 5, y - 13, 10, 10);
-      else ctx.arc(x, y + 8, 5, 0, Math.PI * 2);
+      const r = 5 * ui;
+      if (square) ctx.rect(x - r, y - 13 * ui, 2 * r, 2 * r);
+      else ctx.arc(x, y + 8 * ui, r, 0, Math.PI * 2);
       ctx.fill();
       ctx.stroke();
     }
   }
   ctx.globalAlpha = 1;
 
-  // The lookup point.
-  d.path.pointAt(scene.lookupS, p);
-  if (ov.lookup) {
-    const [x, y] = frame.toScreen(p[0]!, p[1]!);
-    ctx.fillStyle = COLORS.lookup;
-    ctx.strokeStyle = COLORS.ink;
-    ctx.lineWidth = 1.5;
-    ctx.beginPath();
-    ctx.moveTo(x, y - 8); ctx.lineTo(x + 8, y); ctx.lineTo(x, y + 8); ctx.lineTo(x - 8, y); ctx.closePath();
-    ctx.fill();
-    ctx.stroke();
-  }
-
-  // Hermite: each tangent handle (at p + m/3, a DOM button) joined to its keyframe.
-  if (d.doc.curve.type === 'hermite') {
+  // The handles' guide lines: Hermite tangents, a Bézier chain's control polygon.
+  if (scene.guides.length) {
     ctx.save();
     ctx.strokeStyle = COLORS.muted;
-    ctx.lineWidth = 1;
-    ctx.setLineDash([4, 3]);
+    ctx.lineWidth = 1 * ui;
+    ctx.setLineDash([4 * ui, 3 * ui]);
     ctx.beginPath();
-    d.doc.keyframes.forEach((k, i) => {
-      const m = d.doc.tangents[i];
-      if (!m) return;
-      const [x0, y0] = frame.toScreen(k[0], k[1]), [x1, y1] = frame.toScreen(k[0] + m[0] / 3, k[1] + m[1] / 3);
-      ctx.moveTo(x0, y0); ctx.lineTo(x1, y1);
-    });
-    ctx.stroke();
-    ctx.restore();
-  }
-
-  // Keyframe labels (the handles themselves are DOM buttons).
-  ctx.font = '600 13px system-ui, sans-serif';
-  ctx.fillStyle = COLORS.ink;
-  const labelEvery = (n: number) => (n > 40 ? 10 * Math.ceil(n / 400) : 1);
-  // A Bézier chain of too few points is drawn as a polyline (see derive): then it has no control polygon.
-  const chain = d.doc.curve.type === 'bezier' && d.doc.keyframes.length >= (d.doc.curve.closed ? 3 : 4);
-  if (chain) {
-    // Every control point, and the control polygon: each on-curve point b(3k) joined to the two points that
-    // pull the curve out of it and into the next, b(3k+1) and b(3k+2). Points the chain does not use are grey.
-    const all = d.doc.keyframes;
-    const used = Math.min(all.length, (d.keyframes.length - 1) * 3 + (d.doc.curve.closed ? 3 : 1));
-    const pairs = d.doc.curve.closed ? used : used - 1;
-    ctx.save();
-    ctx.strokeStyle = COLORS.muted;
-    ctx.lineWidth = 1;
-    ctx.setLineDash([4, 3]);
-    ctx.beginPath();
-    for (let i = 0; i < pairs && all.length <= 400; i++) {
-      if (i % 3 === 1) continue; // b(3k+1) to b(3k+2) is not a handle
-      const a = all[i]!, b = all[(i + 1) % used]!;
-      const [x0, y0] = frame.toScreen(a[0], a[1]), [x1, y1] = frame.toScreen(b[0], b[1]);
-      ctx.moveTo(x0, y0); ctx.lineTo(x1, y1);
+    for (const [x0, y0, x1, y1] of scene.guides) {
+      const [a, b] = S(x0, y0), [c, d] = S(x1, y1);
+      ctx.moveTo(a, b); ctx.lineTo(c, d);
     }
     ctx.stroke();
     ctx.restore();
-    const every = labelEvery(all.length);
-    all.forEach((k, i) => {
-      if (i % every !== 0 && i < used) return;
-      const [x, y] = frame.toScreen(k[0], k[1]);
-      ctx.fillStyle = i < used ? COLORS.ink : COLORS.muted;
-      const text = i < used ? `b${i}` : `b${i} (unused)`;
-      // Near the right edge the label goes to the point's left, so it is not cut off.
-      const w = ctx.measureText(text).width;
-      ctx.fillText(text, x + 9 + w > width - 2 ? x - 9 - w : x + 9, y - 9);
-    });
-    ctx.fillStyle = COLORS.ink;
-  } else {
-    const every = labelEvery(d.keyframes.length);
-    const name = d.doc.curve.type === 'bezier' ? 'b' : 'p';
-    d.keyframes.forEach((k, i) => {
-      if (i % every !== 0) return;
-      const [x, y] = frame.toScreen(k[0], k[1]);
-      ctx.fillText(`${name}${i}`, x + 9, y - 9);
-    });
   }
 
-  // The two Watsons, feet on the curve.
-  const t = Math.min(time, duration * (1 - 1e-9));
-  for (const [m, img] of [[d.segmentWise, sprites.segment], [d.controlled, sprites.speed]] as const) {
-    if (!movers.includes(m)) continue;
-    m.pointAt(t, p);
-    const [x, y] = frame.toScreen(p[0]!, p[1]!);
-    if (img.complete && img.naturalWidth > 0) ctx.drawImage(img, x - 19, y - 46, 38, 48);
-    else img.addEventListener('load', onSpriteLoad, { once: true });
+  const diamond = (p: [number, number] | null, fill: string) => {
+    if (!p) return;
+    const [x, y] = S(p[0], p[1]);
+    const r = 8 * ui;
+    ctx.fillStyle = fill;
+    ctx.strokeStyle = COLORS.ink;
+    ctx.lineWidth = 1.5 * ui;
+    ctx.beginPath();
+    ctx.moveTo(x, y - r); ctx.lineTo(x + r, y); ctx.lineTo(x, y + r); ctx.lineTo(x - r, y); ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+  };
+  diamond(scene.lookup, COLORS.lookup);
+  if (scene.picked) {
+    const [x, y] = S(scene.picked[0], scene.picked[1]);
+    ctx.strokeStyle = COLORS.ink;
+    ctx.lineWidth = 2 * ui;
+    ctx.beginPath(); ctx.arc(x, y, 11 * ui, 0, Math.PI * 2); ctx.stroke();
   }
-  return frame;
+
+  // The two Watsons, feet on the curve, facing where they go. Where they stand in the same place the
+  // segment-wise one is drawn as an outline over the other, so neither hides the other.
+  const [seg, spd] = [scene.sprites.find((s) => s.kind === 'segment'), scene.sprites.find((s) => s.kind === 'speed')];
+  const close = seg && spd && overlap(frame, seg, spd, ui);
+  if (spd) drawSprite(ctx, frame, spd, sprites.speed, ui);
+  if (seg) drawSprite(ctx, frame, seg, close ? sprites.outline : sprites.segment, ui);
+
+  // Keyframe labels last, with a halo: no Watson or trail ever covers one.
+  ctx.font = `600 ${13 * ui}px system-ui, sans-serif`;
+  ctx.lineJoin = 'round';
+  for (const label of scene.labels) {
+    const [x, y] = S(label.x, label.y);
+    const w = ctx.measureText(label.text).width;
+    // Near the right edge the label goes to the point's left, so it is not cut off.
+    const lx = x + 9 * ui + w > width - 2 ? x - 9 * ui - w : x + 9 * ui;
+    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+    ctx.lineWidth = 4 * ui;
+    ctx.strokeText(label.text, lx, y - 9 * ui);
+    ctx.fillStyle = label.muted ? COLORS.muted : COLORS.ink;
+    ctx.fillText(label.text, lx, y - 9 * ui);
+  }
 }
 
-function drawGrid(ctx: CanvasRenderingContext2D, frame: Frame, width: number, height: number): void {
-  const [x0, y1] = frame.toWorld(0, 0);
-  const [x1, y0] = frame.toWorld(width, height);
-  const step = niceStep(Math.max(x1 - x0, y1 - y0), 10);
+function overlap(frame: Frame, a: Sprite, b: Sprite, ui: number): boolean {
+  const [ax, ay] = frame.toScreen(a.x, a.y), [bx, by] = frame.toScreen(b.x, b.y);
+  return Math.hypot(ax - bx, ay - by) < SPRITE_W * ui;
+}
+
+function drawSprite(ctx: CanvasRenderingContext2D, frame: Frame, s: Sprite, img: HTMLImageElement, ui: number): void {
+  if (!img.complete || img.naturalWidth === 0) return;
+  const [x, y] = frame.toScreen(s.x, s.y);
+  const w = SPRITE_W * ui, h = SPRITE_H * ui;
+  ctx.save();
+  ctx.translate(x, y);
+  ctx.rotate(s.rotation);
+  if (s.mirrored) ctx.scale(-1, 1);
+  // Feet (the bottom centre of the sprite) on the curve.
+  ctx.drawImage(img, -w / 2, -h + 2 * ui, w, h);
+  ctx.restore();
+}
+
+function drawGrid(ctx: CanvasRenderingContext2D, frame: Frame, width: number, height: number, ui: number): void {
+  const box = visibleBox(frame);
+  const target = Math.max(4, Math.round(Math.max(width, height) / (80 * ui)));
+  const span = Math.max(box.xmax - box.xmin, box.ymax - box.ymin);
+  // One step for both axes (equal scale), from the larger side.
+  const xs = gridLines(box.xmin, box.xmin + span, target);
+  const step = xs.step;
+  const vx = gridLines(box.xmin, box.xmax, (box.xmax - box.xmin) / step);
+  const vy = gridLines(box.ymin, box.ymax, (box.ymax - box.ymin) / step);
   ctx.lineWidth = 1;
-  ctx.font = '11px system-ui, sans-serif';
+  ctx.font = `${11 * ui}px system-ui, sans-serif`;
   ctx.fillStyle = COLORS.muted;
-  for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+  const label = (v: number) => v.toFixed(xs.digits);
+  for (const x of vx.values) {
     const [sx] = frame.toScreen(x, 0);
-    ctx.strokeStyle = Math.abs(x) < step / 2 ? COLORS.axis : COLORS.grid;
+    ctx.strokeStyle = x === 0 ? COLORS.axis : COLORS.grid;
     ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, height); ctx.stroke();
-    ctx.fillText(label(x, step), sx + 2, height - 4);
+    ctx.fillText(label(x), sx + 2, height - 4);
   }
-  for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+  for (const y of vy.values) {
     const [, sy] = frame.toScreen(0, y);
-    ctx.strokeStyle = Math.abs(y) < step / 2 ? COLORS.axis : COLORS.grid;
+    ctx.strokeStyle = y === 0 ? COLORS.axis : COLORS.grid;
     ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(width, sy); ctx.stroke();
-    ctx.fillText(label(y, step), 2, sy - 2);
+    ctx.fillText(label(y), 2, sy - 2);
   }
-}
-
-function label(v: number, step: number): string {
-  const digits = Math.max(0, -Math.floor(Math.log10(step)));
-  return (Math.abs(v) < step / 2 ? 0 : v).toFixed(digits);
 }

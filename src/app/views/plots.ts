@@ -1,125 +1,85 @@
 /**
- * The speed profile s(t) with its handles, the velocity v(t) below it, and the measured speed of both Watsons
- * over the loop. Values come from the profile and motions of the core; this file only draws them.
+ * The speed profile s(t), the velocity v(t) below it, and both Watsons' true speed over the loop. They paint
+ * what the view model gives them; the plots' axes come from the canvas's size.
  */
-import type { Derived } from '../derive.js';
-import { speedSeries } from '../derive.js';
-import { COLORS, fmt, niceStep, plotFrame, surface } from './canvas.js';
+import { fmt } from '../derive/format.js';
+import { gridLines, plotFrame, type PlotFrame } from '../derive/frame.js';
+import type { SpeedSeries } from '../derive/speed.js';
+import type { ProfilePlot } from '../derive/viewModel.js';
+import { COLORS, surface } from './canvas.js';
 
-export type PlotFrame = ReturnType<typeof plotFrame>;
-
-/** Round values from lo to hi, about `target` of them (0 among them when it is in range), and their decimals. */
-function niceTicks(lo: number, hi: number, target = 3): { values: number[]; digits: number } {
-  const step = niceStep(hi - lo, target);
-  const values: number[] = [];
-  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) values.push(Math.abs(v) < 1e-9 * step ? 0 : v);
-  return { values, digits: Math.max(0, -Math.floor(Math.log10(step) + 1e-9)) };
-}
-
-function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, lo: number, hi: number, yLabel: string, ticks: number[] | { values: number[]; digits: number }): void {
+function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks: { values: number[]; digits: number }, ui: number): void {
   ctx.strokeStyle = COLORS.grid;
   ctx.fillStyle = COLORS.muted;
-  ctx.font = '11px system-ui, sans-serif';
+  ctx.font = `${11 * ui}px system-ui, sans-serif`;
   ctx.lineWidth = 1;
-  const list = Array.isArray(ticks) ? ticks : ticks.values;
-  for (const v of list) {
+  for (const v of ticks.values) {
     ctx.beginPath(); ctx.moveTo(f.x(0), f.y(v)); ctx.lineTo(f.x(1), f.y(v)); ctx.stroke();
-    ctx.fillText(fmt(v, Array.isArray(ticks) ? (v % 1 === 0 ? 0 : 1) : ticks.digits), 4, f.y(v) + 4);
+    ctx.fillText(fmt(v, ticks.digits), 4, f.y(v) + 4 * ui);
   }
   for (let i = 0; i <= 4; i++) {
     const t = i / 4;
-    ctx.beginPath(); ctx.moveTo(f.x(t), f.y(lo)); ctx.lineTo(f.x(t), f.y(hi)); ctx.stroke();
-    ctx.fillText(String(t), f.x(t) - 6, f.y(lo) + 14);
+    ctx.beginPath(); ctx.moveTo(f.x(t), f.y(f.lo)); ctx.lineTo(f.x(t), f.y(f.hi)); ctx.stroke();
+    ctx.fillText(String(t), f.x(t) - 6 * ui, f.y(f.lo) + 14 * ui);
   }
   ctx.fillStyle = COLORS.ink;
-  ctx.fillText(yLabel, f.x(0) + 4, f.pad.t + 10);
+  ctx.fillText(yLabel, f.x(0) + 4, f.pad.t + 10 * ui);
 }
 
-function playhead(ctx: CanvasRenderingContext2D, f: PlotFrame, t: number, lo: number, hi: number): void {
+function playhead(ctx: CanvasRenderingContext2D, f: PlotFrame, t: number, ui: number): void {
   ctx.strokeStyle = COLORS.lookup;
-  ctx.lineWidth = 2;
-  ctx.beginPath(); ctx.moveTo(f.x(t), f.y(lo)); ctx.lineTo(f.x(t), f.y(hi)); ctx.stroke();
+  ctx.lineWidth = 2 * ui;
+  ctx.beginPath(); ctx.moveTo(f.x(t), f.y(f.lo)); ctx.lineTo(f.x(t), f.y(f.hi)); ctx.stroke();
 }
 
-export function profileRange(d: Derived): [number, number] {
-  let lo = 0, hi = 1;
-  for (let i = 0; i <= 200; i++) {
-    const s = d.profile.distance(i / 200);
-    lo = Math.min(lo, s); hi = Math.max(hi, s);
+function line(ctx: CanvasRenderingContext2D, f: PlotFrame, values: ArrayLike<number>, color: string, width: number): void {
+  ctx.strokeStyle = color;
+  ctx.lineWidth = width;
+  ctx.beginPath();
+  const n = values.length - 1;
+  for (let i = 0; i <= n; i++) {
+    const v = values[i]!;
+    const y = f.y(Number.isFinite(v) ? v : 0);
+    if (i === 0) ctx.moveTo(f.x(i / n), y); else ctx.lineTo(f.x(i / n), y);
   }
-  return [lo, hi];
+  ctx.stroke();
 }
 
-export function drawProfile(canvas: HTMLCanvasElement, d: Derived, timeFraction: number): PlotFrame {
-  const { ctx, width, height } = surface(canvas);
-  const [lo, hi] = profileRange(d);
-  const f = plotFrame(width, height, lo, hi);
-  axes(ctx, f, lo, hi, 's(t)  distance', lo < 0 || hi > 1 ? [lo, 0, 0.5, 1, hi] : [0, 0.5, 1]);
-  // The uniform profile for reference.
+/** s(t) with the uniform diagonal for reference, the keyframes' arc lengths for keyframe timing, and the playhead. */
+export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: PlotFrame, time: number, ui: number): void {
+  const { ctx } = surface(canvas);
+  const ticks = f.lo < 0 || f.hi > 1 ? { values: [f.lo, 0, 0.5, 1, f.hi], digits: 1 } : { values: [0, 0.5, 1], digits: 1 };
+  axes(ctx, f, 's(t)  distance', ticks, ui);
   ctx.strokeStyle = COLORS.axis;
   ctx.setLineDash([4, 4]);
   ctx.beginPath(); ctx.moveTo(f.x(0), f.y(0)); ctx.lineTo(f.x(1), f.y(1)); ctx.stroke();
   ctx.setLineDash([]);
-  ctx.strokeStyle = COLORS.wspd;
-  ctx.lineWidth = 2.5;
-  ctx.beginPath();
-  const n = Math.max(200, Math.round(f.w));
-  for (let i = 0; i <= n; i++) {
-    const t = i / n;
-    const s = d.profile.distance(t);
-    if (i === 0) ctx.moveTo(f.x(t), f.y(s)); else ctx.lineTo(f.x(t), f.y(s));
-  }
-  ctx.stroke();
-  if (d.doc.profile.kind === 'keyframes') {
-    // Horizontal guides at each keyframe's arc length: the traveller must be there at the handle's time.
-    ctx.strokeStyle = 'rgba(0,114,178,0.35)';
-    ctx.lineWidth = 1;
-    for (const [, s] of d.timingHandles) { ctx.beginPath(); ctx.moveTo(f.x(0), f.y(s)); ctx.lineTo(f.x(1), f.y(s)); ctx.stroke(); }
-  }
-  playhead(ctx, f, timeFraction, lo, hi);
-  return f;
+  line(ctx, f, plot.distance, COLORS.wspd, 2.5 * ui);
+  // Horizontal guides at each keyframe's arc length (keyframe timing): the traveller must be there at the handle's time.
+  ctx.strokeStyle = 'rgba(0,114,178,0.35)';
+  ctx.lineWidth = 1;
+  for (const y of plot.guides) { ctx.beginPath(); ctx.moveTo(f.x(0), f.y(y)); ctx.lineTo(f.x(1), f.y(y)); ctx.stroke(); }
+  playhead(ctx, f, time, ui);
 }
 
-export function drawVelocity(canvas: HTMLCanvasElement, d: Derived, timeFraction: number): void {
+export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time: number, ui: number): void {
   const { ctx, width, height } = surface(canvas);
-  const n = Math.max(200, Math.round(width));
-  const v = new Float64Array(n + 1);
-  let hi = 1.2, lo = 0;
-  for (let i = 0; i <= n; i++) {
-    v[i] = d.profile.velocity(i / n);
-    if (Number.isFinite(v[i])) { hi = Math.max(hi, v[i]! * 1.1); lo = Math.min(lo, v[i]!); }
-  }
-  const f = plotFrame(width, height, lo, hi, { l: 34, r: 10, t: 8, b: 18 });
+  const { velocity: v, lo, hi } = plot;
+  const f = plotFrame(width, height, lo, hi, { l: 34 * ui, r: 10, t: 8, b: 18 * ui });
   // Labels spaced for the plot's range: a spiky custom profile can reach far above 1.
-  axes(ctx, f, lo, hi, 'v(t)  velocity', niceTicks(lo, hi, Math.max(2, Math.floor((height - 26) / 28))));
-  ctx.strokeStyle = COLORS.seg0;
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  for (let i = 0; i <= n; i++) {
-    const y = f.y(Number.isFinite(v[i]) ? v[i]! : 0);
-    if (i === 0) ctx.moveTo(f.x(i / n), y); else ctx.lineTo(f.x(i / n), y);
-  }
-  ctx.stroke();
-  playhead(ctx, f, timeFraction, lo, hi);
+  axes(ctx, f, 'v(t)  velocity', gridLines(lo, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui);
+  line(ctx, f, v, COLORS.seg0, 2 * ui);
+  playhead(ctx, f, time, ui);
 }
 
-export function drawSpeedPlot(canvas: HTMLCanvasElement, d: Derived, timeFraction: number): void {
+export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number): void {
   const { ctx, width, height } = surface(canvas);
-  const a = speedSeries(d.segmentWise), b = speedSeries(d.controlled);
   let hi = 0;
-  for (const s of [a, b]) for (const v of s) hi = Math.max(hi, v);
+  for (const s of [series.segmentWise, series.controlled]) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
   hi = hi > 0 ? hi * 1.1 : 1;
-  const f = plotFrame(width, height, 0, hi, { l: 40, r: 10, t: 8, b: 18 });
-  axes(ctx, f, 0, hi, 'speed (units/s) over time', niceTicks(0, hi, Math.max(2, Math.floor((height - 26) / 28))));
-  for (const [s, color] of [[a, COLORS.wseg], [b, COLORS.wspd]] as const) {
-    ctx.strokeStyle = color;
-    ctx.lineWidth = 2;
-    ctx.beginPath();
-    for (let i = 0; i < s.length; i++) {
-      const x = f.x(i / (s.length - 1)), y = f.y(s[i]!);
-      if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
-    }
-    ctx.stroke();
-  }
-  playhead(ctx, f, timeFraction, 0, hi);
+  const f = plotFrame(width, height, 0, hi, { l: 40 * ui, r: 10, t: 8, b: 18 * ui });
+  axes(ctx, f, 'true speed (units/s) over time', gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui);
+  line(ctx, f, series.segmentWise, COLORS.wseg, 2 * ui);
+  line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
+  playhead(ctx, f, time, ui);
 }

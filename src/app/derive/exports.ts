@@ -1,5 +1,6 @@
 /**
- * The speed-controlled motion as CSS a web developer can paste: the profile's s(time) sampled into a CSS
+ * The files the app exports, as strings: the document (JSON), the sample table (CSV), and the speed-controlled
+ * motion as CSS a web developer can paste: the profile's s(time) sampled into a CSS
  * linear() easing that drives offset-distance along an offset-path of the curve, and, for any browser, the same
  * motion as @keyframes of translate positions (path.pointAt at the profile's s for each time step).
  */
@@ -91,4 +92,31 @@ ${frames.join('\n')}
 
 export function cssAnimation(d: Derived): string {
   return cssExport(d).css;
+}
+
+/** The document as the JSON file Export JSON saves (and Import JSON reads). */
+export function documentJson(doc: Derived['doc']): string {
+  return JSON.stringify(doc, null, 2);
+}
+
+/** The table the Sample table shows, as CSV: one line per row, the sample's coordinates as x, y. */
+export function tableCsv(table: Derived['table']): string {
+  const lines = ['row,segment,t,arcLength,normalized,x,y'];
+  const dim = table.dimension;
+  for (let r = 0; r < table.rows; r++) {
+    lines.push([r, table.segment[r], table.t[r], table.arcLength[r], table.normalized[r], table.samples[dim * r], table.samples[dim * r + 1]].join(','));
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+const METHOD_NAMES = { lerp: 'method-1-lerp', spline: 'method-2-spline', exact: 'exact' } as const;
+
+/**
+ * A file name that says what the document is now: its title, curve type, method and samples per segment,
+ * e.g. arcpace-lecture-example-catmullrom-method-2-spline-4-per-segment.png.
+ */
+export function fileName(doc: Derived['doc'], ext: string): string {
+  const slug = (s: string) => s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
+  const parts = [slug(doc.title) || 'document', slug(doc.curve.type), METHOD_NAMES[doc.method], `${doc.samplesPerSegment}-per-segment`];
+  return `arcpace-${parts.join('-')}.${ext}`;
 }

@@ -1,47 +1,35 @@
 /**
- * Lesson mode: the lecture's sequence, one step per screen. Each step names the document it loads into the app
- * (a preset from state.ts, adjusted), which views it shows, and its explanation as blocks of text whose numbers
- * are computed by the core at render time. The only typed numbers are the lecture's printed table (data, in
- * lectureData.ts). The step number lives in the URL hash (#lesson/N), never in the document.
+ * Lesson mode: the lecture's sequence, one step per screen, as data. Each step names the document it loads,
+ * which views it shows, what the curve canvas draws, its controls (as Actions), and its explanation as blocks
+ * of text whose numbers are computed by the core as they are shown. The only typed numbers are the
+ * lecture's printed table (lectureData.ts). No DOM here: the views render what this describes.
  */
 import {
-  arcLengthPath, buildSampleTable, locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows,
-  type ArcLengthPath, type Curve, type SampleTable,
+  locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
 } from 'arcpace';
-import type { Derived } from './derive.js';
+import type { Derived } from '../derive/derive.js';
+import { fmt, fmtPoint } from '../derive/format.js';
+import { convergenceOf, exactPath } from '../derive/reference.js';
+import type { CurveOverlay } from '../derive/lessonView.js';
+import { K, type Block, type Part } from '../derive/text.js';
+import { fitView, type Doc, type Point } from '../model/doc.js';
+import { PRESETS } from '../model/presets.js';
+import type { Action } from '../update/actions.js';
 import { LECTURE_NORMALIZED, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from './lectureData.js';
-import type { Action, Store } from './reduce.js';
-import { PRESETS, fitView, type Doc, type Point } from './state.js';
-import { fmt, fmtPoint } from './views/canvas.js';
-
-/** A piece of text, or a number tagged with a key (rendered as <output data-k="key">, which the tests read). */
-export type Part = string | { k: string; v: string };
-export type Block = { p: Part[] } | { head: string[]; rows: Part[][]; caption?: string } | { note: Part[] };
-
-/** What the curve canvas draws in a step. */
-export interface CurveOverlay {
-  /** Draw only the table's first `rows` samples (null: all). */
-  rows: number | null;
-  /** Join the drawn samples by their chords. */
-  chords: boolean;
-  watsons: 'both' | 'segment' | 'none';
-  lookup: boolean;
-  ticks: boolean;
-}
 
 export interface LessonContext {
   /** Normalized time of the playhead, 0 … 1. */
   time: number;
-  /** Rows revealed so far (step 3). */
+  /** Rows revealed so far (the row-by-row step). */
   rows: number;
 }
 
-export interface LessonApi {
-  dispatch(action: Action): void;
-  store(): Store;
-  setRows(rows: number): void;
-  rows(): number;
-}
+export interface LessonButton { label: string; action: Action; pressed?: boolean; disabled?: boolean; id?: string }
+export type { CurveOverlay };
+
+export type LessonControl =
+  | { kind: 'buttons'; label: string; buttons: LessonButton[] }
+  | { kind: 'slider'; id: string; label: string; min: number; max: number; value: number; toAction: (value: number) => Action };
 
 export interface LessonStep {
   slug: string;
@@ -52,49 +40,20 @@ export interface LessonStep {
   overlay: CurveOverlay;
   /** The table the Sample table shows instead of the document's (the lecture's printed one). */
   table?: () => SampleTable;
-  /** Reveal the table row by row (step 3). */
+  /** Reveal the table row by row. */
   rowByRow?: boolean;
-  controls?(api: LessonApi): HTMLElement[];
+  controls?(d: Derived, ctx: LessonContext): LessonControl[];
   text(d: Derived, ctx: LessonContext): Block[];
 }
 
-const K = (k: string, v: string): Part => ({ k, v });
 const FULL: CurveOverlay = { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
 
-// ---------------------------------------------------------------------------------------------------------
-// Memoized core results (by curve identity).
-
-const exactPaths = new WeakMap<Curve, ArcLengthPath>();
-const otherExactPaths = new WeakMap<Curve, ArcLengthPath>();
-/**
- * The reference of the lesson and the lens: the exact method on a table of its own, 31 samples per segment
- * (twice the default's density, and never the app's own: see `avoid`), so the exact method chosen in the
- * app is compared with an independent solve rather than with itself, and its error shows as what it is
- * (about 1e-14), not 0.
- */
-export const REFERENCE_SAMPLES = 31;
-export function exactPath(curve: Curve, avoid?: number): ArcLengthPath {
-  // Never the very table the app uses: a document at 31 samples per segment is compared with 29.
-  const n = avoid === REFERENCE_SAMPLES ? REFERENCE_SAMPLES - 2 : REFERENCE_SAMPLES;
-  const cache = n === REFERENCE_SAMPLES ? exactPaths : otherExactPaths;
-  let p = cache.get(curve);
-  if (!p) { p = arcLengthPath(curve, { samplesPerSegment: n }); cache.set(curve, p); }
-  return p;
-}
-
-const convergence = new WeakMap<Curve, { n: number; sum: number }[]>();
-function convergenceOf(curve: Curve): { n: number; sum: number }[] {
-  let c = convergence.get(curve);
-  if (!c) {
-    c = [1, 2, 4, 8, 16, 32, 64, 128, 256].map((n) => ({ n, sum: buildSampleTable(curve, { samplesPerSegment: n, segmentEnds: false }).totalLength }));
-    convergence.set(curve, c);
-  }
-  return c;
-}
-
-let printed: SampleTable | null = null, printedEnds: SampleTable | null = null;
-export const printedTable = () => (printed ??= sampleTableFromRows(LECTURE_ROWS));
-export const printedTableWithEnds = () => (printedEnds ??= sampleTableFromRows(LECTURE_ROWS_WITH_ENDS));
+const memo = <T>(make: () => T): (() => T) => {
+  const box: { value?: T } = {};
+  return () => ('value' in box ? box.value! : (box.value = make()));
+};
+export const printedTable = memo(() => sampleTableFromRows(LECTURE_ROWS));
+export const printedTableWithEnds = memo(() => sampleTableFromRows(LECTURE_ROWS_WITH_ENDS));
 
 const sample = (t: SampleTable, r: number) => t.samples.subarray(r * t.dimension, r * t.dimension + 2);
 
@@ -120,6 +79,8 @@ function cosDoc(): Doc {
   d.profile = { ...d.profile, times: [0, 1] };
   d.samplesPerSegment = 4;
   d.segmentEnds = false;
+  // Summed chords, the lecture's way of measuring.
+  d.method = 'spline';
   d.lookup = null;
   const pts: Point[] = Array.from({ length: 65 }, (_, i) => [(2 * Math.PI * i) / 64, Math.cos((2 * Math.PI * i) / 64)]);
   d.view = fitView(pts);
@@ -132,74 +93,33 @@ function influences(c: number, keys: number): string {
   return idx.map((i) => `p${i}`).join(' ');
 }
 
-function button(label: string, onClick: () => void, extra: Partial<HTMLButtonElement> = {}): HTMLButtonElement {
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.textContent = label;
-  Object.assign(b, extra);
-  b.addEventListener('click', onClick);
-  return b;
-}
+const withProfile = (d: Derived, kind: Doc['profile']['kind'], handles?: Point[]): Doc['profile'] =>
+  ({ ...d.doc.profile, kind, ...(handles ? { handles } : {}) });
 
-function profileButtons(api: LessonApi, options: { label: string; apply: (d: Doc) => Doc }[]): HTMLElement[] {
-  const wrap = document.createElement('div');
-  wrap.className = 'lesson-buttons';
-  wrap.setAttribute('role', 'group');
-  wrap.setAttribute('aria-label', 'Profiles to try');
-  // The button of the profile on show is pressed (aria-pressed, styled), so the class can see which it is.
-  const same = (o: { apply: (d: Doc) => Doc }) => {
-    const doc = api.store().doc;
-    return JSON.stringify(o.apply(doc).profile) === JSON.stringify(doc.profile);
-  };
-  const buttons = options.map((o) => button(o.label, () => {
-    api.dispatch({ type: 'load', doc: o.apply(api.store().doc) });
-    mark();
-  }));
-  // Asked at every render (during playback, every frame): compares only when the document has changed.
-  let markedFor: Doc | null = null;
-  const mark = () => {
-    if (api.store().doc === markedFor) return;
-    markedFor = api.store().doc;
-    buttons.forEach((b, i) => {
-      const pressed = String(same(options[i]!));
-      if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
-    });
-  };
-  mark();
-  // The page asks again at every render: undo, redo or a dragged handle change the profile too.
-  wrap.addEventListener('lesson-render', mark);
-  wrap.append(...buttons);
-  return [wrap];
+/** Buttons that each put one profile on; the one on show is pressed. */
+function profileButtons(d: Derived, options: { label: string; profile: Doc['profile'] }[]): LessonControl[] {
+  const now = JSON.stringify(d.doc.profile);
+  return [{
+    kind: 'buttons',
+    label: 'Profiles to try',
+    buttons: options.map((o) => ({ label: o.label, action: { type: 'profile', profile: o.profile }, pressed: JSON.stringify(o.profile) === now })),
+  }];
 }
-
-const withProfile = (kind: Doc['profile']['kind'], handles?: Point[]) => (d: Doc): Doc =>
-  ({ ...d, profile: { ...d.profile, kind, ...(handles ? { handles } : {}) } });
 
 // ---------------------------------------------------------------------------------------------------------
 // The steps.
 
-export const STEPS: LessonStep[] = [
+export const STEPS: readonly LessonStep[] = [
   {
     slug: 'arc-length',
     title: 'Arc length by sampling',
     show: '',
     doc: cosDoc,
     overlay: { rows: null, chords: true, watsons: 'none', lookup: false, ticks: false },
-    controls(api) {
-      const label = document.createElement('label');
-      label.className = 'lesson-slider';
-      label.textContent = 'Number of chords ';
-      const input = document.createElement('input');
-      input.type = 'range';
-      input.min = '1';
-      input.max = '256';
-      input.id = 'lesson-samples';
-      input.setAttribute('aria-label', 'Number of chords');
-      input.value = String(api.store().doc.samplesPerSegment);
-      input.addEventListener('input', () => api.dispatch({ type: 'samplesPerSegment', value: Number(input.value) }));
-      label.append(input);
-      return [label];
-    },
+    controls: (d) => [{
+      kind: 'slider', id: 'lesson-samples', label: 'Number of chords', min: 1, max: 256, value: d.doc.samplesPerSegment,
+      toAction: (value) => ({ type: 'samplesPerSegment', value }),
+    }],
     text(d) {
       const n = d.table.rows - 1;
       const sum = d.table.totalLength;
@@ -249,15 +169,15 @@ export const STEPS: LessonStep[] = [
     doc: () => lectureDoc((d) => { d.segmentEnds = false; d.lookup = null; }),
     overlay: { rows: 1, chords: true, watsons: 'none', lookup: false, ticks: false },
     rowByRow: true,
-    controls(api) {
-      const next = button('Next sample', () => api.setRows(api.rows() + 1), { id: 'lesson-next-sample' });
-      const all = button('Whole table', () => api.setRows(Infinity));
-      const again = button('Start over', () => api.setRows(1));
-      const wrap = document.createElement('div');
-      wrap.className = 'lesson-buttons';
-      wrap.append(next, all, again);
-      return [wrap];
-    },
+    controls: (d, ctx) => [{
+      kind: 'buttons',
+      label: 'Build the table',
+      buttons: [
+        { label: 'Next sample', id: 'lesson-next-sample', action: { type: 'lessonRows', rows: ctx.rows + 1 }, disabled: ctx.rows >= d.table.rows },
+        { label: 'Whole table', action: { type: 'lessonRows', rows: d.table.rows } },
+        { label: 'Start over', action: { type: 'lessonRows', rows: 1 } },
+      ],
+    }],
     text(d, ctx) {
       const t = d.table;
       const shown = Math.min(ctx.rows, t.rows);
@@ -398,11 +318,11 @@ export const STEPS: LessonStep[] = [
     slug: 'profiles',
     title: 'Speed profiles: uniform and parabolic ease',
     show: 'playback profile',
-    doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'parabolic', t1: 0.25, t2: 0.75 }; }),
+    doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'parabolicEase', t1: 0.25, t2: 0.75 }; }),
     overlay: { ...FULL, watsons: 'both', lookup: false },
-    controls: (api) => profileButtons(api, [
-      { label: 'Uniform', apply: withProfile('uniform') },
-      { label: 'Parabolic ease', apply: withProfile('parabolic') },
+    controls: (d) => profileButtons(d, [
+      { label: 'Uniform', profile: withProfile(d, 'uniform') },
+      { label: 'Parabolic ease', profile: withProfile(d, 'parabolicEase') },
     ]),
     text(d, ctx) {
       const t = ctx.time;
@@ -415,9 +335,8 @@ export const STEPS: LessonStep[] = [
           { note: ['Choose Parabolic ease to speed up, cruise and slow down.'] },
         ];
       }
-      if (p.kind !== 'parabolic') return [{ p: ['This step is about the uniform and parabolic profiles; choose one above.'] }];
-      const vMax = 2 / (1 + p.t2 - p.t1);
-      const core = (d.profile as unknown as { vMax?: number }).vMax ?? vMax;
+      if (p.kind !== 'parabolicEase') return [{ p: ['This step is about the uniform and parabolic profiles; choose one above.'] }];
+      const core = (d.profile as unknown as { vMax: number }).vMax;
       const phase = t < p.t1 ? 'ease in' : t <= p.t2 ? 'constant' : 'ease out';
       const formulaS = t < p.t1 ? `vMax·t² / (2·t1) = ${fmt(core, 4)}·${fmt(t, 3)}² / (2·${fmt(p.t1, 3)})`
         : t <= p.t2 ? `vMax·(t − t1/2) = ${fmt(core, 4)}·(${fmt(t, 3)} − ${fmt(p.t1 / 2, 4)})`
@@ -437,23 +356,23 @@ export const STEPS: LessonStep[] = [
     slug: 'what-do-these-do',
     title: 'What do these do?',
     show: 'playback profile',
-    doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'sine', t1: 0.3, t2: 0.7 }; }),
+    doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'sineEase', t1: 0.3, t2: 0.7 }; }),
     overlay: { ...FULL, lookup: false },
-    controls: (api) => profileButtons(api, [
-      { label: 'Sine ease', apply: withProfile('sine') },
-      { label: 'Custom', apply: withProfile('custom', [[0, 0], [0.3, 0.15], [0.7, 0.85], [1, 1]]) },
-      { label: 'Keyframe timing', apply: withProfile('keyframes') },
-      { label: 'Non-monotonic', apply: withProfile('custom', [[0, 0], [0.4, 0.6], [0.6, 0.3], [1, 1]]) },
-      { label: 'Discontinuous', apply: withProfile('custom', [[0, 0], [0.5, 0.2], [0.5, 0.8], [1, 1]]) },
+    controls: (d) => profileButtons(d, [
+      { label: 'Sine ease', profile: withProfile(d, 'sineEase') },
+      { label: 'Custom', profile: withProfile(d, 'custom', [[0, 0], [0.3, 0.15], [0.7, 0.85], [1, 1]]) },
+      { label: 'Keyframe timing', profile: withProfile(d, 'keyframeTiming') },
+      { label: 'Non-monotonic', profile: withProfile(d, 'custom', [[0, 0], [0.4, 0.6], [0.6, 0.3], [1, 1]]) },
+      { label: 'Discontinuous', profile: withProfile(d, 'custom', [[0, 0], [0.5, 0.2], [0.5, 0.8], [1, 1]]) },
     ]),
     text(d) {
       const p = d.doc.profile;
       const what = {
         uniform: 'Uniform: the same speed all the way.',
-        parabolic: 'Parabolic ease: speed up, cruise, slow down.',
-        sine: `Sine ease (t1 = ${fmt(p.t1, 2)}, t2 = ${fmt(p.t2, 2)}): like the parabolic ease, with the velocity ramps shaped by a quarter sine, so the acceleration starts and ends smoothly.`,
+        parabolicEase: 'Parabolic ease: speed up, cruise, slow down.',
+        sineEase: `Sine ease (t1 = ${fmt(p.t1, 2)}, t2 = ${fmt(p.t2, 2)}): like the parabolic ease, with the velocity ramps shaped by a quarter sine, so the acceleration starts and ends smoothly.`,
         custom: `Custom: a piecewise cubic through the ${p.handles.length} handles you drag (double-click the plot to add one) that never overshoots them (Fritsch–Carlson): it goes down where they go down, and jumps where two share a time.`,
-        keyframes: 'Keyframe timing: arrive at each keyframe at its handle\'s time; in between, the distance follows a piecewise cubic that never overshoots the handles.',
+        keyframeTiming: 'Keyframe timing: arrive at each keyframe at its handle\'s time; in between, the distance follows a piecewise cubic that never overshoots the handles.',
       }[p.kind];
       const c = d.check;
       const mark = (ok: boolean) => (ok ? 'yes' : 'NO');
@@ -478,43 +397,4 @@ export function stepFromHash(hash: string): number | null {
   if (!m) return null;
   const n = m[1] !== undefined && /^\d+$/.test(m[1]) ? Number(m[1]) : 1;
   return Math.max(1, Math.min(STEP_COUNT, n));
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// Rendering the blocks (text only, never HTML).
-
-function parts(el: HTMLElement, ps: Part[]): void {
-  for (const p of ps) {
-    if (typeof p === 'string') el.append(p);
-    else {
-      const o = document.createElement('output');
-      o.dataset.k = p.k;
-      o.textContent = p.v;
-      el.append(o);
-    }
-  }
-}
-
-export function renderBlocks(container: HTMLElement, blocks: Block[]): void {
-  const key = JSON.stringify(blocks);
-  if (container.dataset.key === key) return;
-  container.dataset.key = key;
-  const out: HTMLElement[] = [];
-  for (const b of blocks) {
-    if ('head' in b) {
-      const table = document.createElement('table');
-      table.className = 'lesson-table';
-      if (b.caption) table.createCaption().textContent = b.caption;
-      const tr = table.createTHead().insertRow();
-      for (const h of b.head) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = h; tr.append(th); }
-      const body = table.createTBody();
-      for (const row of b.rows) { const r = body.insertRow(); for (const c of row) parts(r.insertCell(), [c]); }
-      out.push(table);
-    } else {
-      const p = document.createElement('p');
-      if ('note' in b) { p.className = 'lesson-note'; parts(p, b.note); } else parts(p, b.p);
-      out.push(p);
-    }
-  }
-  container.replaceChildren(...out);
 }

@@ -6,7 +6,7 @@
  */
 import { arcLengthPath, type ArcLengthPath, type Curve } from 'arcpace';
 import type { Derived } from './derive.js';
-import { exactPath } from './lesson.js';
+import { exactPath } from './reference.js';
 
 /** How many s values the error is measured at: s = i / (COUNT − 1). */
 export const LENS_SAMPLES = 2000;

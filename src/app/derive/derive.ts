@@ -1,0 +1,147 @@
+/**
+ * Everything the core computes from the document, memoized by identity: the curve, the path, the table the
+ * Sample table shows, the profile and both motions. A keyframe drag changes one keyframe, so the path is
+ * updated for the segments that keyframe shapes only (curve.segmentsAffectedBy + updateArcLengthPath)
+ * instead of being rebuilt.
+ */
+import {
+  arcLengthPath, buildSampleTable, checkProfile, customProfile, keyframeTiming, motion, parabolicEase,
+  rebuildSegments, segmentWiseMotion, sineEase, uniform, updateArcLengthPath,
+  type ArcLengthPath, type Curve, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
+} from 'arcpace';
+import { buildCurve } from '../model/curve.js';
+import { evenTimes, type Doc, type Point } from '../model/doc.js';
+
+export interface Geometry {
+  curve: Curve;
+  path: ArcLengthPath;
+  /** The table the Sample table shows: the path's, or the lecture's layout without segment ends. */
+  table: SampleTable;
+  /** The keyframes the curve passes through (for Bézier, the on-curve control points). */
+  keyframes: Point[];
+  /** How many of the document's keyframes shape the curve. */
+  used: number;
+  notice: string | null;
+  /** How the path was made for this document: from scratch, or by updating the segments that changed. */
+  rebuilt: 'full' | 'partial' | 'reused';
+}
+
+export interface Derived extends Geometry {
+  doc: Doc;
+  profile: SpeedProfile;
+  check: ProfileCheck;
+  profileError: string | null;
+  controlled: Motion;
+  segmentWise: Motion;
+  /** Handles of the keyframe-timing profile: (time, s) per keyframe. */
+  timingHandles: Point[];
+}
+
+/** The parts of a document the geometry depends on; the same objects mean the same geometry. */
+const geometryInputs = (d: Doc) => [d.keyframes, d.curve.type === 'hermite' ? d.tangents : null, d.curve, d.samplesPerSegment, d.method, d.segmentEnds] as const;
+const sameInputs = (a: Doc, b: Doc) => geometryInputs(a).every((x, i) => x === geometryInputs(b)[i]);
+
+function shapeKey(doc: Doc): string {
+  const c = doc.curve;
+  return JSON.stringify([c.type, c.ends, c.closed, c.type === 'graph' ? c.graph : 0, doc.samplesPerSegment, doc.method, doc.segmentEnds, doc.keyframes.length]);
+}
+
+/** Indices of the keyframes (or Hermite tangents) that differ between two documents of the same shape, or null if more than two. */
+function changedKeyframes(a: Doc, b: Doc): number[] | null {
+  if (a.keyframes.length !== b.keyframes.length || a.tangents.length !== b.tangents.length) return null;
+  const hermite = b.curve.type === 'hermite';
+  const out: number[] = [];
+  for (let i = 0; i < a.keyframes.length; i++) {
+    const p = a.keyframes[i]!, q = b.keyframes[i]!;
+    const m = a.tangents[i]!, n = b.tangents[i]!;
+    if (p[0] !== q[0] || p[1] !== q[1] || (hermite && (m[0] !== n[0] || m[1] !== n[1]))) {
+      out.push(i);
+      if (out.length > 2) return null;
+    }
+  }
+  return out;
+}
+
+function displayTable(doc: Doc, curve: Curve, path: ArcLengthPath, prev: Geometry | null, ranges: [number, number][] | null): SampleTable {
+  if (doc.segmentEnds) return path.table;
+  const lengths = doc.method === 'exact' ? 'exact' : 'chords';
+  if (prev && ranges && prev.table !== prev.path.table) {
+    let t = prev.table;
+    for (const [first, last] of ranges) t = rebuildSegments(t, curve, first, last);
+    return t;
+  }
+  return buildSampleTable(curve, { samplesPerSegment: doc.samplesPerSegment, segmentEnds: false, lengths });
+}
+
+function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): Geometry {
+  const built = buildCurve(doc);
+  if (prev && shapeKey(prev.doc) === shapeKey(doc) && prev.geometry.curve.segmentCount === built.curve.segmentCount) {
+    const changed = changedKeyframes(prev.doc, doc)?.filter((i) => i < built.used) ?? null;
+    if (changed && changed.length === 0) {
+      // Only unused control points (or nothing the curve depends on) moved.
+      return { ...prev.geometry, curve: built.curve, keyframes: built.keyframes, notice: built.notice, rebuilt: 'reused' };
+    }
+    if (changed) {
+      const ranges = changed.map((i) => built.curve.segmentsAffectedBy(i));
+      let path = prev.geometry.path;
+      for (const [first, last] of ranges) path = updateArcLengthPath(path, built.curve, first, last);
+      const table = displayTable(doc, built.curve, path, prev.geometry, ranges);
+      return { curve: built.curve, path, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'partial' };
+    }
+  }
+  const path = arcLengthPath(built.curve, { method: doc.method, samplesPerSegment: doc.samplesPerSegment });
+  const table = displayTable(doc, built.curve, path, null, null);
+  return { curve: built.curve, path, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full' };
+}
+
+export function buildProfile(doc: Doc, path: ArcLengthPath): { profile: SpeedProfile; error: string | null; timingHandles: Point[] } {
+  const p = doc.profile;
+  const count = path.segmentStarts.length;
+  const times = p.times.length === count ? p.times : evenTimes(count);
+  const timingHandles = times.map((t, k) => [t, path.segmentStarts[k]!] as Point);
+  try {
+    switch (p.kind) {
+      case 'uniform': return { profile: uniform(), error: null, timingHandles };
+      case 'parabolicEase': return { profile: parabolicEase(p.t1, p.t2), error: null, timingHandles };
+      case 'sineEase': return { profile: sineEase(p.t1, p.t2), error: null, timingHandles };
+      case 'custom': return { profile: customProfile(p.handles.map(([t, s]) => ({ t, s }))), error: null, timingHandles };
+      case 'keyframeTiming': return { profile: keyframeTiming(path, times), error: null, timingHandles };
+    }
+  } catch (e) {
+    return { profile: uniform(), error: `${(e as Error).message} — playing the uniform profile instead.`, timingHandles };
+  }
+}
+
+export type DeriveFn = (doc: Doc) => Derived;
+
+/**
+ * A memoized derive: the same document gives the same Derived; a document that differs from the last one
+ * only in a keyframe or two updates the path instead of rebuilding it. Each app (and each test) makes its own.
+ */
+export function createDerive(): DeriveFn {
+  let lastGeometry: { doc: Doc; geometry: Geometry } | null = null;
+  let last: Derived | null = null;
+  return (doc: Doc): Derived => {
+    if (last && last.doc === doc) return last;
+    const geometry = lastGeometry && sameInputs(lastGeometry.doc, doc) ? lastGeometry.geometry : makeGeometry(doc, lastGeometry);
+    lastGeometry = { doc, geometry };
+    const prev = last;
+    // Only keyframe timing depends on the path; the other profiles (and their guideline check) survive a drag.
+    const reuseProfile = prev && prev.doc.profile === doc.profile && (doc.profile.kind !== 'keyframeTiming' || prev.path === geometry.path);
+    const built = reuseProfile ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles } : buildProfile(doc, geometry.path);
+    const check = reuseProfile ? prev.check : checkProfile(built.profile, { samples: 512 });
+    const sameMotion = reuseProfile && prev.path === geometry.path && prev.doc.duration === doc.duration && prev.doc.loop === doc.loop;
+    const d: Derived = {
+      ...geometry,
+      doc,
+      profile: built.profile,
+      check,
+      profileError: built.error,
+      timingHandles: built.timingHandles,
+      controlled: sameMotion ? prev.controlled : motion({ path: geometry.path, profile: built.profile, duration: doc.duration, loop: doc.loop }),
+      segmentWise: sameMotion ? prev.segmentWise : segmentWiseMotion({ path: geometry.path, duration: doc.duration, loop: doc.loop }),
+    };
+    last = d;
+    return d;
+  };
+}

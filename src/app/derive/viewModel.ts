@@ -1,0 +1,305 @@
+/**
+ * Every number and sentence a view shows, computed from the state, the derived data and the elements'
+ * sizes. The views only put these on the page.
+ */
+import { locate, paramAt, pointAtLerp, type SampleTable } from 'arcpace';
+import { keyLetter, maxSamplesPerSegment, type Doc } from '../model/doc.js';
+import { presetOf } from '../model/presets.js';
+import type { AppState, Message } from '../model/session.js';
+import type { LessonView } from './lessonView.js';
+import type { Derived } from './derive.js';
+import { count, fmt, fmtPoint, sci } from './format.js';
+import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
+import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
+import { curveScene, type CurveScene } from './scene.js';
+import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
+
+export interface Sizes {
+  curve: { width: number; height: number };
+  profile: { width: number; height: number };
+}
+
+export interface Handle {
+  name: string;
+  /** Screen position in the layer, CSS pixels. */
+  x: number;
+  y: number;
+  kind: 'key' | 'tangent' | 'profile';
+  index: number;
+  title: string;
+  selected: boolean;
+  disabled: boolean;
+  /** Extra classes ('tangent', 'timing'). */
+  cls: string;
+}
+
+export interface KeyRow { label: string; x: string; y: string; fullX: string; fullY: string; editable: boolean; removable: boolean; selected: boolean }
+
+export interface TableView {
+  table: SampleTable;
+  /** The lower of the two highlighted (enclosing) rows, or −1. */
+  highlight: number;
+  /** Scroll the highlighted rows into view. */
+  follow: boolean;
+  /** Rows revealed (the row-by-row step). */
+  limit: number | null;
+  errors: Float64Array | null;
+  countText: string;
+}
+
+export interface LensView {
+  max: string; maxValue: number; rel: string; mean: string; ripple: string; rippleNote: string; rippleFor: string;
+  needed: string; neededFor: string; neededError: string; neededErrorValue: number;
+  /** The n "Use that many samples" applies, or null (disabled). */
+  apply: number | null;
+  legendHi: string;
+  ramp: string;
+}
+
+/** The profile sampled for its two plots: s(t) and v(t) at 401 equal times, and v's range. */
+export interface ProfilePlot { distance: Float64Array; velocity: Float64Array; lo: number; hi: number; guides: number[] }
+
+const profilePlots = new WeakMap<object, ProfilePlot>();
+export function profilePlot(d: Derived): ProfilePlot {
+  const key = d.doc.profile.kind === 'keyframeTiming' ? d.timingHandles : d.profile;
+  const known = profilePlots.get(key);
+  if (known) return known;
+  const n = 400;
+  const distance = new Float64Array(n + 1), velocity = new Float64Array(n + 1);
+  let hi = 1.2, lo = 0;
+  for (let i = 0; i <= n; i++) {
+    distance[i] = d.profile.distance(i / n);
+    const v = d.profile.velocity(i / n);
+    velocity[i] = v;
+    if (Number.isFinite(v)) { hi = Math.max(hi, v * 1.1); lo = Math.min(lo, v); }
+  }
+  const guides = d.doc.profile.kind === 'keyframeTiming' ? d.timingHandles.map(([, s]) => s) : [];
+  const made = { distance, velocity, lo, hi, guides };
+  profilePlots.set(key, made);
+  return made;
+}
+
+export interface ProfileHandleSpec { name: string; t: number; s: number; cls: string; fixed?: boolean }
+
+export interface ViewModel {
+  doc: Doc;
+  derived: Derived;
+  bar: { preset: string; lessonLabel: string; lessonPressed: boolean; canUndo: boolean; canRedo: boolean };
+  message: Message | null;
+  saveError: string | null;
+  lesson: LessonView | null;
+  controls: {
+    curveType: string; ends: string; endsDisabled: boolean; closed: boolean; closedDisabled: boolean;
+    spp: string; sppMax: number; sppSlider: string; segmentEnds: boolean; method: string; profileKind: string;
+    lensOn: boolean; notice: string; stats: string;
+  };
+  keyframes: KeyRow[];
+  frame: Frame;
+  scene: CurveScene;
+  handles: Handle[];
+  dense: boolean;
+  legend: { ticks: boolean; segment: boolean; speed: boolean };
+  lens: LensView | null;
+  playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean };
+  readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string } };
+  speedPlot: { series: SpeedSeries; playhead: number };
+  profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
+  lookup: { value: string; follow: boolean; steps: string[] };
+  table: TableView;
+}
+
+const ROUND = (v: number) => String(Number(v.toFixed(4)));
+
+export function profileHandleSpecs(d: Derived): ProfileHandleSpec[] {
+  const p = d.doc.profile;
+  if (p.kind === 'parabolicEase' || p.kind === 'sineEase') {
+    return [{ name: 'Profile handle t1', t: p.t1, s: d.profile.distance(p.t1), cls: '' }, { name: 'Profile handle t2', t: p.t2, s: d.profile.distance(p.t2), cls: '' }];
+  }
+  if (p.kind === 'custom') return p.handles.map(([t, s], i) => ({ name: `Profile handle ${i + 1}`, t, s, cls: '' }));
+  if (p.kind === 'keyframeTiming') {
+    return d.timingHandles.map(([t, s], k, all) => ({ name: `Profile handle p${k}`, t, s, cls: 'timing', fixed: k === 0 || k === all.length - 1 }));
+  }
+  return [];
+}
+
+/** The s(t) plot's vertical range: [0, 1], widened to what a custom profile reaches. */
+export function profileRange(d: Derived): [number, number] {
+  let lo = 0, hi = 1;
+  for (let i = 0; i <= 200; i++) {
+    const s = d.profile.distance(i / 200);
+    lo = Math.min(lo, s); hi = Math.max(hi, s);
+  }
+  return [lo, hi];
+}
+
+const profileFrames = new WeakMap<object, { w: number; h: number; f: PlotFrame }>();
+export function profilePlotFrame(d: Derived, width: number, height: number): PlotFrame {
+  const known = profileFrames.get(d.profile);
+  if (known && known.w === width && known.h === height) return known.f;
+  const [lo, hi] = profileRange(d);
+  const f = plotFrame(width, height, lo, hi);
+  profileFrames.set(d.profile, { w: width, h: height, f });
+  return f;
+}
+
+function formula(d: Derived, t: number): string {
+  const p = d.doc.profile;
+  const now = `now: t = ${fmt(t, 3)}, s(t) = ${fmt(d.profile.distance(t), 4)}, v(t) = ${fmt(d.profile.velocity(t), 4)}`;
+  switch (p.kind) {
+    case 'parabolicEase': return `Parabolic ease: vMax = 2 / (1 + t2 − t1) = 2 / (1 + ${fmt(p.t2, 3)} − ${fmt(p.t1, 3)}) = ${fmt(2 / (1 + p.t2 - p.t1), 4)}; ${now}`;
+    case 'sineEase': return `Sine ease, t1 = ${fmt(p.t1, 3)}, t2 = ${fmt(p.t2, 3)}; ${now}`;
+    case 'uniform': return `Uniform: s(t) = t, v(t) = 1; ${now}`;
+    case 'custom': return `Custom: a piecewise cubic through the ${p.handles.length} handles that never overshoots them (double-click the plot to add one); ${now}`;
+    case 'keyframeTiming': return `Keyframe timing: keyframe k is reached at its handle's time; ${now}`;
+  }
+}
+
+/** The lecture's lookup, step by step, for normalized arc length s in the shown table. */
+export function lookupSteps(d: Derived, table: SampleTable, s: number): { steps: string[]; index: number } {
+  const { index: i, fraction: f } = locate(table, s);
+  const v0 = table.normalized[i]!, v1 = table.normalized[i + 1]!;
+  const dim = table.dimension;
+  const s0 = table.samples.subarray(i * dim, i * dim + 2), s1 = table.samples.subarray((i + 1) * dim, (i + 1) * dim + 2);
+  const lerp = pointAtLerp(table, s);
+  const tp = paramAt(table, s);
+  const spline = d.curve.point(tp.segment, tp.t);
+  const t0 = table.t[i]!, t1 = table.t[i + 1]! + (table.segment[i + 1]! - table.segment[i]!);
+  const steps = [
+    `s = ${fmt(s, 4)} lies between rows ${i} and ${i + 1} (normalized ${fmt(v0, 4)} and ${fmt(v1, 4)}).`,
+    `Inverse lerp: f = (${fmt(s, 4)} − ${fmt(v0, 4)}) / (${fmt(v1, 4)} − ${fmt(v0, 4)}) = ${fmt(f, 4)}.`,
+    `Method 1 (LERP): p = (1 − ${fmt(f, 4)})·s${i} + ${fmt(f, 4)}·s${i + 1} = (1 − f)·${fmtPoint(s0)} + f·${fmtPoint(s1)} = ${fmtPoint(lerp)}.`,
+    `Method 2: t′ = (1 − f)·${fmt(t0, 4)} + f·${fmt(t1, 4)} = ${fmt(tp.t, 4)} on segment ${tp.segment}; the spline there is ${fmtPoint(spline)}.`,
+  ];
+  if (d.doc.method === 'exact') {
+    const e = d.path.paramAt(s);
+    steps.push(`Exact: Newton's method refines t′ to ${fmt(e.t, 6)} on segment ${e.segment}, where the arc length is exactly ${fmt(s, 4)} of ${fmt(d.path.length, 4)}: ${fmtPoint(d.path.pointAt(s))}.`);
+  } else {
+    steps.push(`Final point (${d.doc.method === 'lerp' ? 'Method 1' : 'Method 2'}): ${fmtPoint(d.path.pointAt(s))}.`);
+  }
+  return { steps, index: i };
+}
+
+function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView {
+  const base = {
+    max: sci(L.maxError), maxValue: L.maxError, rel: sci(L.relative), mean: sci(L.meanError), ripple: fmt(100 * L.ripple, 3),
+    rippleNote: `(uniform profile, ${L.frames} equal time steps)`, rippleFor: `${d.doc.method} ${d.doc.samplesPerSegment}`,
+    legendHi: sci(L.maxError), ramp: `linear-gradient(to right, ${VIRIDIS.map(([r, g, b]) => `rgb(${r}, ${g}, ${b})`).join(', ')})`,
+  };
+  // The search builds many tables: not while a drag is under way.
+  if (dragging) return { ...base, needed: '…', neededFor: '', neededError: '', neededErrorValue: NaN, apply: null };
+  const need = samplesNeeded(d.curve, d.doc.method, eps);
+  return {
+    ...base,
+    needed: need.n === null ? `more than ${need.tried}` : String(need.n),
+    neededFor: `${d.doc.method} ${eps}`,
+    neededError: sci(need.error),
+    neededErrorValue: need.error,
+    apply: need.n === null || need.n === d.doc.samplesPerSegment ? null : need.n,
+  };
+}
+
+export function viewModel(state: AppState, d: Derived, lessonV: LessonView | null, sizes: Sizes): ViewModel {
+  const doc = state.doc;
+  const session = state.session;
+  const time = Math.min(session.time, doc.duration);
+  const playT = Math.min(time, doc.duration * (1 - 1e-9));
+  const lookupS = doc.lookup ?? d.controlled.sAt(playT);
+  const frame = curveFrame(doc.view, sizes.curve.width, sizes.curve.height);
+  const L = session.lens.on && !lessonV ? lens(d) : null;
+  const shownTable = lessonV?.table ?? d.table;
+  const overlay = lessonV?.overlay ?? null;
+  const scene = curveScene({
+    d, frame, time, lookupS, pickedS: session.picked?.s ?? null, overlay,
+    lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null,
+  });
+  const editable = doc.curve.type !== 'graph';
+  const letter = keyLetter(doc.curve.type);
+
+  const keyHandles: Handle[] = doc.keyframes.map((k, i) => {
+    const [x, y] = frame.toScreen(k[0], k[1]);
+    const name = `Keyframe p${i}`;
+    return { name, x, y, kind: 'key', index: i, title: `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})`, selected: session.selected === i, disabled: !editable, cls: '' };
+  });
+  const tangentHandles: Handle[] = doc.curve.type !== 'hermite' ? [] : doc.keyframes.map((k, i) => {
+    const m = doc.tangents[i]!;
+    const [x, y] = frame.toScreen(k[0] + m[0] / 3, k[1] + m[1] / 3);
+    return { name: `Tangent m${i}`, x, y, kind: 'tangent', index: i, title: `Tangent m${i}: (${fmt(m[0], 3)}, ${fmt(m[1], 3)})`, selected: false, disabled: false, cls: 'tangent' };
+  });
+
+  const pf = profilePlotFrame(d, sizes.profile.width, sizes.profile.height);
+  const tf = Math.min(1, time / doc.duration);
+  const profileHandles: Handle[] = profileHandleSpecs(d).map((h, i) => ({
+    name: h.name, x: pf.x(h.t), y: pf.y(h.s), kind: 'profile', index: i, title: `${h.name}: t = ${fmt(h.t, 3)}, s = ${fmt(h.s, 3)}`,
+    selected: false, disabled: !!h.fixed, cls: h.cls,
+  }));
+
+  const lookup = lookupSteps(d, d.table, lookupS);
+  let table: TableView;
+  if (lessonV?.rowLimit !== null && lessonV?.rowLimit !== undefined) {
+    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '' };
+  } else if (lessonV?.table) {
+    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '' };
+  } else {
+    table = { table: shownTable, highlight: lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '' };
+  }
+  const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
+  table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
+
+  const a = d.segmentWise.paramAt(playT), b = d.controlled.paramAt(playT);
+  const lengthNote = d.path.method === 'exact' ? fmt(d.path.length, 6) : `sum of chords, ${fmt(d.path.length, 4)}`;
+  const drawn = { ticks: !overlay || overlay.ticks, segment: !overlay || overlay.watsons !== 'none', speed: !overlay || overlay.watsons === 'both' };
+
+  return {
+    doc,
+    derived: d,
+    bar: {
+      preset: presetOf(doc) ?? '',
+      lessonLabel: state.lesson ? 'Leave lesson' : 'Lesson',
+      lessonPressed: !!state.lesson,
+      canUndo: state.past.length > 0,
+      canRedo: state.future.length > 0,
+    },
+    message: session.message,
+    saveError: session.persistence.saveError,
+    lesson: lessonV,
+    controls: {
+      curveType: doc.curve.type,
+      ends: doc.curve.ends,
+      endsDisabled: !(['catmullRom', 'centripetal', 'chordal'] as string[]).includes(doc.curve.type) || doc.curve.closed,
+      closed: doc.curve.closed,
+      closedDisabled: doc.curve.type === 'graph',
+      spp: String(doc.samplesPerSegment),
+      sppMax: maxSamplesPerSegment(doc.keyframes.length),
+      sppSlider: String(Math.min(64, doc.samplesPerSegment)),
+      segmentEnds: doc.segmentEnds,
+      method: doc.method,
+      profileKind: doc.profile.kind,
+      lensOn: session.lens.on,
+      notice: [d.notice, d.profileError].filter(Boolean).join(' '),
+      // The rows of the table on screen; the path's own table, which keeps every segment's end, only when it differs.
+      stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== d.path.table.rows ? ` (the path looks up ${d.path.table.rows}, with segment ends)` : ''} · length ${lengthNote}`,
+    },
+    keyframes: doc.keyframes.map((k, i) => ({
+      label: `${letter}${i}`, x: ROUND(k[0]), y: ROUND(k[1]), fullX: String(k[0]), fullY: String(k[1]),
+      editable, removable: editable && doc.keyframes.length > 2, selected: session.selected === i,
+    })),
+    frame,
+    scene,
+    handles: [...keyHandles, ...tangentHandles],
+    dense: doc.keyframes.length > 40,
+    legend: drawn,
+    lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
+    playback: {
+      playing: session.playing, time, duration: doc.duration, loop: doc.loop,
+      timeText: `${time.toFixed(2)} s / ${doc.duration.toFixed(2)} s`, durationText: String(doc.duration),
+    },
+    readouts: {
+      seg: { segment: String(a.segment), t: fmt(a.t, 3), speed: fmt(segmentWiseSpeed(d, playT), 3) },
+      spd: { segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(plannedSpeed(d, playT), 3) },
+    },
+    speedPlot: { series: speedSeries(d), playhead: tf },
+    profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
+    lookup: { value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps },
+    table,
+  };
+}

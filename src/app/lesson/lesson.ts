@@ -1,0 +1,40 @@
+/**
+ * What the lesson panel and the views show for the current step: its title, controls, text and overlay,
+ * computed from the state and the derived data. Pure; the views draw it.
+ */
+import type { Derived } from '../derive/derive.js';
+import type { ControlLook, LessonView } from '../derive/lessonView.js';
+import type { AppState } from '../model/session.js';
+import { STEPS, STEP_COUNT, type LessonControl } from './steps.js';
+
+/** The current step's controls, with what they do (the input handler dispatches their Actions). */
+export function lessonControls(state: AppState, d: Derived): LessonControl[] {
+  const l = state.lesson;
+  if (!l) return [];
+  const step = STEPS[l.step - 1]!;
+  return step.controls?.(d, { time: Math.min(1, state.session.time / d.doc.duration), rows: Math.min(l.rows, d.table.rows) }) ?? [];
+}
+
+/** How a control looks, without what it does. */
+const look = (c: LessonControl): ControlLook => (c.kind === 'slider'
+  ? { kind: 'slider', id: c.id, label: c.label, min: c.min, max: c.max, value: c.value }
+  : { kind: 'buttons', label: c.label, buttons: c.buttons.map(({ action: _, ...b }) => b) });
+
+export function lessonView(state: AppState, d: Derived): LessonView | null {
+  const l = state.lesson;
+  if (!l) return null;
+  const step = STEPS[l.step - 1]!;
+  const rows = Math.min(l.rows, d.table.rows);
+  const ctx = { time: Math.min(1, state.session.time / d.doc.duration), rows };
+  return {
+    step: l.step,
+    count: STEP_COUNT,
+    title: `${l.step}. ${step.title}`,
+    show: step.show,
+    overlay: { ...step.overlay, rows: step.rowByRow ? rows : step.overlay.rows },
+    controls: (step.controls?.(d, ctx) ?? []).map(look),
+    blocks: step.text(d, ctx),
+    table: step.table ? step.table() : null,
+    rowLimit: step.rowByRow ? rows : null,
+  };
+}

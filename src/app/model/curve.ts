@@ -1,0 +1,76 @@
+/**
+ * How a document becomes a core curve, written once: the curve type picks the core constructor, a Bézier
+ * chain uses its first 3k + 1 (or 3k) control points, and a graph evaluates cos or sin with its derivative.
+ */
+import { bezier, catmullRom, graph, hermite, polyline, type Curve } from 'arcpace';
+import { bezierLayout, fitView, onCurve, type Doc, type Point, type View } from './doc.js';
+
+export interface BuiltCurve {
+  curve: Curve;
+  /** The keyframes the curve passes through (for Bézier, the on-curve control points). */
+  keyframes: Point[];
+  /** Said to the user when the document cannot be drawn exactly as it stands. */
+  notice: string | null;
+  /** How many of the document's keyframes shape the curve (a Bézier chain may leave some unused). */
+  used: number;
+}
+
+export function buildCurve(doc: Pick<Doc, 'keyframes' | 'tangents' | 'curve'>): BuiltCurve {
+  const keys = doc.keyframes;
+  const c = doc.curve;
+  switch (c.type) {
+    case 'catmullRom':
+    case 'centripetal':
+    case 'chordal': {
+      const alpha = c.type === 'catmullRom' ? 0 : c.type === 'centripetal' ? 0.5 : 1;
+      return { curve: catmullRom(keys, { alpha, ends: c.ends, closed: c.closed }), keyframes: keys, notice: null, used: keys.length };
+    }
+    case 'hermite':
+      return { curve: hermite(keys, doc.tangents, { closed: c.closed }), keyframes: keys, notice: null, used: keys.length };
+    case 'polyline':
+      return { curve: polyline(keys, { closed: c.closed }), keyframes: keys, notice: null, used: keys.length };
+    case 'graph': {
+      const g = c.graph;
+      const f = g.fn === 'sin' ? Math.sin : Math.cos;
+      const df = g.fn === 'sin' ? Math.cos : (x: number) => -Math.sin(x);
+      return { curve: graph(f, g.x0, g.x1, g.segments, { derivative: df }), keyframes: keys, notice: null, used: keys.length };
+    }
+    case 'bezier': {
+      const layout = bezierLayout(keys.length, c.closed);
+      if (!layout.valid) {
+        return {
+          curve: polyline(keys), keyframes: keys, used: keys.length,
+          notice: `A Bézier chain needs at least ${layout.minimum} control points; drawing a polyline until there are.`,
+        };
+      }
+      const used = keys.slice(0, layout.used);
+      const notice = layout.used < keys.length
+        ? `A Bézier chain uses ${c.closed ? '3k' : '3k + 1'} control points: using the first ${layout.used} of ${keys.length}.` : null;
+      return { curve: bezier(used, { closed: c.closed }), keyframes: used.filter((_, i) => onCurve(i)), notice, used: layout.used };
+    }
+  }
+}
+
+/** Points along a curve dense enough to bound it: 32 per segment and every segment end. */
+export function curveOutline(curve: Curve, perSegment = 32): Point[] {
+  const out: Point[] = [];
+  const p = [0, 0];
+  for (let k = 0; k < curve.segmentCount; k++) {
+    for (let j = 0; j <= perSegment; j++) {
+      curve.point(k, j / perSegment, p);
+      out.push([p[0]!, p[1]!]);
+    }
+  }
+  return out;
+}
+
+/** The view that frames the document's curve (and every keyframe, which may lie off it) with a margin. */
+export function fitDocView(doc: Pick<Doc, 'keyframes' | 'tangents' | 'curve'>): View {
+  const built = buildCurve(doc);
+  return fitView([...curveOutline(built.curve), ...doc.keyframes]);
+}
+
+/** The document with its view fitted to its curve: what a preset, an import and a lesson step open with. */
+export function withFittedView(doc: Doc): Doc {
+  return { ...doc, view: fitDocView(doc) };
+}

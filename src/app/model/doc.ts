@@ -1,0 +1,183 @@
+/**
+ * The app's one document: everything the user made (keyframes, curve options, profile, settings), as a plain
+ * JSON-able object, and every rule about it, written once. Derived data (curve, tables, plots) is computed
+ * from it by the core and never stored in it.
+ */
+
+/** The curve families the editor offers, in the order of the Curve type list. */
+export const CURVE_TYPES = ['catmullRom', 'centripetal', 'chordal', 'hermite', 'bezier', 'polyline', 'graph'] as const;
+export type CurveType = (typeof CURVE_TYPES)[number];
+
+/** Speed profiles, named as the core names them. */
+export const PROFILE_KINDS = ['uniform', 'parabolicEase', 'sineEase', 'custom', 'keyframeTiming'] as const;
+export type ProfileKind = (typeof PROFILE_KINDS)[number];
+/** Names an earlier version of the app saved, read as today's. */
+export const OLD_PROFILE_KINDS: Readonly<Record<string, ProfileKind>> = { parabolic: 'parabolicEase', sine: 'sineEase', keyframes: 'keyframeTiming' };
+
+export const METHODS = ['lerp', 'spline', 'exact'] as const;
+export type Method = (typeof METHODS)[number];
+
+export const ENDS = ['duplicate', 'reflect'] as const;
+export type Ends = (typeof ENDS)[number];
+
+export const GRAPH_FNS = ['cos', 'sin'] as const;
+export type GraphFn = (typeof GRAPH_FNS)[number];
+
+export type Point = [number, number];
+
+export interface View { xmin: number; xmax: number; ymin: number; ymax: number }
+
+export interface Doc {
+  version: 1;
+  title: string;
+  keyframes: Point[];
+  /** Hermite tangents, one per keyframe (used only by the Hermite curve type). */
+  tangents: Point[];
+  curve: { type: CurveType; ends: Ends; closed: boolean; graph: { fn: GraphFn; x0: number; x1: number; segments: number } };
+  samplesPerSegment: number;
+  segmentEnds: boolean;
+  method: Method;
+  profile: { kind: ProfileKind; t1: number; t2: number; handles: Point[]; times: number[] };
+  /** Seconds for the whole curve. */
+  duration: number;
+  loop: boolean;
+  /** The s typed into "Look up arc length", or null to follow the speed-controlled Watson. */
+  lookup: number | null;
+  /** The part of the plane the curve editor shows (equal scale in x and y). */
+  view: View;
+}
+
+export const LIMITS = {
+  keyframes: 2000,
+  coordinate: 1e6,
+  samplesPerSegment: 4096,
+  handles: 64,
+  title: 120,
+  durationMin: 0.5,
+  duration: 600,
+  /** Rows of a path table, segments × (samples per segment + 1). */
+  rows: 200_000,
+  graphSegments: 512,
+  graphX: 1000,
+} as const;
+
+/**
+ * The most samples per segment a document of `keyframeCount` keyframes may use: its path table, at most
+ * `keyframeCount` segments × (n + 1) rows, stays within LIMITS.rows. The one formula both the parser and
+ * the editor use.
+ */
+export function maxSamplesPerSegment(keyframeCount: number): number {
+  return Math.max(1, Math.min(LIMITS.samplesPerSegment, Math.floor(LIMITS.rows / Math.max(1, keyframeCount)) - 1));
+}
+
+/** keyframeTiming needs one time per keyframe, and one more for the return of a loop. */
+export function timeCount(doc: Pick<Doc, 'keyframes' | 'curve'>): number {
+  return doc.keyframes.length + (doc.curve.closed ? 1 : 0);
+}
+
+/**
+ * How a Bézier chain uses `count` control points: an open chain of k segments takes 3k + 1 of them, a closed
+ * one 3k; any beyond are unused. b(3i) lie on the curve, b(3i+1) and b(3i+2) are the handles between.
+ */
+export interface BezierLayout {
+  /** Control points the chain uses (the first `used`). */
+  used: number;
+  segments: number;
+  /** At least one segment can be made. */
+  valid: boolean;
+  /** The fewest control points a chain needs. */
+  minimum: number;
+}
+
+export function bezierLayout(count: number, closed: boolean): BezierLayout {
+  const minimum = closed ? 3 : 4;
+  const used = closed ? count - (count % 3) : count - ((count - 1) % 3);
+  const valid = used >= minimum;
+  return { used: valid ? used : count, segments: valid ? (closed ? used / 3 : (used - 1) / 3) : 0, valid, minimum };
+}
+
+/** Whether control point i of a Bézier chain lies on the curve (b0, b3, b6, …). */
+export const onCurve = (i: number): boolean => i % 3 === 0;
+
+/** The letter a keyframe is named with on the canvas and in the Keyframes table: b for Bézier control points. */
+export const keyLetter = (type: CurveType): 'b' | 'p' => (type === 'bezier' ? 'b' : 'p');
+
+export function evenTimes(count: number): number[] {
+  return Array.from({ length: count }, (_, i) => (count > 1 ? i / (count - 1) : 0));
+}
+
+/** Catmull-Rom-like tangents, a sensible start for Hermite handles. */
+export function defaultTangents(points: readonly Point[]): Point[] {
+  return points.map((_, i) => {
+    const a = points[Math.max(0, i - 1)]!, b = points[Math.min(points.length - 1, i + 1)]!;
+    return [(b[0] - a[0]) / 2, (b[1] - a[1]) / 2];
+  });
+}
+
+/** The keyframes of a graph curve: (x_i, f(x_i)) at its segment boundaries. */
+export function graphKeyframes(g: Doc['curve']['graph']): Point[] {
+  const f = g.fn === 'sin' ? Math.sin : Math.cos;
+  return Array.from({ length: g.segments + 1 }, (_, i) => {
+    const x = g.x0 + ((g.x1 - g.x0) * i) / g.segments;
+    return [x, f(x)] as Point;
+  });
+}
+
+/**
+ * The smallest width or height a view may have: far above the rounding of its coordinates (so the grid's
+ * steps always advance), and never below 1e-6. A view is widened to it around its centre.
+ */
+export function minViewSpan(view: View): number {
+  const size = Math.max(Math.abs(view.xmin), Math.abs(view.xmax), Math.abs(view.ymin), Math.abs(view.ymax));
+  return Math.max(1e-6, 1e-9 * size);
+}
+
+/** The view with each side at least minViewSpan, about the same centre. */
+export function sanitizeView(view: View): View {
+  const min = minViewSpan(view);
+  const widen = (lo: number, hi: number): [number, number] => {
+    if (hi - lo >= min) return [lo, hi];
+    const c = 0.5 * (lo + hi);
+    return [c - min / 2, c + min / 2];
+  };
+  const [xmin, xmax] = widen(view.xmin, view.xmax);
+  const [ymin, ymax] = widen(view.ymin, view.ymax);
+  return { xmin, xmax, ymin, ymax };
+}
+
+/**
+ * A view that shows the given points (or a curve's bounding box) with a margin: `margin` of each side,
+ * at least 4 % of the larger side, so a straight horizontal curve still gets some height.
+ */
+export function fitView(points: readonly (readonly [number, number])[], margin = 0.08): View {
+  let xmin = Infinity, xmax = -Infinity, ymin = Infinity, ymax = -Infinity;
+  for (const [x, y] of points) {
+    xmin = Math.min(xmin, x); xmax = Math.max(xmax, x); ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
+  }
+  if (!Number.isFinite(xmin)) return { xmin: 0, xmax: 1, ymin: 0, ymax: 1 };
+  const w = xmax - xmin, h = ymax - ymin;
+  const size = Math.max(w, h, 1e-6);
+  const mx = Math.max(w * margin, size * 0.04), my = Math.max(h * margin, size * 0.04);
+  return sanitizeView({ xmin: xmin - mx, xmax: xmax + mx, ymin: ymin - my, ymax: ymax + my });
+}
+
+/** The view scaled by `factor` (< 1 zooms in) about the point (cx, cy), kept within the coordinate limit. */
+export function zoomView(view: View, factor: number, cx = 0.5 * (view.xmin + view.xmax), cy = 0.5 * (view.ymin + view.ymax)): View {
+  const lim = 4 * LIMITS.coordinate;
+  const scale = (lo: number, hi: number, c: number): [number, number] => {
+    let a = c + (lo - c) * factor, b = c + (hi - c) * factor;
+    if (b - a > 2 * lim) { a = -lim; b = lim; }
+    return [Math.max(-lim, a), Math.min(lim, b)];
+  };
+  const [xmin, xmax] = scale(view.xmin, view.xmax, cx);
+  const [ymin, ymax] = scale(view.ymin, view.ymax, cy);
+  return sanitizeView({ xmin, xmax, ymin, ymax });
+}
+
+/** The view moved by (dx, dy) world units. */
+export function panView(view: View, dx: number, dy: number): View {
+  const lim = 4 * LIMITS.coordinate;
+  const mx = Math.max(-lim - view.xmin, Math.min(lim - view.xmax, dx));
+  const my = Math.max(-lim - view.ymin, Math.min(lim - view.ymax, dy));
+  return { xmin: view.xmin + mx, xmax: view.xmax + mx, ymin: view.ymin + my, ymax: view.ymax + my };
+}

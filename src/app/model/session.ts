@@ -1,0 +1,90 @@
+/**
+ * The app's state: the document with its history, and the session around it — what the user is doing
+ * that is not part of the document (playback, selection, the lens, the lesson step, messages). Written only
+ * by the reducer (update/reduce.ts); everything the views show is derived from it.
+ */
+import type { Doc } from './doc.js';
+
+export type MessageTone = 'error' | 'ok' | 'info';
+
+export interface Message {
+  /** Increases with every message, so a timer that would hide an older one leaves a newer one alone. */
+  id: number;
+  text: string;
+  /** error: stays until dismissed or the document changes; ok: a confirmation that fades; info: stays. */
+  tone: MessageTone;
+  /** An action the message offers, as a button. */
+  offer?: 'exportJson' | 'takeOtherTab' | 'undo';
+}
+
+/** A drag under way: the document when it began (Escape and Undo return there) and what is dragged. */
+export interface Gesture {
+  start: Doc;
+  /** 'key 3', 'tangent 2', 'profile 1', 'pan': names the dragged thing, for the views to mark it. */
+  target: string;
+}
+
+/** The user's own document and its history, kept aside while a lesson step shows its own. */
+export interface Kept { doc: Doc; past: readonly Doc[]; future: readonly Doc[] }
+
+export interface LessonState {
+  /** 1-based step number. */
+  step: number;
+  /** Rows revealed so far (the row-by-row step). */
+  rows: number;
+  saved: Kept;
+}
+
+/** What this tab knows about where its work is kept. */
+export interface Persistence {
+  /** The last save failed: the reason, said to the user until a save succeeds. */
+  saveError: string | null;
+  /** Another tab saved work of its own that differs from this tab's: offered, never applied by itself. */
+  otherTab: Doc | null;
+}
+
+export interface Session {
+  /** Playback time in seconds, 0 … duration. */
+  time: number;
+  playing: boolean;
+  /** The keyframe selected (focused) in the editor. */
+  selected: number | null;
+  lens: { on: boolean; eps: number };
+  message: Message | null;
+  /** The id the next message gets. */
+  seq: number;
+  persistence: Persistence;
+  presenter: boolean;
+  /** The point picked on the curve (click or Enter): its normalized arc length. */
+  picked: { s: number } | null;
+}
+
+export interface AppState {
+  doc: Doc;
+  /** Earlier documents, oldest first (Undo takes the last). */
+  past: readonly Doc[];
+  future: readonly Doc[];
+  gesture: Gesture | null;
+  session: Session;
+  lesson: LessonState | null;
+}
+
+export const HISTORY = 200;
+
+export function initialSession(): Session {
+  return {
+    time: 0,
+    playing: false,
+    selected: null,
+    lens: { on: false, eps: 1e-3 },
+    message: null,
+    seq: 1,
+    persistence: { saveError: null, otherTab: null },
+    presenter: false,
+    picked: null,
+  };
+}
+
+export function initialState(doc: Doc, past: readonly Doc[] = []): AppState {
+  return { doc, past, future: [], gesture: null, session: initialSession(), lesson: null };
+}

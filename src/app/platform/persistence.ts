@@ -1,0 +1,125 @@
+/**
+ * Nothing the user made is lost: the start state from this tab's storage or a shared link (keeping this
+ * tab's work one Undo away when a link replaces it), a save after every committed change (a failure is said
+ * at once and retried at the next change), the address kept up to date, and other tabs' saves offered,
+ * never applied by themselves.
+ */
+import { withFittedView } from '../model/curve.js';
+import type { Doc } from '../model/doc.js';
+import { decodeFromUrl, encodeForUrl, serialize } from '../model/parse.js';
+import { PRESETS } from '../model/presets.js';
+import { initialState, type AppState } from '../model/session.js';
+import type { Store } from '../store.js';
+import type { Action } from '../update/actions.js';
+import { showDocInAddress, URL_DOC_LIMIT } from './address.js';
+import { capKept, WORK_PREFIX, type TabStorage } from './storage.js';
+
+export const defaultDoc = (): Doc => withFittedView(PRESETS.lectureExact.make());
+
+export interface Start {
+  state: AppState;
+  /** Messages to say at start, in order. */
+  messages: Action[];
+}
+
+/** The documents a list of kept texts holds that can be read and differ from `current`, oldest first. */
+function keptDocs(storage: TabStorage, kept: readonly string[], current: Doc): Doc[] {
+  const now = serialize(current);
+  return kept.filter((t) => t !== now).map((t) => storage.parse(t)).filter((d): d is Doc => d !== null);
+}
+
+export async function startState(storage: TabStorage, param: string | null): Promise<Start> {
+  const own = storage.own();
+  const messages: Action[] = [];
+  const ownDoc = own ? storage.parse(own.doc) : null;
+  if (own && !ownDoc) {
+    storage.setAside();
+    messages.push({ type: 'message', tone: 'error', text: 'This tab\'s saved work could not be read (it may come from a newer version of arcpace). It is kept in storage untouched; starting from the lecture example.' });
+  }
+  const fallback = (): Doc => {
+    if (ownDoc) return ownDoc;
+    const latest = own ? null : storage.latest();
+    return (latest && storage.parse(latest.doc)) ?? defaultDoc();
+  };
+
+  // The address holds a copy this tab put there (a reload): the saved work is as new or newer.
+  if (param && own && own.urls.includes(param) && ownDoc) {
+    return { state: initialState(withFittedView(ownDoc), keptDocs(storage, own.kept, ownDoc)), messages };
+  }
+  if (param) {
+    const parsed = await decodeFromUrl(param);
+    if (!parsed.ok) {
+      const doc = withFittedView(fallback());
+      messages.push({ type: 'message', tone: 'error', text: `The link's document could not be opened: ${parsed.error} ${ownDoc ? 'This tab\'s work is open instead.' : 'The lecture example is open instead.'}` });
+      return { state: initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []), messages };
+    }
+    const doc = withFittedView(parsed.doc);
+    // This tab's own work, if the link replaces it (and it is not just an earlier link, unedited), is kept
+    // aside in storage and in Undo, after reloads too.
+    let kept = own?.kept ?? [];
+    const displaced = !!own && !!ownDoc && !own.fromLink && serialize(ownDoc) !== serialize(doc);
+    if (displaced) kept = capKept([...kept.filter((t) => t !== own.doc), own.doc]);
+    const saved = storage.save(doc, { kept, url: param, fromLink: true });
+    if (displaced) messages.push({ type: 'message', tone: 'ok', text: 'Opened the document in the link. Undo brings back the work this tab had (after a reload too).' });
+    if (!saved.ok) messages.push({ type: 'saveFailed', error: saved.error });
+    if (parsed.note) messages.push({ type: 'message', tone: 'info', text: `The link's document was opened. ${parsed.note}` });
+    return { state: initialState(doc, keptDocs(storage, kept, doc)), messages };
+  }
+  const doc = withFittedView(fallback());
+  return { state: initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []), messages };
+}
+
+/**
+ * Saves every committed document of the user's own (not a lesson step's, not a drag's moves), updates the
+ * address a moment later (browsers limit how often it may change), and watches other tabs' saves.
+ */
+export function persist(store: Store, storage: TabStorage, events: Pick<Window, 'addEventListener'> = window): void {
+  let savedDoc: Doc = store.getState().doc;
+  let timer = 0;
+  let pending: Doc | null = null;
+  /** The document the address holds now, if any (a reload would open it). */
+  let addressDoc: Doc | null = docInAddressAtStart(store);
+  const updateAddress = async (doc: Doc) => {
+    const encoded = await encodeForUrl(doc);
+    // A newer edit has come in since: its own update will run.
+    if (pending !== doc) return;
+    const inAddress = showDocInAddress(encoded);
+    addressDoc = inAddress ? doc : null;
+    const r = storage.save(doc, { url: inAddress });
+    if (!r.ok) store.dispatch({ type: 'saveFailed', error: r.error });
+  };
+  // The address is brought up to date at start too: after a reload straight after an edit it still holds the
+  // copy from before the edit.
+  pending = savedDoc;
+  void updateAddress(savedDoc);
+  store.subscribe((state) => {
+    if (state.lesson || state.gesture || state.doc === savedDoc) return;
+    savedDoc = state.doc;
+    const r = storage.save(state.doc);
+    store.dispatch(r.ok ? { type: 'saved' } : { type: 'saveFailed', error: r.error });
+    pending = state.doc;
+    window.clearTimeout(timer);
+    timer = window.setTimeout(() => { void updateAddress(state.doc); }, 150);
+  });
+  // Another tab saved its work: offer it when it differs from this tab's, never take it by itself.
+  events.addEventListener('storage', (e: StorageEvent) => {
+    if (!e.key || !e.key.startsWith(WORK_PREFIX) || !storage.isOtherTab(e.key) || !e.newValue) return;
+    let text: string | null = null;
+    try { text = (JSON.parse(e.newValue) as { doc?: unknown }).doc as string; } catch { return; }
+    if (typeof text !== 'string' || text === serialize(store.getState().doc)) return;
+    const doc = storage.parse(text);
+    if (doc) store.dispatch({ type: 'otherTabSaved', doc });
+  });
+  // Work that could not be saved and is not in the address is lost with the tab: the browser asks first.
+  events.addEventListener('beforeunload', (e: Event) => {
+    const s = store.getState();
+    if (s.session.persistence.saveError !== null && addressDoc !== s.doc) e.preventDefault();
+  });
+}
+
+/** At start the address holds the document only if it came from there. */
+function docInAddressAtStart(store: Store): Doc | null {
+  return new URLSearchParams(location.search).get('doc') ? store.getState().doc : null;
+}
+
+export { URL_DOC_LIMIT };

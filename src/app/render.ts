@@ -1,0 +1,147 @@
+/**
+ * One render of the whole page from the state: the lesson's view, the view model (with the elements' sizes),
+ * then every view. Called by the store at most once per animation frame.
+ */
+import type { DeriveFn } from './derive/derive.js';
+import { viewModel, type ViewModel } from './derive/viewModel.js';
+import type { LessonView } from './derive/lessonView.js';
+import { lessonView } from './lesson/lesson.js';
+import type { AppState } from './model/session.js';
+import { drawCurve, paint, type Sprites } from './views/curveCanvas.js';
+import { renderHandles } from './views/handles.js';
+import { renderLesson } from './views/lessonPanel.js';
+import {
+  renderBar, renderControls, renderKeyframes, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
+} from './views/panels.js';
+import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
+import { renderTable, type TableRoots } from './views/sampleTable.js';
+import { COLORS } from './views/canvas.js';
+
+export interface Roots {
+  curve: HTMLCanvasElement;
+  handles: HTMLElement;
+  profile: HTMLCanvasElement;
+  profileHandles: HTMLElement;
+  velocity: HTMLCanvasElement;
+  speedPlot: HTMLCanvasElement;
+  keyframes: HTMLTableSectionElement;
+  table: TableRoots;
+}
+
+export interface FrameReport { ms: number; rebuilt: string }
+
+export interface Renderer {
+  render(state: AppState): void;
+  /** The view model of the last render (for the test hook). */
+  last(): ViewModel | null;
+  frames: FrameReport[];
+  /** The curve as a PNG at least 1920 px wide, with a legend, on white. */
+  png(): Promise<Blob | null>;
+}
+
+export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites, getState: () => AppState, afterRender: () => void): Renderer {
+  const frames: FrameReport[] = [];
+  const memo: { vm: ViewModel | null; highlight: number; doc: unknown } = { vm: null, highlight: -2, doc: null };
+
+  const build = (state: AppState, size: (lesson: LessonView | null) => { width: number; height: number }) => {
+    const d = derive(state.doc);
+    const lesson = lessonView(state, d);
+    return viewModel(state, d, lesson, {
+      curve: size(lesson),
+      profile: { width: roots.profile.clientWidth, height: roots.profile.clientHeight },
+    });
+  };
+
+  const render = (state: AppState) => {
+    const started = performance.now();
+    // The lesson panel changes the page's layout: it is laid out first, and the canvases measured after.
+    const vm = build(state, (lesson) => {
+      renderLesson(lesson);
+      return { width: roots.curve.clientWidth, height: roots.curve.clientHeight };
+    });
+    const ui = 1;
+    renderBar(vm);
+    renderMessage(vm);
+    renderControls(vm);
+    renderLens(vm);
+    drawCurve(roots.curve, { frame: vm.frame, scene: vm.scene, sprites, ui });
+    renderHandles(roots.handles, vm.handles, vm.dense);
+    drawProfile(roots.profile, vm.profile.plot, vm.profile.frame, vm.profile.playhead, ui);
+    renderHandles(roots.profileHandles, vm.profile.handles, false);
+    drawVelocity(roots.velocity, vm.profile.plot, vm.profile.playhead, ui);
+    drawSpeedPlot(roots.speedPlot, vm.speedPlot.series, vm.speedPlot.playhead, ui);
+    renderProfileText(vm);
+    renderLookup(vm);
+    // The table scrolls to its highlighted rows when they change (not at every frame of playback).
+    const moved = vm.table.highlight !== memo.highlight || state.doc !== memo.doc;
+    renderTable(roots.table, vm.table, moved);
+    memo.highlight = vm.table.highlight;
+    memo.doc = state.doc;
+    renderKeyframes(roots.keyframes, vm.keyframes);
+    renderPlayback(vm);
+    memo.vm = vm;
+    afterRender();
+    frames.push({ ms: performance.now() - started, rebuilt: vm.derived.rebuilt });
+    if (frames.length > 600) frames.shift();
+  };
+
+  const png = async (): Promise<Blob | null> => {
+    const s = getState();
+    const width = Math.max(1920, roots.curve.clientWidth);
+    const aspect = roots.curve.clientHeight / Math.max(1, roots.curve.clientWidth);
+    const height = Math.round(width * Math.min(0.75, Math.max(0.4, aspect)));
+    const legend = 64;
+    const vm = build(s, () => ({ width, height }));
+    const canvas = document.createElement('canvas');
+    canvas.width = width;
+    canvas.height = height + legend;
+    const ctx = canvas.getContext('2d')!;
+    ctx.fillStyle = '#ffffff';
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    paint(ctx, width, height, { frame: vm.frame, scene: vm.scene, sprites, ui: 2, background: '#ffffff' });
+    // The keyframes (on screen they are the buttons over the canvas).
+    const r = vm.doc.keyframes.length > 40 ? 7 : 13;
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = COLORS.ink;
+    ctx.fillStyle = '#ffffff';
+    for (const h of vm.handles) {
+      ctx.beginPath();
+      ctx.arc(h.x, h.y, h.kind === 'tangent' ? r * 0.7 : r, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
+    drawLegend(ctx, 0, height, width, legend, vm);
+    return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+  };
+
+  return { render, last: () => memo.vm, frames, png };
+}
+
+/** The legend under an exported PNG: what each colour and mark means, and what the document is. */
+function drawLegend(ctx: CanvasRenderingContext2D, x: number, y: number, width: number, height: number, vm: ViewModel): void {
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(x, y, width, height);
+  ctx.strokeStyle = '#d7dce2';
+  ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.moveTo(x, y + 1); ctx.lineTo(x + width, y + 1); ctx.stroke();
+  ctx.font = '600 24px system-ui, sans-serif';
+  ctx.textBaseline = 'middle';
+  const mid = y + height / 2;
+  let cx = x + 24;
+  const item = (draw: () => void, text: string) => {
+    draw();
+    cx += 40;
+    ctx.fillStyle = COLORS.ink;
+    ctx.fillText(text, cx, mid);
+    cx += ctx.measureText(text).width + 36;
+  };
+  const bar = (color: string) => () => { ctx.fillStyle = color; ctx.fillRect(cx, mid - 4, 30, 8); };
+  item(() => { ctx.fillStyle = COLORS.seg0; ctx.fillRect(cx, mid - 4, 14, 8); ctx.fillStyle = COLORS.seg1; ctx.fillRect(cx + 16, mid - 4, 14, 8); }, 'segments');
+  if (vm.legend.ticks) item(() => { ctx.fillStyle = '#3a4350'; ctx.fillRect(cx + 13, mid - 12, 4, 24); }, 'equal arc length');
+  if (vm.legend.segment) item(bar(COLORS.wseg), 'segment-wise Watson (□ every 1/24 of the time)');
+  if (vm.legend.speed) item(bar(COLORS.wspd), 'speed-controlled Watson (○ every 1/24)');
+  ctx.fillStyle = COLORS.muted;
+  ctx.font = '20px system-ui, sans-serif';
+  const about = `${vm.doc.title} · ${vm.controls.stats}`;
+  ctx.fillText(about, Math.max(cx, x + width - ctx.measureText(about).width - 24), mid);
+}

@@ -1,0 +1,42 @@
+/**
+ * Small DOM writes that change nothing when the value is already there (so a render costs little when little
+ * changed), and the one rule about fields: a field the user is typing in is not overwritten until the typing
+ * is done (its input handler marks it `data-editing`; its change handler clears the mark).
+ */
+
+export function setText(el: Element, value: string): void {
+  if (el.textContent !== value) el.textContent = value;
+}
+
+export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string): void {
+  if (el.dataset.editing === '1') return;
+  if (el.value !== value) el.value = value;
+}
+
+export function setChecked(el: HTMLInputElement, value: boolean): void {
+  if (el.checked !== value) el.checked = value;
+}
+
+export function setHidden(el: HTMLElement, hidden: boolean): void {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}
+
+export function setDisabled(el: HTMLButtonElement | HTMLInputElement | HTMLSelectElement, disabled: boolean): void {
+  if (el.disabled !== disabled) el.disabled = disabled;
+}
+
+export function setAttr(el: Element, name: string, value: string | null): void {
+  if (value === null) { if (el.hasAttribute(name)) el.removeAttribute(name); }
+  else if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+export function setClass(el: Element, name: string, on: boolean): void {
+  if (el.classList.contains(name) !== on) el.classList.toggle(name, on);
+}
+
+/** Places an absolutely positioned element at (x, y) CSS pixels. */
+export function place(el: HTMLElement, x: number, y: number): void {
+  const left = `${x.toFixed(1)}px`, top = `${y.toFixed(1)}px`;
+  if (el.style.left !== left) el.style.left = left;
+  if (el.style.top !== top) el.style.top = top;
+}

@@ -1,0 +1,31 @@
+/**
+ * The draggable handles over a canvas: one focusable button per keyframe, tangent or profile handle, placed
+ * where the view model puts it. Buttons are reused from render to render (focus stays on the one in use).
+ * Keyframe handles are one Tab stop together (a roving tabindex): the selected one, or the first, takes it.
+ */
+import type { Handle } from '../derive/viewModel.js';
+import { place, setAttr, setClass, setDisabled } from './dom.js';
+
+export function renderHandles(layer: HTMLElement, handles: readonly Handle[], dense: boolean): void {
+  setClass(layer, 'dense', dense);
+  while (layer.children.length > handles.length) layer.lastElementChild!.remove();
+  while (layer.children.length < handles.length) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    layer.append(b);
+  }
+  const keys = handles.filter((h) => h.kind === 'key' && !h.disabled);
+  const rover = keys.find((h) => h.selected) ?? keys[0];
+  handles.forEach((h, i) => {
+    const b = layer.children[i] as HTMLButtonElement;
+    const cls = `handle ${h.kind === 'profile' ? 'profile ' : ''}${h.cls}${h.selected ? ' selected' : ''}`.trim();
+    if (b.className !== cls) b.className = cls;
+    setAttr(b, 'aria-label', h.name);
+    if (b.title !== h.title) b.title = h.title;
+    b.dataset.index = String(h.index);
+    b.dataset.kind = h.kind;
+    setDisabled(b, h.disabled);
+    setAttr(b, 'tabindex', h.kind === 'key' ? (h === rover ? '0' : '-1') : null);
+    place(b, h.x, h.y);
+  });
+}

@@ -1,0 +1,138 @@
+// What the app computes from the document: memoized by identity, a keyframe drag updating only the segments
+// it touched (and agreeing with a full rebuild), each Watson's true speed, and the scene the canvas paints.
+import { describe, expect, it } from 'vitest';
+import { arcLengthBetween, arcLengthPath, catmullRom } from 'arcpace';
+import { createDerive } from '../../../src/app/derive/derive.js';
+import { curveFrame } from '../../../src/app/derive/frame.js';
+import { curveScene, spriteTurn } from '../../../src/app/derive/scene.js';
+import { controlledSpeed, positionRate, segmentWiseSpeed, speedSeries } from '../../../src/app/derive/speed.js';
+import { viewModel } from '../../../src/app/derive/viewModel.js';
+import { withFittedView } from '../../../src/app/model/curve.js';
+import type { Doc } from '../../../src/app/model/doc.js';
+import { PRESETS } from '../../../src/app/model/presets.js';
+import { initialState } from '../../../src/app/model/session.js';
+
+const lecture = (change: Partial<Doc> = {}): Doc => ({ ...withFittedView(PRESETS.lecture.make()), ...change });
+const spread = (v: ArrayLike<number>) => {
+  const a = Array.from(v);
+  return (Math.max(...a) - Math.min(...a)) / (a.reduce((x, y) => x + y, 0) / a.length);
+};
+
+describe('derive', () => {
+  it('gives the same result for the same document, and keeps the geometry when only the view changes', () => {
+    const derive = createDerive();
+    const doc = lecture();
+    const a = derive(doc);
+    expect(derive(doc)).toBe(a);
+    const panned = { ...doc, view: { ...doc.view, xmin: doc.view.xmin - 1 } };
+    const b = derive(panned);
+    expect(b).not.toBe(a);
+    expect(b.path).toBe(a.path);
+    expect(b.controlled).toBe(a.controlled);
+  });
+
+  it('a keyframe drag updates the segments it shapes, and agrees with a full rebuild', () => {
+    for (const method of ['lerp', 'spline', 'exact'] as const) {
+      const derive = createDerive();
+      const doc = withFittedView({ ...PRESETS.random.make(), method });
+      derive(doc);
+      const keyframes = doc.keyframes.slice();
+      keyframes[100] = [keyframes[100]![0] + 3, keyframes[100]![1] - 2];
+      const dragged = { ...doc, keyframes };
+      const d = derive(dragged);
+      expect(d.rebuilt, method).toBe('partial');
+      const full = arcLengthPath(catmullRom(keyframes), { method, samplesPerSegment: doc.samplesPerSegment });
+      expect(Math.abs(d.path.length - full.length) / full.length, method).toBeLessThan(1e-12);
+      for (const s of [0.1, 0.37, 0.5, 0.99]) {
+        const p = d.path.pointAt(s), q = full.pointAt(s);
+        expect(Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!) / full.length, `${method} at ${s}`).toBeLessThan(1e-12);
+      }
+    }
+  });
+
+  it('a drag of a Bézier control point the chain does not use rebuilds nothing', () => {
+    const derive = createDerive();
+    const doc = lecture({ curve: { ...lecture().curve, type: 'bezier' } });
+    const a = derive(doc);
+    const keyframes = doc.keyframes.slice();
+    keyframes[4] = [9, 9];
+    const b = derive({ ...doc, keyframes });
+    expect(b.rebuilt).toBe('reused');
+    expect(b.path).toBe(a.path);
+  });
+});
+
+describe('true speed', () => {
+  it('the exact method\'s Watson keeps one speed, length / duration, to 1e-9', () => {
+    const d = createDerive()(lecture({ method: 'exact' }));
+    const series = speedSeries(d, 600).controlled;
+    const want = d.path.length / d.doc.duration;
+    for (const v of series) expect(Math.abs(v - want) / want).toBeLessThan(1e-9);
+  });
+
+  it('Method 2 at the lecture\'s 4 samples per segment ripples by more than 10 %; Method 1 keeps its speed along its chords', () => {
+    const spline = createDerive()(lecture({ method: 'spline', samplesPerSegment: 4 }));
+    expect(spread(speedSeries(spline, 600).controlled)).toBeGreaterThan(0.1);
+    const lerp = createDerive()(lecture({ method: 'lerp', samplesPerSegment: 4 }));
+    // Along the chords Method 1 is exactly even (it cuts the corners instead: a position error, not a speed one).
+    expect(spread(speedSeries(lerp, 600).controlled)).toBeLessThan(1e-9);
+    expect(controlledSpeed(lerp, 1)).toBeCloseTo(lerp.path.length / 6, 12);
+  });
+
+  it('is the arc length truly covered per second, checked against arcLengthBetween over a short step', () => {
+    for (const method of ['spline', 'exact'] as const) {
+      const d = createDerive()(lecture({ method, samplesPerSegment: 4 }));
+      for (const time of [0.7, 2.2, 4.9]) {
+        const h = 1e-4;
+        const a = d.controlled.paramAt(time - h), b = d.controlled.paramAt(time + h);
+        const covered = arcLengthBetween(d.curve, a, b);
+        expect(controlledSpeed(d, time), `${method} at ${time}`).toBeCloseTo(covered / (2 * h), 3);
+      }
+      const w = d.segmentWise;
+      const a = w.paramAt(1.1), b = w.paramAt(1.1 + 2e-4);
+      expect(segmentWiseSpeed(d, 1.1)).toBeCloseTo(arcLengthBetween(d.curve, a, b) / 2e-4, 3);
+    }
+  });
+
+  it('the spline method\'s rate of distance per s is the chain rule of the lerped t′', () => {
+    const d = createDerive()(lecture({ method: 'spline', samplesPerSegment: 4 }));
+    const s = 0.7, h = 1e-7;
+    const p = d.path.pointAt(s - h), q = d.path.pointAt(s + h);
+    expect(positionRate(d, s)).toBeCloseTo(Math.hypot(q[0]! - p[0]!, q[1]! - p[1]!) / (2 * h), 5);
+  });
+});
+
+describe('the scene', () => {
+  it('turns a right-facing sprite to face where Watson goes, mirrored rather than upside down when going left', () => {
+    expect(spriteTurn(0)).toEqual({ rotation: -0, mirrored: false });
+    expect(spriteTurn(Math.PI / 4).rotation).toBeCloseTo(-Math.PI / 4, 12);
+    const left = spriteTurn(Math.PI);
+    expect(left.mirrored).toBe(true);
+    expect(Math.abs(left.rotation)).toBeCloseTo(0, 12);
+    const upLeft = spriteTurn((3 * Math.PI) / 4);
+    expect(upLeft).toMatchObject({ mirrored: true });
+    expect(upLeft.rotation).toBeCloseTo(Math.PI / 4, 12);
+  });
+
+  it('places each Watson on the curve, heading along its tangent', () => {
+    const d = createDerive()(lecture({ method: 'exact' }));
+    const frame = curveFrame(d.doc.view, 800, 500);
+    const scene = curveScene({ d, frame, time: 2, lookupS: 0.7, pickedS: null, overlay: null, lens: null, table: null });
+    const spd = scene.sprites.find((s) => s.kind === 'speed')!;
+    const at = d.controlled.paramAt(2);
+    const v = d.curve.derivative(at.segment, at.t);
+    expect(spd.angle).toBeCloseTo(Math.atan2(v[1]!, v[0]!), 12);
+    const p = d.controlled.pointAt(2);
+    expect([spd.x, spd.y]).toEqual(p);
+  });
+
+  it('the stats line counts the rows of the table the Sample table shows', () => {
+    for (const segmentEnds of [true, false]) {
+      const state = initialState(lecture({ segmentEnds }));
+      const d = createDerive()(state.doc);
+      const vm = viewModel(state, d, null, { curve: { width: 800, height: 500 }, profile: { width: 400, height: 200 } });
+      expect(vm.table.countText).toBe(`${d.table.rows} rows`);
+      expect(vm.controls.stats).toContain(`${d.table.rows} rows`);
+    }
+  });
+});

@@ -1,0 +1,212 @@
+// Nothing the user made is lost: each tab's work under its own key (two tabs never overwrite each other),
+// a failed save reported (never swallowed) and retried, a shared link keeping this tab's work one Undo away,
+// and another tab's work offered, never applied by itself.
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import { withFittedView } from '../../../src/app/model/curve.js';
+import type { Doc } from '../../../src/app/model/doc.js';
+import { encodeForUrl, serialize } from '../../../src/app/model/parse.js';
+import { PRESETS } from '../../../src/app/model/presets.js';
+import { defaultDoc, persist, startState } from '../../../src/app/platform/persistence.js';
+import { LEGACY_KEY, MAX_KEPT, MAX_RECORDS, UNREADABLE_PREFIX, WORK_PREFIX, capKept, tabStorage, type KV } from '../../../src/app/platform/storage.js';
+import { createStore } from '../../../src/app/store.js';
+import { reduce } from '../../../src/app/update/reduce.js';
+
+/** An in-memory localStorage; `full` makes every write throw the browser's quota error. */
+function memoryKV(): KV & { full: boolean; map: Map<string, string> } {
+  const map = new Map<string, string>();
+  const kv = {
+    full: false,
+    map,
+    getItem: (k: string) => map.get(k) ?? null,
+    setItem: (k: string, v: string) => {
+      if (kv.full) throw Object.assign(new Error('The quota has been exceeded.'), { name: 'QuotaExceededError' });
+      map.set(k, v);
+    },
+    removeItem: (k: string) => { map.delete(k); },
+    get length() { return map.size; },
+    key: (i: number) => [...map.keys()][i] ?? null,
+  };
+  return kv;
+}
+
+const lecture = (): Doc => withFittedView(PRESETS.lecture.make());
+const cos = (): Doc => withFittedView(PRESETS.cos.make());
+const edited = (d: Doc, y: number): Doc => ({ ...d, keyframes: d.keyframes.map((k, i) => (i === 0 ? [k[0], y] : k)) });
+
+describe('tab storage', () => {
+  it('keeps each tab\'s work under its own key: editing in B never replaces A\'s', () => {
+    const kv = memoryKV();
+    const a = tabStorage(kv, 'A'), b = tabStorage(kv, 'B');
+    expect(a.save(edited(lecture(), 2)).ok).toBe(true);
+    expect(b.save(edited(lecture(), 3)).ok).toBe(true);
+    // Tab A reloads: its own work, not B's (under one shared key, the last writer used to win).
+    expect(a.parse(a.own()!.doc)!.keyframes[0]).toEqual([1, 2]);
+    expect(b.parse(b.own()!.doc)!.keyframes[0]).toEqual([1, 3]);
+    expect(a.isOtherTab(`${WORK_PREFIX}B`)).toBe(true);
+    expect(a.isOtherTab(`${WORK_PREFIX}A`)).toBe(false);
+  });
+
+  it('reports a full storage instead of swallowing it', () => {
+    const kv = memoryKV();
+    kv.full = true;
+    const r = tabStorage(kv, 'A').save(lecture());
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.error).toMatch(/could not be saved in this browser: this browser's storage for the page is full.*Export JSON/);
+  });
+
+  it('a new tab starts from the newest work of any tab, or the single key of earlier versions', () => {
+    const kv = memoryKV();
+    expect(tabStorage(kv, 'new').latest()).toBe(null);
+    kv.map.set(LEGACY_KEY, serialize(cos()));
+    expect(tabStorage(kv, 'new').latest()).toEqual({ doc: serialize(cos()), from: 'legacy' });
+    const clock = { t: 1 };
+    tabStorage(kv, 'A', () => clock.t++).save(edited(lecture(), 5));
+    tabStorage(kv, 'B', () => clock.t++).save(edited(lecture(), 6));
+    const latest = tabStorage(kv, 'new').latest()!;
+    expect(latest.from).toBe('tab');
+    expect(JSON.parse(latest.doc).keyframes[0]).toEqual([1, 6]);
+  });
+
+  it('keeps at most MAX_RECORDS tabs (the oldest go), and at most MAX_KEPT displaced documents, never the first', () => {
+    const kv = memoryKV();
+    for (let i = 0; i < MAX_RECORDS + 5; i++) tabStorage(kv, `t${i}`, () => i).save(lecture());
+    const keys = [...kv.map.keys()].filter((k) => k.startsWith(WORK_PREFIX));
+    expect(keys).toHaveLength(MAX_RECORDS);
+    expect(keys).toContain(`${WORK_PREFIX}t${MAX_RECORDS + 4}`);
+    expect(keys).not.toContain(`${WORK_PREFIX}t0`);
+    const list = Array.from({ length: 15 }, (_, i) => `d${i}`);
+    expect(capKept(list)).toHaveLength(MAX_KEPT);
+    expect(capKept(list)[0]).toBe('d0');
+    expect(capKept(list).at(-1)).toBe('d14');
+  });
+});
+
+describe('the start state', () => {
+  it('a fresh browser opens the lecture example with the exact method', async () => {
+    const s = await startState(tabStorage(memoryKV(), 'A'), null);
+    expect(s.state.doc).toEqual(defaultDoc());
+    expect(s.state.doc.method).toBe('exact');
+    expect(s.messages).toEqual([]);
+  });
+
+  it('a reload opens this tab\'s own work, with the work links displaced one Undo away', async () => {
+    const kv = memoryKV();
+    const a = tabStorage(kv, 'A');
+    a.save(edited(lecture(), 2), { kept: [serialize(edited(lecture(), 7))] });
+    const s = await startState(a, null);
+    expect(s.state.doc.keyframes[0]).toEqual([1, 2]);
+    expect(s.state.past.map((d) => d.keyframes[0])).toEqual([[1, 7]]);
+  });
+
+  it('a shared link opens its document and keeps this tab\'s work aside, in storage and in Undo', async () => {
+    const kv = memoryKV();
+    const a = tabStorage(kv, 'A');
+    const mine = edited(lecture(), 2);
+    a.save(mine);
+    const link = await encodeForUrl(cos());
+    const s = await startState(a, link);
+    expect(s.state.doc.curve.type).toBe('graph');
+    expect(s.state.past).toHaveLength(1);
+    expect(s.state.past[0]!.keyframes[0]).toEqual([1, 2]);
+    expect(s.messages[0]).toMatchObject({ type: 'message', text: expect.stringMatching(/Undo brings back the work this tab had/) });
+    // After an edit and a reload (the address holds the edited copy, noted as this tab's own): still one Undo away.
+    const editedLink = await encodeForUrl(edited(cos(), 0.5));
+    a.save(edited(s.state.doc, 0.5), { url: editedLink });
+    const again = await startState(a, editedLink);
+    expect(again.state.doc.keyframes[0]![1]).toBe(0.5);
+    expect(again.state.past[0]!.keyframes[0]).toEqual([1, 2]);
+    // The browser may reload the address from before its last update: an earlier copy of this tab's is its own too.
+    const newer = await encodeForUrl(edited(cos(), 0.25));
+    a.save(edited(s.state.doc, 0.25), { url: newer });
+    const early = await startState(a, editedLink);
+    expect(early.state.doc.keyframes[0]![1]).toBe(0.25);
+    expect(early.messages).toEqual([]);
+  });
+
+  it('an unedited earlier link is not kept as work when another link replaces it', async () => {
+    const a = tabStorage(memoryKV(), 'A');
+    const first = await startState(a, await encodeForUrl(cos()));
+    expect(first.state.past).toHaveLength(0);
+    const second = await startState(a, await encodeForUrl(lecture()));
+    expect(second.state.past).toHaveLength(0);
+  });
+
+  it('a damaged link or an unreadable record is said, and nothing is overwritten', async () => {
+    const kv = memoryKV();
+    const a = tabStorage(kv, 'A');
+    a.save(edited(lecture(), 2));
+    const s = await startState(a, 'z.garbage!!');
+    expect(s.state.doc.keyframes[0]).toEqual([1, 2]);
+    expect(s.messages[0]).toMatchObject({ tone: 'error', text: expect.stringMatching(/^The link's document could not be opened/) });
+    kv.map.set(`${WORK_PREFIX}A`, JSON.stringify({ doc: '{"version":99}', savedAt: 1, kept: [] }));
+    const t = await startState(a, null);
+    expect(t.messages[0]).toMatchObject({ tone: 'error', text: expect.stringMatching(/could not be read.*kept in storage untouched/) });
+    // Set aside under a key of its own, so the next save cannot overwrite it.
+    const aside = [...kv.map.keys()].find((k) => k.startsWith(UNREADABLE_PREFIX))!;
+    expect(JSON.parse(kv.map.get(aside)!).doc).toBe('{"version":99}');
+    expect(kv.map.has(`${WORK_PREFIX}A`)).toBe(false);
+  });
+});
+
+describe('persistence while the app runs', () => {
+  const listeners = new Map<string, ((e: unknown) => void)[]>();
+  const fakeWindow = { addEventListener: (type: string, fn: (e: unknown) => void) => listeners.set(type, [...(listeners.get(type) ?? []), fn]) };
+  afterEach(() => { listeners.clear(); vi.unstubAllGlobals(); vi.useRealTimers(); });
+
+  function app(kv: ReturnType<typeof memoryKV>, tab = 'A') {
+    vi.useFakeTimers();
+    vi.stubGlobal('window', { setTimeout, clearTimeout });
+    vi.stubGlobal('location', { search: '', href: 'http://localhost/' });
+    vi.stubGlobal('history', { state: null, replaceState: () => {} });
+    const store = createStore(initialStateOf(), reduce, () => {});
+    const storage = tabStorage(kv, tab);
+    persist(store, storage, fakeWindow as unknown as Window);
+    return { store, storage };
+  }
+  const initialStateOf = () => ({ ...withStart() });
+  const withStart = () => ({ doc: lecture(), past: [], future: [], gesture: null, lesson: null, session: { ...baseSession() } });
+  const baseSession = () => ({ time: 0, playing: false, selected: null, lens: { on: false, eps: 1e-3 }, message: null, seq: 1, persistence: { saveError: null, otherTab: null }, presenter: false, picked: null });
+
+  it('saves each committed edit, says at once when a save fails, and retries at the next edit', () => {
+    const kv = memoryKV();
+    const { store, storage } = app(kv);
+    store.dispatch({ type: 'method', value: 'lerp' });
+    expect(storage.parse(storage.own()!.doc)!.method).toBe('lerp');
+    kv.full = true;
+    store.dispatch({ type: 'method', value: 'exact' });
+    expect(store.getState().session.persistence.saveError).toMatch(/storage for the page is full/);
+    // The work is still in memory (and Undo works); the next save, with room again, clears the warning.
+    expect(store.getState().doc.method).toBe('exact');
+    kv.full = false;
+    store.dispatch({ type: 'loop', value: false });
+    expect(store.getState().session.persistence.saveError).toBe(null);
+    expect(storage.parse(storage.own()!.doc)!.loop).toBe(false);
+  });
+
+  it('saves a drag once, when it ends, and never a lesson step\'s document', () => {
+    const kv = memoryKV();
+    const { store, storage } = app(kv);
+    store.dispatch({ type: 'dragBegin', target: 'key 1' });
+    store.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: 1, point: [3, 2] } });
+    expect(storage.own()).toBe(null);
+    store.dispatch({ type: 'dragCommit' });
+    expect(storage.parse(storage.own()!.doc)!.keyframes[1]).toEqual([3, 2]);
+    store.dispatch({ type: 'openStep', step: 1, doc: cos() });
+    store.dispatch({ type: 'method', value: 'lerp' });
+    expect(storage.parse(storage.own()!.doc)!.curve.type).toBe('catmullRom');
+  });
+
+  it('another tab\'s save is offered, never applied, and not offered when it holds the same work', () => {
+    const kv = memoryKV();
+    const { store } = app(kv, 'A');
+    const fire = (key: string, doc: Doc) => listeners.get('storage')!.forEach((fn) => fn({ key, newValue: JSON.stringify({ doc: serialize(doc), savedAt: 2, kept: [] }) }));
+    fire(`${WORK_PREFIX}B`, cos());
+    expect(store.getState().doc.curve.type).toBe('catmullRom');
+    expect(store.getState().session.message).toMatchObject({ offer: 'takeOtherTab' });
+    store.dispatch({ type: 'dismissMessage' });
+    fire(`${WORK_PREFIX}B`, store.getState().doc);
+    expect(store.getState().session.message).toBe(null);
+    fire(`${WORK_PREFIX}A`, cos());
+    expect(store.getState().session.message).toBe(null);
+  });
+});
