@@ -14,6 +14,7 @@ import { focusKeeper, mountShortcuts } from './input/shortcuts.js';
 import { decodeFromUrl } from './model/parse.js';
 import { docParam } from './platform/address.js';
 import { fadeMessages, startClock } from './platform/clock.js';
+import { followFullscreen, wasPresenting } from './platform/fullscreen.js';
 import { persist, startState } from './platform/persistence.js';
 import { browserStorage, tabId, tabStorage } from './platform/storage.js';
 import { createRenderer, type Roots } from './render.js';
@@ -55,6 +56,8 @@ async function boot(): Promise<void> {
   for (const action of start.messages) store.dispatch(action);
   persist(store, storage);
   const clock = startClock(store);
+  followFullscreen(store);
+  if (wasPresenting()) store.dispatch({ type: 'presenter', on: true });
 
   trackEditing(document.body);
   mountControls(ctx);

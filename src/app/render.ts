@@ -11,7 +11,7 @@ import { drawCurve, paint, type Sprites } from './views/curveCanvas.js';
 import { renderHandles } from './views/handles.js';
 import { renderLesson } from './views/lessonPanel.js';
 import {
-  renderBar, renderControls, renderKeyframes, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
+  renderBar, renderControls, renderPresenter, renderKeyframes, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
 } from './views/panels.js';
 import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
@@ -56,10 +56,12 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     const started = performance.now();
     // The lesson panel changes the page's layout: it is laid out first, and the canvases measured after.
     const vm = build(state, (lesson) => {
+      renderPresenter(state.session.presenter);
       renderLesson(lesson);
       return { width: roots.curve.clientWidth, height: roots.curve.clientHeight };
     });
-    const ui = 1;
+    // Strokes, marks and text on the canvases scale with the page's text (presenter mode, large screens).
+    const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
     renderBar(vm);
     renderMessage(vm);
     renderControls(vm);

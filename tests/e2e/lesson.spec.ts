@@ -4,7 +4,7 @@
 import type { Page } from '@playwright/test';
 import {
   arcLengthPath, buildSampleTable, catmullRom, graph, locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline,
-  sampleTableFromRows, segmentWiseMotion,
+  sampleTableFromRows,
 } from '../../src/core/index.js';
 import { LECTURE_KEYFRAMES, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from '../fixtures/lecture.js';
 import { appState, expect, ready, shots, test } from './support.js';
@@ -75,11 +75,14 @@ test('step 1: the summed chords converge on the true length of cos(x), both live
   expect(exact - (await num(page, 'sum'))).toBeLessThan(1e-3);
 });
 
-test('step 2: the segment-wise speed jumps at each keyframe, as the core measures it', async ({ page }) => {
+test('step 2: each segment takes the same time whatever its length; the speed is continuous at the keyframes', async ({ page }) => {
   await open(page, 2);
-  const m = segmentWiseMotion({ path: arcLengthPath(lectureCurve), duration: 6 });
-  for (let k = 0; k < 4; k++) await expect(val(page, `seg-speed-${k}`)).toHaveText(f4(m.speedAt((k + 0.5) * 1.5)));
-  expect(await num(page, 'speed-ratio')).toBeGreaterThan(1.5);
+  const path = arcLengthPath(lectureCurve);
+  const lengths = [0, 1, 2, 3].map((k) => (path.segmentStarts[k + 1]! - path.segmentStarts[k]!) * path.length);
+  for (let k = 0; k < 4; k++) await expect(val(page, `seg-avg-${k}`)).toHaveText(f4(lengths[k]! / 1.5));
+  await expect(val(page, 'speed-ratio')).toHaveText((Math.max(...lengths) / Math.min(...lengths)).toFixed(2));
+  await expect(page.locator('#lesson-text')).toContainText('does not jump at the keyframes');
+  await expect(page.locator('#lesson-text')).not.toContainText('jumps at every keyframe');
   await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
 });
 

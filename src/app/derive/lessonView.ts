@@ -33,6 +33,8 @@ export interface LessonView {
   blocks: Block[];
   /** The table the Sample table shows instead of the document's. */
   table: SampleTable | null;
+  /** Its Normalized column as the lecture prints it (shown instead of the table's own), or null. */
+  normalized: readonly number[] | null;
   /** Rows revealed (the row-by-row step), or null for all. */
   rowLimit: number | null;
 }

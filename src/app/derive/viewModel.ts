@@ -11,6 +11,7 @@ import type { Derived } from './derive.js';
 import { count, fmt, fmtPoint, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
+import { controlledFacts, segmentWiseFacts } from './facts.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -45,6 +46,8 @@ export interface TableView {
   limit: number | null;
   errors: Float64Array | null;
   countText: string;
+  /** The Normalized column to show instead of the table's own (the lecture's printed one), or null. */
+  normalized: readonly number[] | null;
 }
 
 export interface LensView {
@@ -102,9 +105,9 @@ export interface ViewModel {
   lens: LensView | null;
   playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean };
   readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string } };
-  speedPlot: { series: SpeedSeries; playhead: number };
+  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string };
   profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
-  lookup: { value: string; follow: boolean; steps: string[] };
+  lookup: { value: string; follow: boolean; steps: string[]; picked: string | null };
   table: TableView;
 }
 
@@ -198,6 +201,28 @@ function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView
   };
 }
 
+const METHOD_LABEL = { lerp: 'Method 1', spline: 'Method 2', exact: 'the exact method' } as const;
+const PROFILE_LABEL = { uniform: 'uniform', parabolicEase: 'parabolic ease', sineEase: 'sine ease', custom: 'custom', keyframeTiming: 'keyframe timing' } as const;
+
+/** What the speed plot shows, in words that are true for this curve: each Watson's true speed. */
+export function speedCaption(d: Derived): { segmentWise: string; controlled: string } {
+  const f = segmentWiseFacts(d);
+  const c = controlledFacts(d);
+  const seg = `from ${fmt(f.min, 2)} to ${fmt(f.max, 2)} units/s${f.jumps ? ', jumping at the keyframes' : ': no jump at the keyframes, but every segment takes the same time, long or short'}.`;
+  let spd: string;
+  const profile = d.doc.profile.kind;
+  if (c.ripple < 1e-6) spd = `a steady ${fmt(c.mean, 3)} units/s (${METHOD_LABEL[d.path.method]}).`;
+  else if (profile === 'uniform') {
+    const why = d.path.method === 'spline'
+      ? `Method 2 lerps t′ between the table's rows, so his speed changes from row to row; more samples per segment, or the exact method, make it steady`
+      : d.path.method === 'lerp' ? 'Method 1 runs along the chords between samples' : 'the exact method';
+    spd = `from ${fmt(c.min, 2)} to ${fmt(c.max, 2)} units/s under the uniform profile, a ${fmt(100 * c.ripple, 1)} % wobble: ${why}.`;
+  } else {
+    spd = `from ${fmt(c.min, 2)} to ${fmt(c.max, 2)} units/s, as the ${PROFILE_LABEL[profile]} profile plans${d.path.method === 'spline' ? ', with Method 2\'s row-to-row wobble on top' : ''}.`;
+  }
+  return { segmentWise: seg, controlled: spd };
+}
+
 export function viewModel(state: AppState, d: Derived, lessonV: LessonView | null, sizes: Sizes): ViewModel {
   const doc = state.doc;
   const session = state.session;
@@ -236,11 +261,11 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const lookup = lookupSteps(d, d.table, lookupS);
   let table: TableView;
   if (lessonV?.rowLimit !== null && lessonV?.rowLimit !== undefined) {
-    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '' };
+    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null };
   } else if (lessonV?.table) {
-    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '' };
+    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized };
   } else {
-    table = { table: shownTable, highlight: lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '' };
+    table = { table: shownTable, highlight: lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null };
   }
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
   table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
@@ -297,9 +322,12 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       seg: { segment: String(a.segment), t: fmt(a.t, 3), speed: fmt(segmentWiseSpeed(d, playT), 3) },
       spd: { segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(plannedSpeed(d, playT), 3) },
     },
-    speedPlot: { series: speedSeries(d), playhead: tf },
+    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d) },
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
-    lookup: { value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps },
+    lookup: {
+      value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps,
+      picked: session.picked ? `Picked on the curve: arc length ${fmt(session.picked.s * d.path.length, 4)} of ${fmt(d.path.length, 4)}, so s = ${fmt(session.picked.s, 4)}.` : null,
+    },
     table,
   };
 }

@@ -74,4 +74,8 @@ export function mountControls(ctx: AppContext): void {
   field('lens-eps', 'lensEps');
   on('lens-apply', 'click', (el) => (Number(el.dataset.n) > 0 ? { type: 'samplesPerSegment', value: Number(el.dataset.n) } : null));
   on('message-close', 'click', () => ({ type: 'dismissMessage' }));
+  on('zoom-in', 'click', () => ({ type: 'zoom', factor: 0.8 }));
+  on('zoom-out', 'click', () => ({ type: 'zoom', factor: 1.25 }));
+  on('fit-curve', 'click', () => ({ type: 'fit' }));
+  on('presenter-toggle', 'click', () => ({ type: 'presenter', on: !store.getState().session.presenter }));
 }

@@ -1,7 +1,9 @@
 /**
  * The curve editor's inputs: dragging a keyframe or a Hermite tangent handle, the keyframes as one Tab stop
- * (arrow keys move between them, Ctrl/⌘/Alt + arrows nudge on a 0.01 grid, with Shift 0.1), Delete, and a
- * double-click on the canvas to add a keyframe to the nearest segment (or split a Bézier segment).
+ * (arrow keys move between them, Ctrl/⌘/Alt + arrows nudge on a 0.01 grid, with Shift 0.1), Delete, a click
+ * or tap on the curve (or Enter on a keyframe) to read its arc length, a double-click to add a keyframe to
+ * the nearest segment (or split a Bézier segment), and the view: the wheel (or a pinch) zooms about the
+ * pointer, a drag on empty canvas pans, and the canvas itself takes the keys arrows / + / − / 0.
  */
 import { curveFrame } from '../derive/frame.js';
 import { nearestOnCurve } from '../derive/pick.js';
@@ -33,6 +35,8 @@ export function mountCurveHandles(ctx: AppContext, canvas: HTMLCanvasElement, la
     }
     store.dispatch({ type: 'select', index: i });
     const k = doc.keyframes[i]!;
+    // A click without a drag reads the arc length where the keyframe meets the curve.
+    const pick = () => store.dispatch({ type: 'pick', s: nearestOnCurve(ctx.derive(store.getState().doc), k[0], k[1]).s });
     // A keyframe stays on the canvas (8 px inside its edges): dragged past an edge, it waits there, where it
     // can still be grabbed. One already outside (typed there) may stay where it is.
     const [left, top] = frame.toWorld(8, 8), [right, bottom] = frame.toWorld(canvas.clientWidth - 8, canvas.clientHeight - 8);
@@ -40,7 +44,40 @@ export function mountCurveHandles(ctx: AppContext, canvas: HTMLCanvasElement, la
     drag(ctx, el, e, `key ${i}`, (dx, dy) => ({
       type: 'moveKeyframe', index: i,
       point: [within(k[0] + dx / scale, left, right, k[0]), within(k[1] - dy / scale, top, bottom, k[1])],
-    }));
+    }), pick);
+  });
+
+  // Empty canvas: a drag pans the view; a click (or tap) near the curve reads its arc length there.
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 || store.getState().gesture) return;
+    const frame = frameOf(ctx, canvas);
+    const [x, y] = frame.toWorld(e.offsetX, e.offsetY);
+    const click = () => {
+      const near = nearestOnCurve(ctx.derive(store.getState().doc), x, y);
+      // Within 24 px of the curve: a click on empty space far from it picks nothing.
+      if (near.distance * frame.scale <= 24) store.dispatch({ type: 'pick', s: near.s });
+    };
+    drag(ctx, canvas, e, 'pan', (dx, dy) => ({ type: 'pan', dx: -dx / frame.scale, dy: dy / frame.scale }), click);
+  });
+  canvas.addEventListener('wheel', (e) => {
+    if (store.getState().gesture) return;
+    e.preventDefault();
+    const [x, y] = frameOf(ctx, canvas).toWorld(e.offsetX, e.offsetY);
+    // A trackpad's pinch arrives as a wheel with Ctrl; both zoom about the pointer.
+    const factor = Math.exp(Math.max(-1, Math.min(1, e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.002))));
+    store.dispatch({ type: 'zoom', factor, cx: x, cy: y });
+  }, { passive: false });
+  canvas.addEventListener('keydown', (e) => {
+    const v = store.getState().doc.view;
+    const w = v.xmax - v.xmin, h = v.ymax - v.ymin;
+    const pans: Record<string, [number, number]> = { ArrowLeft: [-0.1 * w, 0], ArrowRight: [0.1 * w, 0], ArrowUp: [0, 0.1 * h], ArrowDown: [0, -0.1 * h] };
+    const pan = pans[e.key];
+    if (pan) store.dispatch({ type: 'pan', dx: pan[0], dy: pan[1] });
+    else if (e.key === '+' || e.key === '=') store.dispatch({ type: 'zoom', factor: 0.8 });
+    else if (e.key === '-' || e.key === '_') store.dispatch({ type: 'zoom', factor: 1.25 });
+    else if (e.key === '0' || e.key === 'f' || e.key === 'F') store.dispatch({ type: 'fit' });
+    else return;
+    e.preventDefault();
   });
 
   layer.addEventListener('focusin', (e) => {

@@ -6,13 +6,20 @@
 import type { Edit, ViewAction } from '../update/actions.js';
 import type { AppContext } from './context.js';
 
-export function drag(ctx: AppContext, el: HTMLElement, e: PointerEvent, target: string, toEdit: (dx: number, dy: number) => Edit | ViewAction | null): void {
+/**
+ * `onClick` runs instead, after the (empty) gesture ends, when the pointer went up without moving more than
+ * 3 px: a click or a tap.
+ */
+export function drag(ctx: AppContext, el: HTMLElement, e: PointerEvent, target: string, toEdit: (dx: number, dy: number) => Edit | ViewAction | null, onClick?: () => void): void {
   e.preventDefault();
   el.setPointerCapture(e.pointerId);
   const { store } = ctx;
   const x0 = e.clientX, y0 = e.clientY;
+  const moved = { far: false };
   store.dispatch({ type: 'dragBegin', target });
   const move = (ev: PointerEvent) => {
+    if (Math.hypot(ev.clientX - x0, ev.clientY - y0) > 3) moved.far = true;
+    if (!moved.far) return;
     const edit = toEdit(ev.clientX - x0, ev.clientY - y0);
     if (edit) store.dispatch({ type: 'dragMove', edit });
   };
@@ -23,6 +30,7 @@ export function drag(ctx: AppContext, el: HTMLElement, e: PointerEvent, target: 
     window.removeEventListener('keydown', key, true);
     if (el.hasPointerCapture(e.pointerId)) el.releasePointerCapture(e.pointerId);
     store.dispatch({ type: commit ? 'dragCommit' : 'dragCancel' });
+    if (commit && !moved.far) onClick?.();
   };
   const up = () => end(true);
   const cancel = () => end(false);

@@ -1,6 +1,7 @@
 /**
  * Keys that work anywhere on the page: Ctrl/⌘+Z undo, Ctrl/⌘+Shift+Z or Ctrl+Y redo, Space to play and
- * pause (except where Space already means something: a box to tick, a button, a field), and keeping focus
+ * pause (except where Space already means something: a box to tick, a button, a field), P for presenter
+ * mode, and keeping focus
  * on the page when a control disables or hides itself.
  */
 import type { AppContext } from './context.js';
@@ -17,6 +18,9 @@ export function mountShortcuts(ctx: AppContext): void {
     } else if (e.key === ' ' && !target.closest('input:not([type=range]), select, textarea, button, a, [contenteditable]')) {
       e.preventDefault();
       store.dispatch({ type: 'togglePlay' });
+    } else if ((e.key === 'p' || e.key === 'P') && !e.ctrlKey && !e.metaKey && !e.altKey && !target.closest('input, select, textarea, [contenteditable]')) {
+      e.preventDefault();
+      store.dispatch({ type: 'presenter', on: !store.getState().session.presenter });
     }
   });
 }

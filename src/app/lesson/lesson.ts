@@ -35,6 +35,7 @@ export function lessonView(state: AppState, d: Derived): LessonView | null {
     controls: (step.controls?.(d, ctx) ?? []).map(look),
     blocks: step.text(d, ctx),
     table: step.table ? step.table() : null,
+    normalized: step.normalized ? step.normalized() : null,
     rowLimit: step.rowByRow ? rows : null,
   };
 }

@@ -8,7 +8,8 @@ import {
   locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
-import { fmt, fmtPoint } from '../derive/format.js';
+import { controlledFacts, segmentWiseFacts, type SegmentWiseFacts } from '../derive/facts.js';
+import { fmt, fmtPoint, sci } from '../derive/format.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
 import { K, type Block, type Part } from '../derive/text.js';
@@ -40,6 +41,8 @@ export interface LessonStep {
   overlay: CurveOverlay;
   /** The table the Sample table shows instead of the document's (the lecture's printed one). */
   table?: () => SampleTable;
+  /** The Normalized column as the lecture prints it, shown instead of the table's own quotient. */
+  normalized?: () => readonly number[];
   /** Reveal the table row by row. */
   rowByRow?: boolean;
   controls?(d: Derived, ctx: LessonContext): LessonControl[];
@@ -107,6 +110,82 @@ function profileButtons(d: Derived, options: { label: string; profile: Doc['prof
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Sentences computed from the curve on screen.
+
+/**
+ * How the summed chords close in on the true length, said from the numbers: the smallest n from which each
+ * doubling cuts the shortfall by at least 3.5 (a second-order rule cuts it by 4), and any counts that give
+ * the same length as the count before them.
+ */
+export function convergenceNote(curve: Derived['curve'], exact: number): string {
+  const c = convergenceOf(curve);
+  const short = c.map((x) => exact - x.sum);
+  let from = -1;
+  for (let i = c.length - 2; i >= 0; i--) {
+    if (short[i + 1]! > 0 && short[i]! / short[i + 1]! >= 3.5) from = i; else break;
+  }
+  const same: string[] = [];
+  for (let i = 1; i < c.length; i++) if (Math.abs(c[i]!.sum - c[i - 1]!.sum) <= 1e-12 * exact) same.push(`${c[i - 1]!.n} and ${c[i]!.n}`);
+  const rule = from >= 0 ? `From ${c[from]!.n} chords on, each doubling cuts the shortfall to about a quarter.` : 'Each doubling of the chords cuts the shortfall.';
+  return same.length ? `${rule} (${same.join(', ')} chords give the same length here: the same zigzag, twice.)` : rule;
+}
+
+/** Whether the segment-wise speed jumps at the keyframes, said for this curve. */
+export function continuity(d: Derived, f: SegmentWiseFacts): Block {
+  if (f.atKeyframes.length === 0) return { note: ['With one segment there is no keyframe in between: the speed changes inside the segment only.'] };
+  if (f.jumps) {
+    const [k, [a, b]] = f.atKeyframes.map((v, i) => [i, v] as const).reduce((x, y) => (Math.abs(y[1][0] - y[1][1]) > Math.abs(x[1][0] - x[1][1]) ? y : x));
+    return { p: ['On this curve his speed jumps at the keyframes: at p', String(k + 1), ' from ', K('jump-before', fmt(a, 2)), ' to ', K('jump-after', fmt(b, 2)), ' units/s at once.'] };
+  }
+  const cr = d.doc.curve.type === 'catmullRom' || d.doc.curve.type === 'centripetal' || d.doc.curve.type === 'chordal';
+  const [a] = f.atKeyframes[0]!;
+  return {
+    p: ['His speed does not jump at the keyframes: ', cr ? 'a Catmull-Rom curve is C¹, so' : 'this curve is smooth there, so', ' the speed is the same on both sides of each one (', K('speed-at-p1', fmt(a, 4)), ' units/s at p1). It changes inside each segment, and from one segment\'s average to the next.'],
+  };
+}
+
+/** The Catmull-Rom matrix form, p(t) = ½·[1 t t² t³]·M·[pc−1 pc pc+1 pc+2]ᵀ, with this row's numbers. */
+export function matrixForm(d: Derived, c: number, t: number): Block {
+  const M = [[0, 2, 0, 0], [-1, 0, 1, 0], [2, -5, 4, -1], [-1, 3, -3, 1]];
+  const T = [1, t, t * t, t * t * t];
+  const w = [0, 1, 2, 3].map((j) => 0.5 * T.reduce((sum, ti, i) => sum + ti * M[i]![j]!, 0));
+  const keys = d.keyframes.length;
+  const idx = [c - 1, c, c + 1, c + 2].map((i) => Math.max(0, Math.min(keys - 1, i)));
+  const p = [0, 1].map((a) => idx.reduce((sum, k, j) => sum + w[j]! * d.doc.keyframes[k]![a]!, 0));
+  const row = (r: number[]) => `[${r.map((x) => String(x).padStart(2)).join(' ')}]`;
+  return {
+    caption: 'Catmull-Rom as a matrix',
+    lines: [
+      ['p(t) = ½ · [1  t  t²  t³] · M · [pc−1  pc  pc+1  pc+2]ᵀ'],
+      [`M = ${M.map(row).join(' ')}`],
+      ['t = ', fmt(t, 2), ': ½·[1  ', fmt(T[1]!, 4), '  ', fmt(T[2]!, 4), '  ', fmt(T[3]!, 6), ']·M = weights ', K('weights', `(${w.map((x) => fmt(x, 6)).join(', ')})`)],
+      ['p = ', w.map((x, j) => `${fmt(x, 4)}·p${idx[j]}`).join(' + '), ' = ', K('matrix-point', fmtPoint(p, 4))],
+    ],
+  };
+}
+
+/** How the lecture wrote its Normalized column (which is not one rule), counted from its numbers. */
+export function printedRule(): Block {
+  const total = LECTURE_ROWS[LECTURE_ROWS.length - 1]!.arcLength;
+  let rounded = 0, truncated = 0, both = 0;
+  const ex: { t?: [number, number]; r?: [number, number] } = {};
+  LECTURE_ROWS.forEach((row, i) => {
+    const v = row.arcLength / total, printed = LECTURE_NORMALIZED[i]!;
+    const r = Number(v.toFixed(4)) === printed, t = Math.floor(v * 1e4 + 1e-9) / 1e4 === printed;
+    if (r && t) both++;
+    else if (r) { rounded++; ex.r ??= [v, printed]; } else if (t) { truncated++; ex.t ??= [v, printed]; }
+  });
+  const six = (x: number) => x.toFixed(6), four = (x: number) => x.toFixed(4);
+  return {
+    note: [
+      'The Normalized column here is the lecture\'s, as printed. It follows no one rule: of its ', String(LECTURE_ROWS.length), ' values, ',
+      K('printed-truncated', String(truncated)), ' are cut off (', ex.t ? `${six(ex.t[0])} → ${four(ex.t[1])}` : '', '), ',
+      K('printed-rounded', String(rounded)), ' rounded (', ex.r ? `${six(ex.r[0])} → ${four(ex.r[1])}` : '', '), and ', String(both), ' the same either way.',
+    ],
+  };
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // The steps.
 
 export const STEPS: readonly LessonStep[] = [
@@ -125,15 +204,14 @@ export const STEPS: readonly LessonStep[] = [
       const sum = d.table.totalLength;
       const exact = exactPath(d.curve).length;
       return [
-        { p: ['We do not know every point of y = cos(x) from 0 to 2π, but we can take samples of it and add up the straight distances (chords) between neighbours: arclength(sᵢ) = ‖sᵢ − sᵢ₋₁‖ + arclength(sᵢ₋₁), starting from 0.'] },
-        { p: [K('samples', String(d.table.rows)), ' samples, ', K('chords', String(n)), ' chords: summed length ', K('sum', fmt(sum, 6)), '.'] },
-        { p: ['True length (adaptive quadrature): ', K('exact', fmt(exact, 6)), '. The chords fall short by ', K('shortfall', fmt(exact - sum, 6)), ' (', K('shortfall-pct', fmt((100 * (exact - sum)) / exact, 3)), ' %): a chord is never longer than the arc it cuts.'] },
+        { p: ['Sample y = cos(x) from 0 to 2π and add up the straight distances (chords) between neighbouring samples: arclength(sᵢ) = ‖sᵢ − sᵢ₋₁‖ + arclength(sᵢ₋₁), with arclength(s₀) = 0.'] },
+        { p: [K('samples', String(d.table.rows)), ' samples, ', K('chords', String(n)), ' chords: ', K('sum', fmt(sum, 6)), '. The true length (adaptive quadrature) is ', K('exact', fmt(exact, 6)), ': the chords fall short by ', K('shortfall', fmt(exact - sum, 6)), ' (', K('shortfall-pct', fmt((100 * (exact - sum)) / exact, 3)), ' %), as a chord is never longer than the arc it cuts.'] },
         {
           caption: 'More samples, closer to the true length',
           head: ['chords', 'summed length', 'short by'],
           rows: convergenceOf(d.curve).map((c) => [String(c.n), fmt(c.sum, 6), fmt(exact - c.sum, 6)]),
         },
-        { note: ['Move the slider: the dots are the samples, the straight lines their chords. From 8 chords on, doubling them cuts the shortfall to about a quarter (2 and 4 chords happen to give the same length: the same zigzag, twice).'] },
+        { note: ['Move the slider: the dots are the samples, the lines their chords. ', convergenceNote(d.curve, exact)] },
       ];
     },
   },
@@ -144,21 +222,14 @@ export const STEPS: readonly LessonStep[] = [
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, watsons: 'segment', lookup: false },
     text(d) {
-      const N = d.curve.segmentCount;
-      const per = d.doc.duration / N;
-      const rows: Part[][] = [];
-      let lo = Infinity, hi = 0;
-      for (let k = 0; k < N; k++) {
-        const len = (d.path.segmentStarts[k + 1]! - d.path.segmentStarts[k]!) * d.path.length;
-        const v = d.segmentWise.speedAt((k + 0.5) * per);
-        lo = Math.min(lo, v); hi = Math.max(hi, v);
-        rows.push([String(k), fmt(len, 4), fmt(per, 3), K(`seg-speed-${k}`, fmt(v, 4))]);
-      }
+      const f = segmentWiseFacts(d);
+      const rows: Part[][] = f.lengths.map((len, k) => [String(k), fmt(len, 4), fmt(f.perSegment, 3), K(`seg-avg-${k}`, fmt(f.averages[k]!, 4))]);
       return [
         { p: ['Played segment by segment, Watson spends the same time on every segment: p = CatmullRom(pc−1, pc, pc+1, pc+2, t), with c = floor(u·N) and t the rest. But the segments are not the same length.'] },
-        { caption: 'Segment-wise playback, from the core', head: ['segment', 'length', 'time (s)', 'speed'], rows },
-        { p: ['His speed jumps at every keyframe, from ', K('min-speed', fmt(lo, 3)), ' to ', K('max-speed', fmt(hi, 3)), ' units/s: ', K('speed-ratio', fmt(hi / lo, 2)), ' times faster on the longest segment than on the shortest.'] },
-        { note: ['Press Play. The ghost trail marks where he is at equal steps of time: far apart where he runs, close together where he crawls. The plot below the canvas is his measured speed.'] },
+        { caption: 'Segment-wise playback, from the core', head: ['segment', 'length', 'time (s)', 'average speed'], rows },
+        { p: ['His speed ranges from ', K('min-speed', fmt(f.min, 2)), ' to ', K('max-speed', fmt(f.max, 2)), ' units/s. The longest segment takes as long as the shortest, though it is ', K('length-ratio', fmt(f.lengthRatio, 2)), ' times as long: its average speed is ', K('speed-ratio', fmt(f.lengthRatio, 2)), ' times as high.'] },
+        continuity(d, f),
+        { note: ['Press Play. The ghost trail marks where he is at equal steps of time: far apart where he runs, close together where he crawls. The plot below the canvas is his true speed.'] },
       ];
     },
   },
@@ -186,6 +257,7 @@ export const STEPS: readonly LessonStep[] = [
       const blocks: Block[] = [
         { p: ['4 samples per segment, so dt = 1/4 = 0.25. For each segment, for each sample: evaluate the curve, measure the chord from the previous sample, and add it to the arc length so far.'] },
         { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = ', K('sample', fmtPoint(sample(t, r), 4)), '.'] },
+        matrixForm(d, c, t.t[r]!),
       ];
       if (r === 0) blocks.push({ p: ['The first sample is p0 itself, and its arc length is 0.'] });
       else {
@@ -210,7 +282,7 @@ export const STEPS: readonly LessonStep[] = [
       return [
         { p: ['Divide every arc length by the total, ', K('total', fmt(t.totalLength, 4)), ': now 0 is the start of the path and 1 its end, one control value s for the whole curve instead of one t per segment.'] },
         { caption: 'Some rows (the whole table is on the right)', head: ['row', 'arc length', '÷ total', 'lecture'], rows },
-        { note: ['The ticks across the curve are at equal steps of s: equal distances, whatever the segment.'] },
+        { note: ['The lecture\'s column divides its own example arc lengths, not these. The ticks across the curve are at equal steps of s: equal distances, whatever the segment.'] },
       ];
     },
   },
@@ -221,6 +293,7 @@ export const STEPS: readonly LessonStep[] = [
     doc: () => lectureDoc((d) => { d.segmentEnds = false; d.method = 'lerp'; }),
     overlay: { ...FULL, watsons: 'none' },
     table: printedTable,
+    normalized: () => LECTURE_NORMALIZED,
     text(d) {
       const s = 0.7;
       const P = printedTable();
@@ -235,22 +308,21 @@ export const STEPS: readonly LessonStep[] = [
       const exact = exactPath(d.curve).pointAt(s);
       return [
         { p: ['Look s = 0.7 up in the lecture\'s printed table: it lies between rows ', K('printed-rows', `${i} and ${i + 1}`), ' (normalized ', fmt(v0, 4), ' and ', fmt(v1, 4), ').'] },
+        printedRule(),
         { p: ['Inverse lerp, where 0.7 sits between them: t = (v − v0) / (v1 − v0) = (0.7 − ', fmt(v0, 4), ') / (', fmt(v1, 4), ' − ', fmt(v0, 4), ') = ', fmt(s - v0, 4), ' / ', fmt(v1 - v0, 4), ' ≈ ', K('printed-fraction', fmt(fRounded, 4)), '.'] },
         { p: ['Lerp the two samples: p = (1 − t)·s', String(i), ' + t·s', String(i + 1), ' = ', fmt(1 - fRounded, 4), '·', fmtPoint(sample(P, i), 3), ' + ', fmt(fRounded, 4), '·', fmtPoint(sample(P, i + 1), 3), ' ≈ ', K('printed-point', fmtPoint(pRounded, 2)), '.'] },
-        { note: ['The lecture\'s 0.3975 comes from its rounded normalized column. From its own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), ') the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ', and pointAtLerp gives ', K('printed-point-exact', fmtPoint(pl, 4)), ', still (4.21, 1.24) to two places.'] },
+        { note: ['From the lecture\'s own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), '), unrounded, the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ' and pointAtLerp gives ', K('printed-point-exact', fmtPoint(pl, 4)), ': still (4.21, 1.24) to two places.'] },
         {
           caption: 'The same steps on the real Catmull-Rom table (4 samples per segment)',
           head: ['', 'lecture\'s table', 'real table'],
           rows: [
             ['rows', `${i}, ${i + 1}`, K('real-rows', `${real.index} and ${real.index + 1}`)],
             ['fraction', fmt(fRounded, 4), K('real-fraction', fmt(real.fraction, 4))],
-            [`s${i}`, fmtPoint(sample(P, i), 4), fmtPoint(sample(R, real.index), 4)],
-            [`s${i + 1}`, fmtPoint(sample(P, i + 1), 4), fmtPoint(sample(R, real.index + 1), 4)],
             ['total length', fmt(P.totalLength, 4), fmt(R.totalLength, 4)],
             ['point', fmtPoint(pRounded, 4), K('real-point', fmtPoint(rl, 4))],
           ],
         },
-        { p: ['Why they differ: the lecture\'s samples are estimates made for the slides ("example estimates will be used"), not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pRounded[0]! - rl[0]!, pRounded[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), '; Method 1 on the real table is ', fmt(Math.hypot(rl[0]! - exact[0]!, rl[1]! - exact[1]!), 4), ' from it, because it cuts the corners between samples.'] },
+        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pRounded[0]! - rl[0]!, pRounded[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), '; Method 1 misses it by ', fmt(Math.hypot(rl[0]! - exact[0]!, rl[1]! - exact[1]!), 4), ', because it cuts the corners between samples.'] },
       ];
     },
   },
@@ -303,14 +375,13 @@ export const STEPS: readonly LessonStep[] = [
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, lookup: false },
     text(d) {
-      const N = d.curve.segmentCount, per = d.doc.duration / N;
-      let lo = Infinity, hi = 0;
-      for (let k = 0; k < N; k++) { const v = d.segmentWise.speedAt((k + 0.5) * per); lo = Math.min(lo, v); hi = Math.max(hi, v); }
-      const v = d.controlled.speedAt(d.doc.duration / 2);
+      const { min: lo, max: hi } = segmentWiseFacts(d);
+      const c = controlledFacts(d);
+      const v = c.mean;
       return [
         { p: ['Both Watsons cover the whole curve in ', fmt(d.doc.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
-        { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.doc.duration, 1), ' s). Segment-wise: from ', K('min-speed', fmt(lo, 3)), ' to ', K('max-speed', fmt(hi, 3)), ' units/s.'] },
-        { note: ['Press Play and watch the two ghost trails: the green circles are evenly spaced, the orange squares are not. The speed plot shows one flat line and one staircase.'] },
+        { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.doc.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] },
+        { note: ['Press Play and watch the two ghost trails: the green circles are evenly spaced, the orange squares are not. The speed plot shows one flat line (speed-controlled) and one that ', segmentWiseFacts(d).jumps ? 'jumps at the keyframes' : 'rises and falls within each segment, with no jump at the keyframes', ' (segment-wise).'] },
       ];
     },
   },
@@ -336,18 +407,21 @@ export const STEPS: readonly LessonStep[] = [
         ];
       }
       if (p.kind !== 'parabolicEase') return [{ p: ['This step is about the uniform and parabolic profiles; choose one above.'] }];
-      const core = (d.profile as unknown as { vMax: number }).vMax;
-      const phase = t < p.t1 ? 'ease in' : t <= p.t2 ? 'constant' : 'ease out';
-      const formulaS = t < p.t1 ? `vMax·t² / (2·t1) = ${fmt(core, 4)}·${fmt(t, 3)}² / (2·${fmt(p.t1, 3)})`
-        : t <= p.t2 ? `vMax·(t − t1/2) = ${fmt(core, 4)}·(${fmt(t, 3)} − ${fmt(p.t1 / 2, 4)})`
-          : `1 − vMax·(1 − t)² / (2·(1 − t2)) = 1 − ${fmt(core, 4)}·${fmt(1 - t, 3)}² / (2·${fmt(1 - p.t2, 3)})`;
-      const formulaV = t < p.t1 ? `vMax·t / t1 = ${fmt(core, 4)}·${fmt(t, 3)} / ${fmt(p.t1, 3)}`
-        : t <= p.t2 ? 'vMax' : `vMax·(1 − t) / (1 − t2) = ${fmt(core, 4)}·${fmt(1 - t, 3)} / ${fmt(1 - p.t2, 3)}`;
+      const vMax = (d.profile as unknown as { vMax: number }).vMax;
+      const piece = t < p.t1 ? 0 : t <= p.t2 ? 1 : 2;
+      const n3 = (x: number) => fmt(x, 3), n4 = (x: number) => fmt(x, 4);
+      // The lecture's own form of each piece, and the current one with today's numbers in it.
+      const withNumbers = [
+        [`v = ${n4(vMax)}·(${n3(t)} / ${n3(p.t1)})`, `s = ${n4(vMax)}·(${n3(t)}² / (2·${n3(p.t1)}))`],
+        [`v = ${n4(vMax)}`, `s = ${n4(vMax)}·(${n3(t)} − ${n3(p.t1)}/2)`],
+        [`v = ${n4(vMax)}·(1 − (${n3(t)} − ${n3(p.t2)}) / (1 − ${n3(p.t2)}))`, `s = ${n4(vMax)}·(${n3(t)} − ${n3(p.t1)}/2 − (${n3(t)} − ${n3(p.t2)})² / (2·(1 − ${n3(p.t2)})))`],
+      ][piece]!;
       return [
         { p: ['Parabolic ease: the velocity ramps up linearly until t1, holds vMax until t2, and ramps down to 0 at t = 1. The area under v(t) must be 1 (the whole curve), which fixes vMax.'] },
-        { p: ['vMax = 2 / (1 + t2 − t1) = 2 / (1 + ', K('t2', fmt(p.t2, 3)), ' − ', K('t1', fmt(p.t1, 3)), ') = ', K('vmax', fmt(core, 4)), '.'] },
-        { p: ['At t = ', fmt(t, 3), ' (', phase, '): v(t) = ', formulaV, ' = ', K('v-formula', fmt(d.profile.velocity(t), 4)), '; s(t) = ', formulaS, ' = ', K('s-formula', fmt(d.profile.distance(t), 4)), '.'] },
-        { p: now },
+        { p: ['vMax = 2 / (1 + t2 − t1) = 2 / (1 + ', K('t2', fmt(p.t2, 3)), ' − ', K('t1', fmt(p.t1, 3)), ') = ', K('vmax', fmt(vMax, 4)), '.'] },
+        { caption: 'velocity', current: piece, lines: [['v(t) = vMax·(t / t1)', '  if t < t1'], ['v(t) = vMax', '  if t1 ≤ t ≤ t2'], ['v(t) = vMax·(1 − (t − t2) / (1 − t2))', '  if t2 < t']] },
+        { caption: 'distance', current: piece, lines: [['s(t) = vMax·(t² / (2·t1))', '  if t < t1'], ['s(t) = vMax·(t − t1/2)', '  if t1 ≤ t ≤ t2'], ['s(t) = vMax·(t − t1/2 − (t − t2)² / (2(1 − t2)))', '  if t2 < t']] },
+        { p: ['Now t = ', K('t', fmt(t, 3)), ' (', ['ease in', 'constant', 'ease out'][piece]!, '): ', withNumbers[0]!, ' = ', K('v-formula', fmt(d.profile.velocity(t), 4)), '; ', withNumbers[1]!, ' = ', K('s-formula', fmt(d.profile.distance(t), 4)), '.'] },
         { note: ['Drag the two handles on the s(t) plot to move t1 and t2; scrub the time slider to move t.'] },
       ];
     },

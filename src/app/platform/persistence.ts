@@ -60,7 +60,8 @@ export async function startState(storage: TabStorage, param: string | null): Pro
     const displaced = !!own && !!ownDoc && !own.fromLink && serialize(ownDoc) !== serialize(doc);
     if (displaced) kept = capKept([...kept.filter((t) => t !== own.doc), own.doc]);
     const saved = storage.save(doc, { kept, url: param, fromLink: true });
-    if (displaced) messages.push({ type: 'message', tone: 'ok', text: 'Opened the document in the link. Undo brings back the work this tab had (after a reload too).' });
+    // Said until dismissed (not a confirmation that fades): it tells where the user's own work went.
+    if (displaced) messages.push({ type: 'message', tone: 'info', text: 'Opened the document in the link. Undo brings back the work this tab had (after a reload too).' });
     if (!saved.ok) messages.push({ type: 'saveFailed', error: saved.error });
     if (parsed.note) messages.push({ type: 'message', tone: 'info', text: `The link's document was opened. ${parsed.note}` });
     return { state: initialState(doc, keptDocs(storage, kept, doc)), messages };

@@ -165,7 +165,8 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
   const [seg, spd] = [scene.sprites.find((s) => s.kind === 'segment'), scene.sprites.find((s) => s.kind === 'speed')];
   const close = seg && spd && overlap(frame, seg, spd, ui);
   if (spd) drawSprite(ctx, frame, spd, sprites.speed, ui);
-  if (seg) drawSprite(ctx, frame, seg, close ? sprites.outline : sprites.segment, ui);
+  // The outline is drawn a little larger, so that it frames the other Watson rather than merging with him.
+  if (seg) drawSprite(ctx, frame, seg, close ? sprites.outline : sprites.segment, close ? ui * 1.15 : ui);
 
   // Keyframe labels last, with a halo: no Watson or trail ever covers one.
   ctx.font = `600 ${13 * ui}px system-ui, sans-serif`;

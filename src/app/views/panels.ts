@@ -8,6 +8,15 @@ import { setAttr, setChecked, setDisabled, setHidden, setText, setValue } from '
 
 const q = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
 
+/** Presenter mode scales the page from the root element's font size; the stylesheet does the rest. */
+export function renderPresenter(on: boolean): void {
+  document.documentElement.classList.toggle('presenter', on);
+  document.body.classList.toggle('presenter', on);
+  const b = q('presenter-toggle');
+  setAttr(b, 'aria-pressed', String(on));
+  setText(b, on ? 'Leave presenter mode' : 'Presenter mode');
+}
+
 export function renderBar(vm: ViewModel): void {
   setValue(q<HTMLSelectElement>('preset'), vm.bar.preset);
   setText(q('lesson-toggle'), vm.bar.lessonLabel);
@@ -75,6 +84,8 @@ export function renderPlayback(vm: ViewModel): void {
   setText(q('spd-s'), r.spd.s);
   setText(q('spd-speed'), r.spd.speed);
   setText(q('spd-planned'), r.spd.planned);
+  setText(q('speed-caption-seg'), vm.speedPlot.segmentWise);
+  setText(q('speed-caption-spd'), vm.speedPlot.controlled);
   for (const el of document.querySelectorAll<HTMLElement>('.legend [data-legend]')) {
     setHidden(el, !vm.legend[el.dataset.legend as keyof ViewModel['legend']]);
   }
@@ -92,6 +103,8 @@ export function renderProfileText(vm: ViewModel): void {
 
 export function renderLookup(vm: ViewModel): void {
   setValue(q<HTMLInputElement>('lookup-s'), vm.lookup.value);
+  setHidden(q('picked'), vm.lookup.picked === null);
+  setText(q('picked'), vm.lookup.picked ?? '');
   setChecked(q<HTMLInputElement>('follow'), vm.lookup.follow);
   const list = q('lookup-steps');
   const key = vm.lookup.steps.join('\n');

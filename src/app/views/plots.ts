@@ -67,7 +67,7 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
   const { velocity: v, lo, hi } = plot;
   const f = plotFrame(width, height, lo, hi, { l: 34 * ui, r: 10, t: 8, b: 18 * ui });
   // Labels spaced for the plot's range: a spiky custom profile can reach far above 1.
-  axes(ctx, f, 'v(t)  velocity', gridLines(lo, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui);
+  axes(ctx, f, "v(t)  velocity", gridLines(lo, hi, Math.max(1, Math.floor((height - 26) / (28 * ui)))), ui);
   line(ctx, f, v, COLORS.seg0, 2 * ui);
   playhead(ctx, f, time, ui);
 }

@@ -12,7 +12,7 @@ const OVERSCAN = 8;
 export interface TableRoots { scroller: HTMLElement; table: HTMLTableElement; count: HTMLElement }
 
 /** What each table body shows now (a DOM cache, keyed by the element): an unchanged window is not rebuilt. */
-const shown = new WeakMap<HTMLElement, { table: object; errors: object | null; key: string }>();
+const shown = new WeakMap<HTMLElement, { table: object; errors: object | null; key: string; normalized: object | null }>();
 
 export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: boolean): void {
   const { scroller, table: el, count } = roots;
@@ -31,8 +31,8 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   const last = Math.min(rows - 1, Math.ceil((scroller.scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
   const key = `${first}:${last}:${v.highlight}:${rows}`;
   const before = shown.get(body);
-  if (before && before.table === table && before.errors === v.errors && before.key === key) return;
-  shown.set(body, { table, errors: v.errors, key });
+  if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized) return;
+  shown.set(body, { table, errors: v.errors, key, normalized: v.normalized });
   const frag = document.createDocumentFragment();
   frag.append(spacer(first * ROW_HEIGHT));
   const dim = table.dimension;
@@ -40,7 +40,8 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const tr = document.createElement('tr');
     tr.dataset.row = String(r);
     if (r === v.highlight || r === v.highlight + 1) tr.className = 'enclosing';
-    const cells = [String(r), String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(table.normalized[r]!, 4),
+    const normalized = v.normalized?.[r] ?? table.normalized[r]!;
+    const cells = [String(r), String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(normalized, 4),
       fmtPoint(table.samples.subarray(r * dim, r * dim + 2), 4)];
     if (v.errors) cells.push(sci(v.errors[r]!));
     cells.forEach((text, i) => {

@@ -1,0 +1,97 @@
+/**
+ * Facts about the curve on screen that the lesson and the captions state in words, computed from it: how the
+ * segment-wise Watson's speed behaves (its range, whether it jumps at the keyframes, each segment's average
+ * speed) and how steady the speed-controlled one is. A sentence that states a fact is built from these, so it
+ * is true for whatever curve is shown.
+ */
+import type { Derived } from './derive.js';
+import { controlledSpeed, speedSeries } from './speed.js';
+
+export interface SegmentWiseFacts {
+  /** Seconds each segment takes: duration / N. */
+  perSegment: number;
+  /** Each segment's length. */
+  lengths: number[];
+  /** Each segment's average speed, length ÷ time. */
+  averages: number[];
+  /** The lowest and highest true speed over the whole playback (densely sampled). */
+  min: number;
+  max: number;
+  /** Longest over shortest segment: also the ratio of their average speeds. */
+  lengthRatio: number;
+  longest: number;
+  shortest: number;
+  /** The largest relative change of speed across an inner keyframe; 0 when the curve is C¹ there. */
+  jump: number;
+  /** Whether the speed jumps at some keyframe (a relative change above 1e-6). */
+  jumps: boolean;
+  /** The speed on either side of each inner keyframe: [before, after]. */
+  atKeyframes: [number, number][];
+}
+
+const cache = new WeakMap<object, SegmentWiseFacts>();
+
+/** How the segment-wise Watson moves on this curve (memoized by motion). */
+export function segmentWiseFacts(d: Derived): SegmentWiseFacts {
+  const known = cache.get(d.segmentWise);
+  if (known) return known;
+  const N = d.curve.segmentCount;
+  const duration = d.doc.duration;
+  const perSegment = duration / N;
+  const lengths = Array.from({ length: N }, (_, k) => (d.path.segmentStarts[k + 1]! - d.path.segmentStarts[k]!) * d.path.length);
+  const averages = lengths.map((l) => l / perSegment);
+  // |C′(t)|·N / duration, sampled 400 times per segment and at each segment's two ends.
+  const speed = (k: number, t: number) => {
+    const v = d.curve.derivative(k, t);
+    let sum = 0;
+    for (const x of v) sum += x * x;
+    return (Math.sqrt(sum) * N) / duration;
+  };
+  let min = Infinity, max = 0;
+  for (let k = 0; k < N; k++) {
+    for (let j = 0; j <= 400; j++) {
+      const v = speed(k, j / 400);
+      if (v < min) min = v;
+      if (v > max) max = v;
+    }
+  }
+  const atKeyframes: [number, number][] = [];
+  let jump = 0;
+  const inner = d.curve.closed ? N : N - 1;
+  for (let k = 0; k < inner; k++) {
+    const before = speed(k, 1), after = speed((k + 1) % N, 0);
+    atKeyframes.push([before, after]);
+    const scale = Math.max(before, after);
+    if (scale > 0) jump = Math.max(jump, Math.abs(before - after) / scale);
+  }
+  const longest = Math.max(...lengths), shortest = Math.min(...lengths);
+  const facts: SegmentWiseFacts = {
+    perSegment, lengths, averages, min, max, longest, shortest,
+    lengthRatio: shortest > 0 ? longest / shortest : Infinity,
+    jump, jumps: jump > 1e-6, atKeyframes,
+  };
+  cache.set(d.segmentWise, facts);
+  return facts;
+}
+
+export interface SteadyFacts {
+  min: number;
+  max: number;
+  mean: number;
+  /** (max − min) / mean of the true speed over the playback. */
+  ripple: number;
+}
+
+/** How steady the speed-controlled Watson's true speed is over the playback. */
+export function controlledFacts(d: Derived): SteadyFacts {
+  const s = speedSeries(d).controlled;
+  let min = Infinity, max = 0, sum = 0;
+  for (const v of s) { min = Math.min(min, v); max = Math.max(max, v); sum += v; }
+  const mean = sum / s.length;
+  return { min, max, mean, ripple: mean > 0 ? (max - min) / mean : 0 };
+}
+
+/** The speed-controlled Watson's true speed at `time`, and the profile's planned speed there. */
+export function controlledAt(d: Derived, time: number): { actual: number; planned: number } {
+  return { actual: controlledSpeed(d, time), planned: d.controlled.speedAt(time) };
+}

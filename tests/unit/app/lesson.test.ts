@@ -1,0 +1,178 @@
+// Every sentence that states a fact about the curve on screen is computed from it: checked here against the
+// core (computed independently), and against curves where the fact is the other way round (a polyline's
+// speed jumps at its keyframes; a Catmull-Rom's does not).
+import { describe, expect, it } from 'vitest';
+import { arcLengthPath, buildSampleTable, catmullRom, graph, polyline } from 'arcpace';
+import { createDerive, type Derived } from '../../../src/app/derive/derive.js';
+import { controlledFacts, segmentWiseFacts } from '../../../src/app/derive/facts.js';
+import { plainText, type Block, type Part } from '../../../src/app/derive/text.js';
+import { speedCaption } from '../../../src/app/derive/viewModel.js';
+import { withFittedView } from '../../../src/app/model/curve.js';
+import type { Doc } from '../../../src/app/model/doc.js';
+import { PRESETS } from '../../../src/app/model/presets.js';
+import { LECTURE_NORMALIZED, LECTURE_ROWS } from '../../../src/app/lesson/lectureData.js';
+import { STEPS, continuity, convergenceNote, matrixForm, printedRule } from '../../../src/app/lesson/steps.js';
+
+const LECTURE = [[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]] as [number, number][];
+
+/** The parts of some blocks, flattened, and the number behind each key. */
+function parts(blocks: Block[]): Part[] {
+  return blocks.flatMap((b) => ('p' in b ? b.p : 'note' in b ? b.note : 'lines' in b ? b.lines.flat() : b.rows.flat()));
+}
+const value = (blocks: Block[], key: string): string => {
+  const p = parts(blocks).find((x) => typeof x !== 'string' && x.k === key);
+  if (!p || typeof p === 'string') throw new Error(`no number keyed ${key}`);
+  return p.v;
+};
+const num = (blocks: Block[], key: string) => Number(value(blocks, key));
+const text = (blocks: Block[]) => blocks.map((b) => plainText(parts([b]))).join('\n');
+
+function stepState(n: number, change: (d: Doc) => void = () => {}): { d: Derived; blocks: Block[] } {
+  const doc = withFittedView(STEPS[n - 1]!.doc());
+  change(doc);
+  const d = createDerive()(doc);
+  return { d, blocks: STEPS[n - 1]!.text(d, { time: 0, rows: 1 }) };
+}
+
+describe('step 2: the speed control problem, in numbers true for the curve', () => {
+  const { d, blocks } = stepState(2);
+  const path = arcLengthPath(catmullRom(LECTURE));
+  const starts = path.segmentStarts;
+
+  it('gives each segment\'s average speed, length ÷ time, and their ratio (3.28 on the lecture\'s curve, not 4.55)', () => {
+    for (let k = 0; k < 4; k++) {
+      const len = (starts[k + 1]! - starts[k]!) * path.length;
+      expect(num(blocks, `seg-avg-${k}`)).toBeCloseTo(len / 1.5, 4);
+    }
+    const lengths = [0, 1, 2, 3].map((k) => starts[k + 1]! - starts[k]!);
+    expect(num(blocks, 'speed-ratio')).toBeCloseTo(Math.max(...lengths) / Math.min(...lengths), 2);
+    expect(num(blocks, 'speed-ratio')).toBeCloseTo(3.28, 2);
+  });
+
+  it('gives the true range of his speed, from a dense scan of |C′(t)|·N / duration', () => {
+    const curve = catmullRom(LECTURE);
+    let lo = Infinity, hi = 0;
+    for (let k = 0; k < 4; k++) for (let j = 0; j <= 2000; j++) {
+      const v = curve.derivative(k, j / 2000);
+      const s = (Math.hypot(v[0]!, v[1]!) * 4) / 6;
+      lo = Math.min(lo, s); hi = Math.max(hi, s);
+    }
+    expect(num(blocks, 'min-speed')).toBeCloseTo(lo, 2);
+    expect(num(blocks, 'max-speed')).toBeCloseTo(hi, 2);
+  });
+
+  it('says the speed does not jump at the keyframes of a Catmull-Rom curve, with the speed at p1 from both sides', () => {
+    expect(text(blocks)).toMatch(/does not jump at the keyframes: a Catmull-Rom curve is C¹/);
+    expect(text(blocks)).not.toMatch(/jumps at every keyframe/);
+    const f = segmentWiseFacts(d);
+    expect(f.jumps).toBe(false);
+    // 1.00347, 0.54422 and 0.53359 at the lecture's three inner keyframes, the same on both sides.
+    expect(f.atKeyframes.map(([a]) => Number(a.toFixed(5)))).toEqual([1.00347, 0.54422, 0.53359]);
+    for (const [a, b] of f.atKeyframes) expect(Math.abs(a - b) / a).toBeLessThan(1e-12);
+    expect(num(blocks, 'speed-at-p1')).toBeCloseTo(1.00347, 4);
+  });
+
+  it('says it does jump where the curve is a polyline, and where', () => {
+    const { d: p } = stepState(2, (doc) => { doc.curve = { ...doc.curve, type: 'polyline' }; });
+    const f = segmentWiseFacts(p);
+    expect(f.jumps).toBe(true);
+    const b = continuity(p, f);
+    expect(plainText('p' in b ? b.p : [])).toMatch(/^On this curve his speed jumps at the keyframes: at p\d from [\d.]+ to [\d.]+ units\/s at once\.$/);
+    // A polyline's segment-wise speed is its chord length × N / duration, constant on each segment.
+    const line = polyline(LECTURE);
+    const want = [0, 1, 2, 3].map((k) => (Math.hypot(LECTURE[k + 1]![0] - LECTURE[k]![0], LECTURE[k + 1]![1] - LECTURE[k]![1]) * 4) / 6);
+    expect(f.min).toBeCloseTo(Math.min(...want), 9);
+    expect(f.max).toBeCloseTo(Math.max(...want), 9);
+    void line;
+  });
+});
+
+describe('step 1: the chords close in on the true length', () => {
+  it('says what the numbers show: a quarter per doubling from 8 chords on, and 2 and 4 chords giving the same length', () => {
+    const cos = graph(Math.cos, 0, 2 * Math.PI, 1, { derivative: (x) => -Math.sin(x) });
+    const exact = arcLengthPath(cos).length;
+    const note = convergenceNote(cos, exact);
+    expect(note).toMatch(/^From 8 chords on, each doubling cuts the shortfall to about a quarter\./);
+    expect(note).toContain('2 and 4 chords give the same length');
+    const at = (n: number) => exact - buildSampleTable(cos, { samplesPerSegment: n, segmentEnds: false }).totalLength;
+    for (const n of [8, 16, 32, 64, 128]) expect(at(n) / at(2 * n)).toBeGreaterThan(3.5);
+    expect(at(4) / at(8)).toBeLessThan(3.5);
+    expect(at(2)).toBeCloseTo(at(4), 12);
+  });
+});
+
+describe('step 3: the Catmull-Rom matrix, with the row\'s numbers', () => {
+  it('gives the weights ½·[1 t t² t³]·M and a point that is the table\'s sample', () => {
+    const { d } = stepState(3);
+    const table = buildSampleTable(catmullRom(LECTURE), { samplesPerSegment: 4, segmentEnds: false });
+    for (const r of [1, 5, 9, 14]) {
+      const b = matrixForm(d, table.segment[r]!, table.t[r]!);
+      const p = value([b], 'matrix-point').replace(/[()]/g, '').split(', ').map(Number);
+      expect(p[0]).toBeCloseTo(table.samples[2 * r]!, 4);
+      expect(p[1]).toBeCloseTo(table.samples[2 * r + 1]!, 4);
+      const w = value([b], 'weights').replace(/[()]/g, '').split(', ').map(Number);
+      expect(w.reduce((a, x) => a + x, 0)).toBeCloseTo(1, 6);
+    }
+    // t = 0.25: the lecture's s1 = CatmullRom(p0 p0 p1 p2; 0.25).
+    expect(value([matrixForm(d, 0, 0.25)], 'weights')).toBe('(-0.070313, 0.867188, 0.226563, -0.023438)');
+  });
+});
+
+describe('step 5: the lecture\'s printed Normalized column, and the rule it does not follow', () => {
+  it('counts the printed values that are cut off and those that are rounded, from the lecture\'s own numbers', () => {
+    const b = printedRule();
+    const total = LECTURE_ROWS.at(-1)!.arcLength;
+    let trunc = 0, round = 0;
+    LECTURE_ROWS.forEach((r, i) => {
+      const v = r.arcLength / total, printed = LECTURE_NORMALIZED[i]!;
+      const byRound = Math.round(v * 1e4) / 1e4 === printed, byTrunc = Math.floor(v * 1e4) / 1e4 === printed;
+      if (byTrunc && !byRound) trunc++;
+      if (byRound && !byTrunc) round++;
+    });
+    expect([num([b], 'printed-truncated'), num([b], 'printed-rounded')]).toEqual([trunc, round]);
+    expect([trunc, round]).toEqual([2, 5]);
+    expect(plainText('note' in b ? b.note : [])).toContain('0.105961 → 0.1059');
+    expect(plainText('note' in b ? b.note : [])).toContain('0.479475 → 0.4795');
+  });
+
+  it('shows the printed column in the Sample table', () => {
+    expect(STEPS[4]!.normalized!()).toEqual(LECTURE_NORMALIZED);
+  });
+});
+
+describe('step 7 and the speed plot\'s caption', () => {
+  it('step 7: the speed-controlled Watson keeps length / duration, and the plot is described as it is', () => {
+    const { d, blocks } = stepState(7);
+    expect(num(blocks, 'controlled-speed')).toBeCloseTo(arcLengthPath(catmullRom(LECTURE)).length / 6, 4);
+    expect(Number(value(blocks, 'controlled-ripple'))).toBeLessThan(1e-9);
+    expect(text(blocks)).toMatch(/one that rises and falls within each segment, with no jump at the keyframes/);
+    expect(text(blocks)).not.toMatch(/staircase/);
+    expect(controlledFacts(d).ripple).toBeLessThan(1e-9);
+  });
+
+  it('the caption calls the exact method\'s Watson steady, and says why Method 2 at 4 samples per segment wobbles', () => {
+    const exact = createDerive()(withFittedView(PRESETS.lectureExact.make()));
+    expect(speedCaption(exact).controlled).toMatch(/^a steady 0\.786 units\/s \(the exact method\)\.$/);
+    expect(speedCaption(exact).segmentWise).toMatch(/no jump at the keyframes/);
+    const lecture = createDerive()(withFittedView(PRESETS.lecture.make()));
+    const c = controlledFacts(lecture);
+    expect(c.ripple).toBeGreaterThan(0.1);
+    expect(speedCaption(lecture).controlled).toBe(`from ${c.min.toFixed(2)} to ${c.max.toFixed(2)} units/s under the uniform profile, a ${(100 * c.ripple).toFixed(1)} % wobble: Method 2 lerps t′ between the table's rows, so his speed changes from row to row; more samples per segment, or the exact method, make it steady.`);
+    const poly = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), curve: { ...PRESETS.lectureExact.make().curve, type: 'polyline' } }));
+    expect(speedCaption(poly).segmentWise).toMatch(/jumping at the keyframes/);
+  });
+});
+
+describe('step 8: the lecture\'s three pieces, the current one marked', () => {
+  it('marks the piece for the time shown, and its numbers are the profile\'s', () => {
+    const doc = withFittedView(STEPS[7]!.doc());
+    const d = createDerive()(doc);
+    for (const [time, piece] of [[0.1, 0], [0.5, 1], [0.9, 2]] as const) {
+      const blocks = STEPS[7]!.text(d, { time, rows: 1 });
+      const marked = blocks.filter((b): b is Extract<Block, { lines: Part[][] }> => 'lines' in b).map((b) => b.current);
+      expect(marked).toEqual([piece, piece]);
+      expect(num(blocks, 'v-formula')).toBeCloseTo(d.profile.velocity(time), 4);
+      expect(num(blocks, 's-formula')).toBeCloseTo(d.profile.distance(time), 4);
+    }
+  });
+});
