@@ -15,6 +15,10 @@ import { evenTimes, type Doc, type Point } from '../model/doc.js';
 export interface Geometry {
   curve: Curve;
   path: ArcLengthPath;
+  /** The path's own table (with segment ends), read once: the core makes a new copy at every read. */
+  pathTable: SampleTable;
+  /** Normalized arc length of each keyframe, read once. */
+  segmentStarts: Float64Array;
   /** The table the Sample table shows: the path's, or the lecture's layout without segment ends. */
   table: SampleTable;
   /** The keyframes the curve passes through (for Bézier, the on-curve control points). */
@@ -62,10 +66,10 @@ function changedKeyframes(a: Doc, b: Doc): number[] | null {
   return out;
 }
 
-function displayTable(doc: Doc, curve: Curve, path: ArcLengthPath, prev: Geometry | null, ranges: [number, number][] | null): SampleTable {
-  if (doc.segmentEnds) return path.table;
+function displayTable(doc: Doc, curve: Curve, pathTable: SampleTable, prev: Geometry | null, ranges: [number, number][] | null): SampleTable {
+  if (doc.segmentEnds) return pathTable;
   const lengths = doc.method === 'exact' ? 'exact' : 'chords';
-  if (prev && ranges && prev.table !== prev.path.table) {
+  if (prev && ranges && prev.table !== prev.pathTable) {
     let t = prev.table;
     for (const [first, last] of ranges) t = rebuildSegments(t, curve, first, last);
     return t;
@@ -85,20 +89,22 @@ function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): 
       const ranges = changed.map((i) => built.curve.segmentsAffectedBy(i));
       let path = prev.geometry.path;
       for (const [first, last] of ranges) path = updateArcLengthPath(path, built.curve, first, last);
-      const table = displayTable(doc, built.curve, path, prev.geometry, ranges);
-      return { curve: built.curve, path, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'partial' };
+      const pathTable = path.table;
+      const table = displayTable(doc, built.curve, pathTable, prev.geometry, ranges);
+      return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'partial' };
     }
   }
   const path = arcLengthPath(built.curve, { method: doc.method, samplesPerSegment: doc.samplesPerSegment });
-  const table = displayTable(doc, built.curve, path, null, null);
-  return { curve: built.curve, path, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full' };
+  const pathTable = path.table;
+  const table = displayTable(doc, built.curve, pathTable, null, null);
+  return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full' };
 }
 
-export function buildProfile(doc: Doc, path: ArcLengthPath): { profile: SpeedProfile; error: string | null; timingHandles: Point[] } {
+export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array): { profile: SpeedProfile; error: string | null; timingHandles: Point[] } {
   const p = doc.profile;
-  const count = path.segmentStarts.length;
+  const count = segmentStarts.length;
   const times = p.times.length === count ? p.times : evenTimes(count);
-  const timingHandles = times.map((t, k) => [t, path.segmentStarts[k]!] as Point);
+  const timingHandles = times.map((t, k) => [t, segmentStarts[k]!] as Point);
   try {
     switch (p.kind) {
       case 'uniform': return { profile: uniform(), error: null, timingHandles };
@@ -128,7 +134,7 @@ export function createDerive(): DeriveFn {
     const prev = last;
     // Only keyframe timing depends on the path; the other profiles (and their guideline check) survive a drag.
     const reuseProfile = prev && prev.doc.profile === doc.profile && (doc.profile.kind !== 'keyframeTiming' || prev.path === geometry.path);
-    const built = reuseProfile ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles } : buildProfile(doc, geometry.path);
+    const built = reuseProfile ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles } : buildProfile(doc, geometry.path, geometry.segmentStarts);
     const check = reuseProfile ? prev.check : checkProfile(built.profile, { samples: 512 });
     const sameMotion = reuseProfile && prev.path === geometry.path && prev.doc.duration === doc.duration && prev.doc.loop === doc.loop;
     const d: Derived = {

@@ -38,7 +38,7 @@ export function segmentWiseFacts(d: Derived): SegmentWiseFacts {
   const N = d.curve.segmentCount;
   const duration = d.doc.duration;
   const perSegment = duration / N;
-  const lengths = Array.from({ length: N }, (_, k) => (d.path.segmentStarts[k + 1]! - d.path.segmentStarts[k]!) * d.path.length);
+  const lengths = Array.from({ length: N }, (_, k) => (d.segmentStarts[k + 1]! - d.segmentStarts[k]!) * d.path.length);
   const averages = lengths.map((l) => l / perSegment);
   // |C′(t)|·N / duration, sampled 400 times per segment and at each segment's two ends.
   const speed = (k: number, t: number) => {

@@ -8,7 +8,7 @@ export interface Nearest { segment: number; t: number; s: number; distance: numb
 
 export function nearestOnCurve(d: Derived, x: number, y: number): Nearest {
   // The nearest of the drawn table's samples, then a few golden-section steps of t on either side of it.
-  const t = d.path.table;
+  const t = d.pathTable;
   let best = 0, bestD = Infinity;
   for (let r = 0; r < t.rows; r++) {
     const dd = (t.samples[2 * r]! - x) ** 2 + (t.samples[2 * r + 1]! - y) ** 2;

@@ -302,7 +302,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       lensOn: session.lens.on,
       notice: [d.notice, d.profileError].filter(Boolean).join(' '),
       // The rows of the table on screen; the path's own table, which keeps every segment's end, only when it differs.
-      stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== d.path.table.rows ? ` (the path looks up ${d.path.table.rows}, with segment ends)` : ''} · length ${lengthNote}`,
+      stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== d.pathTable.rows ? ` (the path looks up ${d.pathTable.rows}, with segment ends)` : ''} · length ${lengthNote}`,
     },
     keyframes: doc.keyframes.map((k, i) => ({
       label: `${letter}${i}`, x: ROUND(k[0]), y: ROUND(k[1]), fullX: String(k[0]), fullY: String(k[1]),
