@@ -47,7 +47,9 @@ function timing(fn: string, options: unknown) {
   if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
   const loop = checkBoolean(fn, 'options.loop', opts.loop, false);
   const unit = (name: string, time: number): number => {
-    if (typeof time !== 'number' || time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
+    // A wrong kind is a TypeError, NaN a RangeError, as the README's Errors section says.
+    if (typeof time !== 'number') typeError(`${fn}.${name}`, 'time must be a number of seconds', time);
+    if (time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
     if (loop && Number.isFinite(time)) {
       const r = time % duration;
       return (r < 0 ? r + duration : r) / duration;
@@ -58,7 +60,7 @@ function timing(fn: string, options: unknown) {
   const playback = (
     sAt: (time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt'],
   ): Motion => {
-    const distanceAt = (time: number) => sAt(time) * path.length;
+    const distanceAt = (time: number) => (unit('distanceAt', time), sAt(time) * path.length);
     return { duration, loop, pointAt, paramAt, sAt, distanceAt, speedAt };
   };
   return { opts, path, duration, unit, playback };
@@ -79,8 +81,8 @@ export function motion(options: MotionOptions): Motion {
   };
   return playback(
     sAt,
-    (time, out) => path.pointAt(sAt(time), out),
-    (time) => path.paramAt(sAt(time)),
+    (time, out) => (unit('pointAt', time), path.pointAt(sAt(time), out)),
+    (time) => (unit('paramAt', time), path.paramAt(sAt(time))),
     (time) => (profile.velocity(unit('speedAt', time)) * path.length) / duration,
   );
 }
@@ -99,7 +101,7 @@ export function segmentWiseMotion(options: { path: ArcLengthPath; duration: numb
       const p = paramAt(time);
       return path.sAt(p.segment, p.t);
     },
-    (time, out) => segmentWise(curve, unit('paramAt', time), out),
+    (time, out) => segmentWise(curve, unit('pointAt', time), out),
     paramAt,
     (time) => {
       const p = paramAt(time);
