@@ -3,87 +3,187 @@
  *
  *   speed-controlled:  s = profile.distance(time / duration),  p = path.pointAt(s)
  *                      speed = profile.velocity(time / duration) · length / duration
+ *   constant speed:    the same with s = time / duration and duration = length / speed
  *   segment-wise:      u = time / duration, p = curve.point(floor(u·N), u·N − floor(u·N))   (the lecture's problem)
  *                      speed = |C'(t)| · N / duration, which jumps at every keyframe
- * Time outside [0, duration] is clamped, or wrapped when loop is on; NaN is an error.
+ * Time outside [0, duration] is clamped, or wrapped when loop is on: 'repeat' (or true) starts again from the
+ * beginning, 'pingpong' runs the way back in the mirrored time, normalized time 2 − time / duration, over a
+ * period of 2 · duration, with speedAt negative on the way back (speedAt is always d(distanceAt)/d(time)).
+ * A wrong kind of time is a TypeError, NaN a RangeError.
  */
 import type { ArcLengthPath } from './arclength/path.js';
 import type { MutablePoint, SegmentParam, SpeedProfile } from './types.js';
 import { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
 import { speedOf } from './arclength/quadrature.js';
-import { checkBoolean, checkFinite, checkOptions, rangeError, typeError } from './validate.js';
+import { checkFinite, checkOptions, rangeError, show, typeError } from './validate.js';
+
+/** How time beyond the duration is played: held at the end (false), from the start again, or back and forth. */
+export type Loop = false | 'repeat' | 'pingpong';
 
 export interface Motion {
+  /** Seconds for one way along the whole curve (a ping-pong period is twice this). */
   readonly duration: number;
-  readonly loop: boolean;
+  /** false, 'repeat' or 'pingpong' (an option of `true` reads back as 'repeat'). */
+  readonly loop: Loop;
   /** Where the traveller is at `time` seconds. */
   pointAt<O extends MutablePoint = number[]>(time: number, out?: O): O;
   /** Segment and local t at `time`. */
   paramAt(time: number): SegmentParam;
   /** Normalized arc length s reached at `time`. */
   sAt(time: number): number;
-  /** Distance travelled along the curve at `time`, in the curve's units. */
+  /** Distance along the curve from its start at `time`, in the curve's units. */
   distanceAt(time: number): number;
-  /** Speed at `time`, in the curve's units per second. */
+  /** d(distanceAt)/d(time), in the curve's units per second: negative on a ping-pong's way back. */
   speedAt(time: number): number;
 }
 
-export interface MotionOptions {
-  path: ArcLengthPath;
-  profile: SpeedProfile;
-  /** Seconds for the whole curve. */
-  duration: number;
-  /** Wrap time round the duration instead of holding at the end. */
-  loop?: boolean;
+/** A SpeedProfile that carries its own duration in seconds and the path it was made for (a plan). */
+export interface TimedProfile extends SpeedProfile {
+  readonly duration: number;
+  readonly path: ArcLengthPath;
 }
 
-function timing(fn: string, options: unknown) {
-  const opts = checkOptions(fn, options);
-  const path = opts.path as ArcLengthPath | undefined;
-  if (!path || typeof path.pointAt !== 'function' || !(path.segmentStarts instanceof Float64Array)) {
+interface MotionCommon {
+  path: ArcLengthPath;
+  /** false (default): hold at the end; true or 'repeat': start again; 'pingpong': out and back. */
+  loop?: boolean | 'repeat' | 'pingpong';
+}
+
+/** A profile and a duration, a constant speed, or a plan: exactly one of the three. */
+export type MotionOptions =
+  | (MotionCommon & { profile: SpeedProfile; /** Seconds for the whole curve. */ duration: number; speed?: never; plan?: never })
+  | (MotionCommon & { /** Curve units per second; the duration is length / speed. */ speed: number; profile?: never; duration?: never; plan?: never })
+  | (MotionCommon & { /** A plan, such as curvatureLimited's, played with its own duration. */ plan: TimedProfile; profile?: never; duration?: never; speed?: never });
+
+export interface SegmentWiseMotionOptions {
+  path: ArcLengthPath;
+  duration: number;
+  loop?: boolean | 'repeat' | 'pingpong';
+}
+
+function checkPath(fn: string, path: unknown): ArcLengthPath {
+  const p = path as ArcLengthPath | undefined;
+  if (!p || typeof p.pointAt !== 'function' || !(p.segmentStarts instanceof Float64Array)) {
     typeError(fn, 'options.path must be an ArcLengthPath (from arcLengthPath)', path);
   }
-  const duration = checkFinite(fn, 'options.duration', opts.duration);
-  if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
-  const loop = checkBoolean(fn, 'options.loop', opts.loop, false);
-  const unit = (name: string, time: number): number => {
-    // A wrong kind is a TypeError, NaN a RangeError, as the README's Errors section says.
-    if (typeof time !== 'number') typeError(`${fn}.${name}`, 'time must be a number of seconds', time);
-    if (time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
-    if (loop && Number.isFinite(time)) {
-      const r = time % duration;
-      return (r < 0 ? r + duration : r) / duration;
-    }
-    return time <= 0 ? 0 : time >= duration ? 1 : time / duration;
-  };
-  /** The Motion, from where the traveller is (sAt, pointAt, paramAt) and how fast it goes at `time`. */
-  const playback = (
-    sAt: (time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt'],
-  ): Motion => {
-    const distanceAt = (time: number) => (unit('distanceAt', time), sAt(time) * path.length);
-    return { duration, loop, pointAt, paramAt, sAt, distanceAt, speedAt };
-  };
-  return { opts, path, duration, unit, playback };
+  return p;
 }
 
-/** Arc-length controlled playback: the traveller follows `profile` along `path`. */
+function checkLoop(fn: string, value: unknown): Loop {
+  if (value === undefined || value === false) return false;
+  if (value === true || value === 'repeat') return 'repeat';
+  if (value === 'pingpong') return value;
+  const problem = "options.loop must be true, false, 'repeat' or 'pingpong'";
+  return typeof value === 'string' ? rangeError(fn, problem, value) : typeError(fn, problem, value);
+}
+
+/**
+ * The clock of a motion: `unit` turns seconds into normalized time in [0, 1] (clamped, wrapped or mirrored),
+ * `back` says whether a ping-pong is on its way back at that time. A duration of 0 (a path of no length) holds
+ * normalized time at 0.
+ */
+function clock(fn: string, duration: number, loop: Loop) {
+  const period = loop === 'pingpong' ? 2 * duration : duration;
+  const check = (name: string, time: unknown): number => {
+    if (typeof time !== 'number') typeError(`${fn}.${name}`, 'time must be a number of seconds', time);
+    if (time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
+    return time;
+  };
+  /** time wrapped into [0, period), or NaN when it is not wrapped. */
+  const wrapped = (time: number): number => {
+    if (loop === false || !Number.isFinite(time) || !(duration > 0)) return NaN;
+    const r = time % period;
+    return r < 0 ? r + period : r;
+  };
+  const unit = (name: string, time: number): number => {
+    const t = check(name, time);
+    if (!(duration > 0)) return 0;
+    const r = wrapped(t);
+    if (r === r) return r <= duration ? r / duration : (period - r) / duration;
+    return t <= 0 ? 0 : t >= duration ? 1 : t / duration;
+  };
+  const back = (time: number): boolean => wrapped(time) > duration;
+  return { unit, back };
+}
+
+/** The Motion, from where the traveller is at `time` (s, named for the query's errors) and how fast it goes. */
+function playback(
+  path: ArcLengthPath, duration: number, loop: Loop,
+  s: (name: string, time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt'],
+): Motion {
+  return {
+    duration, loop, pointAt, paramAt, speedAt,
+    sAt: (time) => s('sAt', time),
+    distanceAt: (time) => s('distanceAt', time) * path.length,
+  };
+}
+
+/**
+ * Arc-length controlled playback. Give a `profile` and a `duration`, a constant `speed` in the curve's units per
+ * second (duration = length / speed; a path of length 0 then has duration 0 and stays at its point, speed 0),
+ * or a `plan` (from curvatureLimited), which carries both.
+ */
 export function motion(options: MotionOptions): Motion {
   const fn = 'motion';
-  const { opts, path, duration, unit, playback } = timing(fn, options);
-  const profile = opts.profile as SpeedProfile | undefined;
-  if (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function') {
-    typeError(fn, 'options.profile must be a SpeedProfile with distance(time) and velocity(time)', profile);
+  const opts = checkOptions(fn, options);
+  const path = checkPath(fn, opts.path);
+  const given = (key: string) => opts[key] !== undefined;
+  let profile: SpeedProfile | null = null;
+  let duration: number;
+  let speed = 0;
+  if (given('plan')) {
+    for (const key of ['profile', 'duration', 'speed']) {
+      if (given(key)) typeError(fn, `options.plan carries its own profile and duration, so give it without options.${key}`, opts[key]);
+    }
+    const plan = opts.plan as TimedProfile;
+    if (!plan || typeof plan.distance !== 'function' || typeof plan.velocity !== 'function' || typeof plan.duration !== 'number') {
+      typeError(fn, 'options.plan must be a plan with distance(time), velocity(time) and duration (from curvatureLimited)', plan);
+    }
+    if (plan.path !== path) throw new RangeError(`${fn}: options.plan was made for another path; plan this path with curvatureLimited(path, …)`);
+    duration = plan.duration;
+    if (!(duration >= 0 && duration < Infinity) || (duration === 0 && path.length > 0)) {
+      rangeError(fn, 'options.plan.duration must be a finite number of seconds, more than 0 on a path with length', duration);
+    }
+    profile = plan;
+  } else if (given('speed')) {
+    if (given('duration')) {
+      throw new TypeError(`${fn}: give options.speed (${show(opts.speed)}) or options.duration (${show(opts.duration)}), not both: a speed sets the duration to length / speed`);
+    }
+    if (given('profile')) typeError(fn, 'options.speed means constant speed and takes no options.profile; give a profile with options.duration', opts.profile);
+    speed = checkFinite(fn, 'options.speed', opts.speed);
+    if (!(speed > 0)) rangeError(fn, 'options.speed must be more than 0 units per second', speed);
+    duration = path.length / speed;
+    if (path.length > 0 && !(duration > 0 && duration < Infinity)) {
+      throw new RangeError(`${fn}: the duration length / speed (${show(path.length)} / ${show(speed)}) is not a finite number of seconds above 0`);
+    }
+  } else {
+    profile = opts.profile as SpeedProfile;
+    if (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function') {
+      typeError(fn, 'options.profile must be a SpeedProfile with distance(time) and velocity(time), or give options.speed or options.plan', profile);
+    }
+    duration = checkFinite(fn, 'options.duration', opts.duration);
+    if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
   }
-  const sAt = (time: number): number => {
-    const s = profile.distance(unit('sAt', time));
-    if (s !== s) throw new RangeError(`${fn}: the profile returned NaN at time ${time}`);
-    return s < 0 ? 0 : s > 1 ? 1 : s;
+  const loop = checkLoop(fn, opts.loop);
+  const { unit, back } = clock(fn, duration, loop);
+  const p = profile;
+  const s = (name: string, time: number): number => {
+    const u = unit(name, time);
+    if (!p) return u;
+    const d = p.distance(u);
+    if (d !== d) throw new RangeError(`${fn}: the profile returned NaN at time ${time}`);
+    return d < 0 ? 0 : d > 1 ? 1 : d;
   };
   return playback(
-    sAt,
-    (time, out) => (unit('pointAt', time), path.pointAt(sAt(time), out)),
-    (time) => (unit('paramAt', time), path.paramAt(sAt(time))),
-    (time) => (profile.velocity(unit('speedAt', time)) * path.length) / duration,
+    path, duration, loop, s,
+    (time, out) => path.pointAt(s('pointAt', time), out),
+    (time) => path.paramAt(s('paramAt', time)),
+    (time) => {
+      const u = unit('speedAt', time);
+      if (!(duration > 0)) return 0;
+      const v = p ? (p.velocity(u) * path.length) / duration : speed;
+      return back(time) ? -v : v;
+    },
   );
 }
 
@@ -91,21 +191,29 @@ export function motion(options: MotionOptions): Motion {
  * Segment-wise playback, the lecture's problem: every segment takes duration / N seconds whatever its length.
  * The path is used for distance and speed readouts only.
  */
-export function segmentWiseMotion(options: { path: ArcLengthPath; duration: number; loop?: boolean }): Motion {
-  const { path, duration, unit, playback } = timing('segmentWiseMotion', options);
+export function segmentWiseMotion(options: SegmentWiseMotionOptions): Motion {
+  const fn = 'segmentWiseMotion';
+  const opts = checkOptions(fn, options);
+  const path = checkPath(fn, opts.path);
+  const duration = checkFinite(fn, 'options.duration', opts.duration);
+  if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
+  const loop = checkLoop(fn, opts.loop);
+  const { unit, back } = clock(fn, duration, loop);
   const curve = path.curve;
   const speed = speedOf(curve);
-  const paramAt = (time: number): SegmentParam => segmentWiseParam(curve, unit('paramAt', time));
+  const param = (name: string, time: number): SegmentParam => segmentWiseParam(curve, unit(name, time));
   return playback(
-    (time) => {
-      const p = paramAt(time);
+    path, duration, loop,
+    (name, time) => {
+      const p = param(name, time);
       return path.sAt(p.segment, p.t);
     },
     (time, out) => segmentWise(curve, unit('pointAt', time), out),
-    paramAt,
+    (time) => param('paramAt', time),
     (time) => {
-      const p = paramAt(time);
-      return (speed(p.segment, p.t) * curve.segmentCount) / duration;
+      const p = param('speedAt', time);
+      const v = (speed(p.segment, p.t) * curve.segmentCount) / duration;
+      return back(time) ? -v : v;
     },
   );
 }
