@@ -23,6 +23,7 @@ export { parabolicEase, type ParabolicEase } from './profiles/parabolicEase.js';
 export { sineEase, type SineEase } from './profiles/sineEase.js';
 export { customProfile, type CustomProfile, type ProfileHandle } from './profiles/customProfile.js';
 export { keyframeTiming, type KeyframeTiming } from './profiles/keyframeTiming.js';
+export { distanceProfile, type DistanceHandle, type DistanceProfile } from './profiles/distanceProfile.js';
 export { checkProfile, type ProfileCheck } from './profiles/checkProfile.js';
 
-export { motion, segmentWiseMotion, type Motion, type MotionOptions } from './motion.js';
+export { motion, segmentWiseMotion, type Loop, type Motion, type MotionOptions, type SegmentWiseMotionOptions, type TimedProfile } from './motion.js';
