@@ -28,6 +28,12 @@ export interface Curve {
   /** dC/dt of `segment` at `t` (the velocity with respect to the local parameter). */
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O;
   /**
+   * d²C/dt² of `segment` at `t`, for curves that know it (optional: curvature and frames otherwise take a
+   * fourth-order finite difference of `derivative`). Cubic chains need none: theirs comes from their
+   * coefficients.
+   */
+  secondDerivative?<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O;
+  /**
    * The segments whose shape depends on keyframe (input point) `index`, as an inclusive range
    * `[first, last]`. Used to rebuild only what a drag touched.
    */

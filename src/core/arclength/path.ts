@@ -15,6 +15,7 @@ import { checkInteger, checkOptions, clampUnit, show } from '../validate.js';
 import { findRow, fractionAt, lerpRows, paramAtRow } from './lookup.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { buildSampleTable, checkCurve, rebuildSegments, type SampleTable } from './sampleTable.js';
+import { curvature, tangentAngle } from '../geometry/curvature.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
 
@@ -41,6 +42,10 @@ export interface ArcLengthPath {
   tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O;
   /** Normalized arc length at (segment, t): the forward map, inverse of paramAt. */
   sAt(segment: number, t: number): number;
+  /** Curvature κ ≥ 0 at s, in any dimension (Infinity at a cusp; see geometry/curvature.ts). */
+  curvatureAt(s: number): number;
+  /** Angle in radians of the direction of travel at s, for 2-D curves (a RangeError otherwise). */
+  angleAt(s: number): number;
 }
 
 export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): ArcLengthPath {
@@ -130,6 +135,14 @@ function makePath(curve: Curve, method: Method, table: SampleTable): ArcLengthPa
       const total = table.totalLength;
       if (!(total > 0)) return segmentStarts[segment]! + (segmentStarts[segment + 1]! - segmentStarts[segment]!) * tt;
       return Math.min(1, (table.arcLength[r]! + within) / total);
+    },
+    curvatureAt(s: number): number {
+      const p = paramOf(method, table, lengths, clampUnit('curvatureAt', 's', s));
+      return curvature(curve, p.segment, p.t);
+    },
+    angleAt(s: number): number {
+      const p = paramOf(method, table, lengths, clampUnit('angleAt', 's', s));
+      return tangentAngle('angleAt', curve, p.segment, p.t);
     },
   };
 }

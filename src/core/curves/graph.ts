@@ -46,6 +46,13 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
         const h = step(x);
         return (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
       };
+  // f″ for curvature: by the same kind of difference, of the given derivative or else of f itself (with a
+  // wider step, as a second difference loses twice the digits), never outside [x0, x1].
+  const width = x1 - x0;
+  const bend = (x: number): number => {
+    const h = Math.min(df ? step(x) : Math.max(5e-3 * dx, 1e-4 * Math.max(1, Math.abs(x))), width / 8);
+    return df ? stencil(slope, x, h, x0, x1, FIRST) / h : stencil(value, x, h, x0, x1, SECOND) / (h * h);
+  };
   const xAt = (segment: number, t: number): number => {
     const tt = segmentParam(fn, 'point', segments, segment, t);
     return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
@@ -68,6 +75,12 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
       o[1] = slope(x) * dx;
       return o;
     },
+    secondDerivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
+      const o = (out ?? [0, 0]) as O;
+      o[0] = 0;
+      o[1] = bend(xAt(segment, t)) * dx * dx;
+      return o;
+    },
     segmentsAffectedBy(index: number): [number, number] {
       checkSegment('graph.segmentsAffectedBy', 'index', index, segments + 1);
       return [Math.max(0, index - 1), Math.min(segments - 1, index)];
@@ -76,4 +89,32 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
       return index >= segments ? x1 : x0 + index * dx;
     },
   };
+}
+
+/** A difference stencil: [offset in steps, weight] pairs over 12, central and one-sided (forward). */
+interface Stencil { central: readonly (readonly [number, number])[]; forward: readonly (readonly [number, number])[] }
+
+/** Fourth-order first derivative (times h). */
+const FIRST: Stencil = {
+  central: [[-2, 1], [-1, -8], [1, 8], [2, -1]],
+  forward: [[0, -25], [1, 48], [2, -36], [3, 16], [4, -3]],
+};
+/** Fourth-order second derivative (times h²). */
+const SECOND: Stencil = {
+  central: [[-2, -1], [-1, 16], [0, -30], [1, 16], [2, -1]],
+  forward: [[0, 45], [1, -154], [2, 214], [3, -156], [4, 61], [5, -10]],
+};
+
+/**
+ * Σ w·g(x + k·h) / 12 over the stencil: central where x ± 2h lies in [x0, x1], else forward from x0's side
+ * or backward (k and, for odd derivatives, w negated) from x1's. With h ≤ (x1 − x0)/8 every point is inside.
+ */
+function stencil(g: (x: number) => number, x: number, h: number, x0: number, x1: number, s: Stencil): number {
+  const central = x - 2 * h >= x0 && x + 2 * h <= x1;
+  const sign = central || x - 2 * h < x0 ? 1 : -1;
+  // The forward stencil's weights change sign with h for a first derivative, not for a second.
+  const odd = s === FIRST ? sign : 1;
+  let sum = 0;
+  for (const [k, w] of central ? s.central : s.forward) sum += odd * w * g(x + sign * k * h);
+  return sum / 12;
 }
