@@ -1,0 +1,140 @@
+/**
+ * Where the curvature of a cubic segment turns (its local maxima and minima in t), found as roots, so that a
+ * plan sampling κ there and at the segment's ends knows κ is monotone between its samples: no bend can hide
+ * between two of them. The values of κ come from geometry/curvature.ts; this file only finds where they turn.
+ *
+ * With C′ = b + 2c·t + 3d·t² and C″ = 2c + 6d·t (power-basis coefficients), κ² = N / D³ where
+ *   D = |C′|²                                   (degree 4)
+ *   N = Σ_{i<j} q_ij²,  q_ij = C′_i·C″_j − C′_j·C″_i
+ *     = 2(b_i c_j − b_j c_i) + 6(b_i d_j − b_j d_i)·t + 6(c_i d_j − c_j d_i)·t²   (the t³ terms cancel; degree 4)
+ *   d(κ²)/dt = (N′·D − 3·N·D′) / D⁴,
+ * so κ turns exactly where P = N′·D − 3·N·D′ (degree 7) changes sign. P's real roots in (0, 1) are isolated
+ * by the roots of its derivatives (P is monotone between consecutive roots of P′, and so on down to degree 1).
+ * A stop inside the segment (C′ = 0, κ → ∞ from both sides) is such a sign change too. Near a stop D is tiny
+ * and P, expanded in powers of t about 0, would be lost to cancellation (a control point 0.004 from the end
+ * of a segment 140 long hides its peak at t ≈ 0.99996), so the search is split where the speed dips and each
+ * part expands P about its slower end. The coefficients are first divided by the segment's largest one: the
+ * roots do not change, and no power of a coordinate can overflow. Coordinates of very different magnitude
+ * within one segment (1e-9 beside 0.1) leave κ near a stop to rounding, here as in any evaluation of κ.
+ */
+import type { CubicCurve } from '../curves/cubicCurve.js';
+
+/** a·b of two ascending coefficient lists, added into out (long enough). */
+function mulAdd(a: ArrayLike<number>, b: ArrayLike<number>, scale: number, out: Float64Array): void {
+  for (let i = 0; i < a.length; i++) {
+    for (let j = 0; j < b.length; j++) out[i + j] = out[i + j]! + scale * a[i]! * b[j]!;
+  }
+}
+
+function derivative(p: Float64Array): Float64Array {
+  const d = new Float64Array(Math.max(1, p.length - 1));
+  for (let i = 1; i < p.length; i++) d[i - 1] = i * p[i]!;
+  return d;
+}
+
+function horner(p: Float64Array, t: number): number {
+  let v = 0;
+  for (let i = p.length - 1; i >= 0; i--) v = v * t + p[i]!;
+  return v;
+}
+
+/**
+ * The x in (lo, hi) where p changes sign, ascending. p is monotone between consecutive roots of p′ (found the
+ * same way, down to degree 1), so each such stretch holds at most one sign change, found by Newton's method
+ * kept inside its bracket by bisection, to 1e-18 in t: a turn closer than that to another point sits on an
+ * arc shorter than 1e-36 of the segment's size.
+ */
+function signChanges(p: Float64Array, lo: number, hi: number): number[] {
+  let n = p.length - 1;
+  while (n > 0 && p[n] === 0) n--;
+  if (n === 0) return [];
+  const q = n === p.length - 1 ? p : p.subarray(0, n + 1);
+  const dq = derivative(q);
+  const edges = [lo, ...(n > 1 ? signChanges(dq, lo, hi) : []), hi];
+  const roots: number[] = [];
+  for (let i = 0; i + 1 < edges.length; i++) {
+    let a = edges[i]!, b = edges[i + 1]!;
+    const fa = horner(q, a), fb = horner(q, b);
+    if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
+    const rising = fb > 0;
+    let x = 0.5 * (a + b);
+    for (let it = 0; it < 200 && b - a > 1e-18; it++) {
+      const fx = horner(q, x);
+      if (fx === 0) { a = b = x; break; }
+      if ((fx > 0) === rising) b = x; else a = x;
+      const step = x - fx / horner(dq, x);
+      const next = step > a && step < b ? step : 0.5 * (a + b);
+      if (next === x) break;
+      x = next;
+    }
+    const root = a === b ? a : x;
+    if (root > lo && root < hi && (roots.length === 0 || root > roots[roots.length - 1]!)) roots.push(root);
+  }
+  return roots;
+}
+
+/**
+ * P = N′·D − 3·N·D′ of a segment whose C′ = b + 2c·τ + 3d·τ² (coordinate k of b, c, d at k), in powers of τ.
+ */
+function turningPolynomial(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): Float64Array {
+  const D = new Float64Array(5), N = new Float64Array(5);
+  for (let k = 0; k < dim; k++) {
+    const v = [b[k]!, 2 * c[k]!, 3 * d[k]!];
+    mulAdd(v, v, 1, D);
+    for (let j = k + 1; j < dim; j++) {
+      const q = [2 * (b[k]! * c[j]! - b[j]! * c[k]!), 6 * (b[k]! * d[j]! - b[j]! * d[k]!), 6 * (c[k]! * d[j]! - c[j]! * d[k]!)];
+      mulAdd(q, q, 1, N);
+    }
+  }
+  const P = new Float64Array(8);
+  mulAdd(derivative(N), D, 1, P);
+  mulAdd(N, derivative(D), -3, P);
+  return P;
+}
+
+/**
+ * The t in (0, 1), ascending, where κ of `segment` may turn: its local maxima and minima (and stops), and the
+ * points where the search is split. κ is monotone between consecutive ones.
+ */
+export function curvatureTurns(curve: CubicCurve, segment: number): number[] {
+  const dim = curve.dimension;
+  const cf = curve.coefficients;
+  const base = segment * 4 * dim;
+  let m = 0;
+  for (let k = dim; k < 4 * dim; k++) m = Math.max(m, Math.abs(cf[base + k]!));
+  if (!(m > 0)) return [];
+  const b = new Float64Array(dim), c = new Float64Array(dim), d = new Float64Array(dim);
+  for (let k = 0; k < dim; k++) {
+    b[k] = cf[base + dim + k]! / m;
+    c[k] = cf[base + 2 * dim + k]! / m;
+    d[k] = cf[base + 3 * dim + k]! / m;
+  }
+  // Where the speed dips (roots of d|C′|²/dt) P is smallest and cancels most, so the search is split there,
+  // and each part uses P expanded about its slower end: C(t₀ + τ) has C′ = b′ + 2c′τ + 3dτ²
+  // with b′ = C′(t₀), c′ = c + 3d·t₀, whose small values are then the leading coefficients, not differences.
+  const speed2 = new Float64Array(4);
+  for (let k = 0; k < dim; k++) mulAdd([b[k]!, 2 * c[k]!, 3 * d[k]!], [2 * c[k]!, 6 * d[k]!], 1, speed2);
+  const cuts = [0, ...signChanges(speed2, 0, 1), 1];
+  const speedAt = (t: number) => {
+    let sum = 0;
+    for (let k = 0; k < dim; k++) {
+      const v = b[k]! + t * (2 * c[k]! + 3 * t * d[k]!);
+      sum += v * v;
+    }
+    return sum;
+  };
+  const bb = new Float64Array(dim), cc = new Float64Array(dim);
+  const turns: number[] = [];
+  for (let i = 0; i + 1 < cuts.length; i++) {
+    const lo = cuts[i]!, hi = cuts[i + 1]!;
+    const t0 = speedAt(lo) <= speedAt(hi) ? lo : hi;
+    for (let k = 0; k < dim; k++) {
+      bb[k] = b[k]! + t0 * (2 * c[k]! + 3 * t0 * d[k]!);
+      cc[k] = c[k]! + 3 * d[k]! * t0;
+    }
+    for (const tau of signChanges(turningPolynomial(dim, bb, cc, d), lo - t0, hi - t0)) turns.push(t0 + tau);
+    // A turn right at a cut can fall between the two expansions: the cut is kept as a knot as well.
+    if (hi < 1) turns.push(hi);
+  }
+  return [...new Set(turns.filter((t) => t > 0 && t < 1))].sort((x, y) => x - y);
+}
