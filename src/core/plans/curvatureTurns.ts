@@ -41,8 +41,8 @@ function horner(p: Float64Array, t: number): number {
 /**
  * The x in (lo, hi) where p changes sign, ascending. p is monotone between consecutive roots of p′ (found the
  * same way, down to degree 1), so each such stretch holds at most one sign change, found by Newton's method
- * kept inside its bracket by bisection, to 1e-18 in t: a turn closer than that to another point sits on an
- * arc shorter than 1e-36 of the segment's size.
+ * kept inside its bracket by bisection, to the last bits of x (x is measured from the slower end of a part,
+ * so a sharp turn next to a near-stop is found to the precision of its small distance from it).
  */
 function signChanges(p: Float64Array, lo: number, hi: number): number[] {
   let n = p.length - 1;
@@ -58,7 +58,7 @@ function signChanges(p: Float64Array, lo: number, hi: number): number[] {
     if (!((fa < 0 && fb > 0) || (fa > 0 && fb < 0))) continue;
     const rising = fb > 0;
     let x = 0.5 * (a + b);
-    for (let it = 0; it < 200 && b - a > 1e-18; it++) {
+    for (let it = 0; it < 200 && b - a > 2e-16 * Math.max(Math.abs(a), Math.abs(b)); it++) {
       const fx = horner(q, x);
       if (fx === 0) { a = b = x; break; }
       if ((fx > 0) === rising) b = x; else a = x;
@@ -73,10 +73,8 @@ function signChanges(p: Float64Array, lo: number, hi: number): number[] {
   return roots;
 }
 
-/**
- * P = N′·D − 3·N·D′ of a segment whose C′ = b + 2c·τ + 3d·τ² (coordinate k of b, c, d at k), in powers of τ.
- */
-function turningPolynomial(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): Float64Array {
+/** D, N and P of a segment whose C′ = b + 2c·τ + 3d·τ² (coordinate k of b, c, d at k), in powers of τ. */
+function polynomials(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): { D: Float64Array; N: Float64Array; P: Float64Array } {
   const D = new Float64Array(5), N = new Float64Array(5);
   for (let k = 0; k < dim; k++) {
     const v = [b[k]!, 2 * c[k]!, 3 * d[k]!];
@@ -89,29 +87,49 @@ function turningPolynomial(dim: number, b: Float64Array, c: Float64Array, d: Flo
   const P = new Float64Array(8);
   mulAdd(derivative(N), D, 1, P);
   mulAdd(N, derivative(D), -3, P);
-  return P;
+  return { D, N, P };
 }
 
 /**
- * The t in (0, 1), ascending, where κ of `segment` may turn: its local maxima and minima (and stops), and the
- * points where the search is split. κ is monotone between consecutive ones.
+ * Q = 3P² − 2·N·D·P′ + 9·N·P·D′ (degree 14), whose sign is that of d²(1/κ)/ds², the bend of 1/κ along the arc:
+ * with f = κ² = N/D³, f′ = P/D⁴, f″ = (P′D − 4PD′)/D⁵ and d/ds = D^(−1/2)·d/dt,
+ *   d²(f^(−1/2))/ds² = f^(−5/2)·(3D·f′² − 2D·f·f″ + D′·f·f′) / (4D²) = f^(−5/2)·Q / (4D⁹).
  */
-export function curvatureTurns(curve: CubicCurve, segment: number): number[] {
+function bendPolynomial(D: Float64Array, N: Float64Array, P: Float64Array): Float64Array {
+  const Q = new Float64Array(15);
+  mulAdd(P, P, 3, Q);
+  const ND = new Float64Array(9);
+  mulAdd(N, D, 1, ND);
+  mulAdd(ND, derivative(P), -2, Q);
+  const NP = new Float64Array(12);
+  mulAdd(N, P, 1, NP);
+  mulAdd(NP, derivative(D), 9, Q);
+  return Q;
+}
+
+/** A segment's coefficients divided by the largest (b, c, d of C′ per coordinate), or null for a point. */
+function scaled(curve: CubicCurve, segment: number): { b: Float64Array; c: Float64Array; d: Float64Array; m: number } | null {
   const dim = curve.dimension;
   const cf = curve.coefficients;
   const base = segment * 4 * dim;
   let m = 0;
   for (let k = dim; k < 4 * dim; k++) m = Math.max(m, Math.abs(cf[base + k]!));
-  if (!(m > 0)) return [];
+  if (!(m > 0)) return null;
   const b = new Float64Array(dim), c = new Float64Array(dim), d = new Float64Array(dim);
   for (let k = 0; k < dim; k++) {
     b[k] = cf[base + dim + k]! / m;
     c[k] = cf[base + 2 * dim + k]! / m;
     d[k] = cf[base + 3 * dim + k]! / m;
   }
-  // Where the speed dips (roots of d|C′|²/dt) P is smallest and cancels most, so the search is split there,
-  // and each part uses P expanded about its slower end: C(t₀ + τ) has C′ = b′ + 2c′τ + 3dτ²
-  // with b′ = C′(t₀), c′ = c + 3d·t₀, whose small values are then the leading coefficients, not differences.
+  return { b, c, d, m };
+}
+
+/**
+ * The parts [lo, hi] of (0, 1) between the points where the speed dips (roots of d|C′|²/dt), each with the
+ * coefficients re-expanded about its slower end t₀: C(t₀ + τ) has C′ = b′ + 2c′τ + 3dτ² with b′ = C′(t₀),
+ * c′ = c + 3d·t₀, whose small values near a stop are then leading coefficients, not differences.
+ */
+function parts(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): { lo: number; hi: number; t0: number; b: Float64Array; c: Float64Array }[] {
   const speed2 = new Float64Array(4);
   for (let k = 0; k < dim; k++) mulAdd([b[k]!, 2 * c[k]!, 3 * d[k]!], [2 * c[k]!, 6 * d[k]!], 1, speed2);
   const cuts = [0, ...signChanges(speed2, 0, 1), 1];
@@ -123,18 +141,98 @@ export function curvatureTurns(curve: CubicCurve, segment: number): number[] {
     }
     return sum;
   };
-  const bb = new Float64Array(dim), cc = new Float64Array(dim);
-  const turns: number[] = [];
+  const out = [];
   for (let i = 0; i + 1 < cuts.length; i++) {
     const lo = cuts[i]!, hi = cuts[i + 1]!;
     const t0 = speedAt(lo) <= speedAt(hi) ? lo : hi;
+    const bb = new Float64Array(dim), cc = new Float64Array(dim);
     for (let k = 0; k < dim; k++) {
       bb[k] = b[k]! + t0 * (2 * c[k]! + 3 * t0 * d[k]!);
       cc[k] = c[k]! + 3 * d[k]! * t0;
     }
-    for (const tau of signChanges(turningPolynomial(dim, bb, cc, d), lo - t0, hi - t0)) turns.push(t0 + tau);
-    // A turn right at a cut can fall between the two expansions: the cut is kept as a knot as well.
-    if (hi < 1) turns.push(hi);
+    out.push({ lo, hi, t0, b: bb, c: cc });
   }
-  return [...new Set(turns.filter((t) => t > 0 && t < 1))].sort((x, y) => x - y);
+  return out;
+}
+
+/** Sorted, distinct, inside (0, 1). */
+const knotsOf = (ts: number[]) => [...new Set(ts.filter((t) => t > 0 && t < 1))].sort((x, y) => x - y);
+
+/**
+ * The t in (0, 1), ascending, where κ of `segment` may turn: its local maxima and minima (and stops), and the
+ * points where the search is split. κ is monotone between consecutive ones.
+ */
+export function curvatureTurns(curve: CubicCurve, segment: number): number[] {
+  const sc = scaled(curve, segment);
+  if (!sc) return [];
+  const turns: number[] = [];
+  for (const part of parts(curve.dimension, sc.b, sc.c, sc.d)) {
+    const { P } = polynomials(curve.dimension, part.b, part.c, sc.d);
+    for (const tau of signChanges(P, part.lo - part.t0, part.hi - part.t0)) turns.push(part.t0 + tau);
+    // A turn right at a cut can fall between the two expansions: the cut is kept as a knot as well.
+    turns.push(part.hi);
+  }
+  return knotsOf(turns);
+}
+
+/** What a plan needs to know of a segment's curvature between samples. */
+export interface CurvatureShape {
+  /**
+   * t in (0, 1), ascending, between which (and the ends) κ is monotone and 1/κ is either convex or concave
+   * in arc length: the turns of κ, the roots of Q, and the splits of the search.
+   */
+  readonly knots: number[];
+  /**
+   * t in (0, 1) where the curve stops and turns back inside the segment: C′ = 0 (to 1e-10 of |C″|) with
+   * C″ ≠ 0, so the direction reverses in no distance (κ is then Infinity, or 0 on a straight line).
+   */
+  readonly stops: number[];
+  /** The sign of d²(1/κ)/ds² at t: +1 convex, −1 concave (0 where it vanishes). */
+  bend(t: number): number;
+  /** dκ/dt at t, given κ there (> 0). */
+  slope(t: number, kappa: number): number;
+}
+
+export function curvatureShape(curve: CubicCurve, segment: number): CurvatureShape {
+  const dim = curve.dimension;
+  const sc = scaled(curve, segment);
+  if (!sc) return { knots: [], stops: [], bend: () => 0, slope: () => 0 };
+  const list = parts(dim, sc.b, sc.c, sc.d).map((part) => {
+    const { D, N, P } = polynomials(dim, part.b, part.c, sc.d);
+    return { ...part, D, P, Q: bendPolynomial(D, N, P) };
+  });
+  const knots: number[] = [];
+  for (const part of list) {
+    const lo = part.lo - part.t0, hi = part.hi - part.t0;
+    for (const tau of signChanges(part.P, lo, hi)) knots.push(part.t0 + tau);
+    for (const tau of signChanges(part.Q, lo, hi)) knots.push(part.t0 + tau);
+    knots.push(part.hi);
+  }
+  const at = (t: number) => list.find((part) => t <= part.hi) ?? list[list.length - 1]!;
+  const m = sc.m;
+  const stops: number[] = [];
+  for (let i = 1; i < list.length; i++) {
+    const t = list[i]!.lo;
+    let v2 = 0, a2 = 0;
+    for (let k = 0; k < dim; k++) {
+      const v = sc.b[k]! + t * (2 * sc.c[k]! + 3 * t * sc.d[k]!), a = 2 * sc.c[k]! + 6 * t * sc.d[k]!;
+      v2 += v * v;
+      a2 += a * a;
+    }
+    if (a2 > 0 && v2 <= 1e-20 * a2) stops.push(t);
+  }
+  return {
+    knots: knotsOf(knots),
+    stops,
+    bend(t: number): number {
+      const part = at(t);
+      return Math.sign(horner(part.Q, t - part.t0));
+    },
+    slope(t: number, kappa: number): number {
+      // κ of the scaled segment is m·κ, and d(κ²)/dt = P / D⁴ there: dκ/dt = P / (2·m·κ·D⁴) / m.
+      const part = at(t);
+      const D = horner(part.D, t - part.t0);
+      return horner(part.P, t - part.t0) / (2 * m * m * kappa * D * D * D * D);
+    },
+  };
 }

@@ -5,7 +5,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bezier, catmullRom, hermite, type CubicCurve } from 'arcpace';
-import { curvatureTurns } from '../../../src/core/plans/curvatureTurns.js';
+import { curvatureShape, curvatureTurns } from '../../../src/core/plans/curvatureTurns.js';
 
 /** κ² of segment k at t, with the coefficients scaled by `m` (κ² scales by 1/m², the shape not at all). */
 function kappa2(curve: CubicCurve, k: number, t: number, m: number): number {
@@ -53,7 +53,8 @@ describe('curvatureTurns', () => {
           const a = knots[i]!, b = knots[i + 1]!;
           const ka = kappa2(curve, k, a, m), kb = kappa2(curve, k, b, m);
           const top = Math.max(ka, kb);
-          if (!Number.isFinite(top)) continue;
+          // Between knots 1e-12 apart, the doubles near t = 1 (1.1e-16 apart) are all there is to sample.
+          if (!Number.isFinite(top) || b - a < 1e-12) continue;
           for (let j = 1; j < 100; j++) {
             // The maxima are what a plan relies on (its limit on a piece comes from the larger κ of its ends),
             // to 1e-6; κ² below 1e-18 (κ below 1e-9 of 1 / the segment's size) is a straight line's rounding.
@@ -76,4 +77,58 @@ describe('curvatureTurns', () => {
     // A straight segment never turns.
     expect(curvatureTurns(bezier([[0, 0], [1, 1], [2, 2], [3, 3]]), 0)).toEqual([]);
   });
+});
+
+describe('curvatureShape', () => {
+  it('lists the stops that turn back inside a segment, and only those', () => {
+    expect(curvatureShape(hermite([[0, 0], [0, 0]], [[4, 4], [-4, -4]]), 0).stops).toEqual([expect.closeTo(0.5, 12)]);
+    expect(curvatureShape(bezier([[0, 0], [2, 2], [0, 2], [2, 0]]), 0).stops).toEqual([expect.closeTo(0.5, 12)]);
+    // A tight turn that keeps moving is no stop; nor is a straight segment.
+    expect(curvatureShape(bezier([[0, 0], [2, 2], [0, 2.001], [2, 0]]), 0).stops).toEqual([]);
+    expect(curvatureShape(bezier([[0, 0], [1, 1], [2, 2], [3, 3]]), 0).stops).toEqual([]);
+  });
+
+  /** Arc length of segment k from a to b by composite Simpson of |C′| (smooth away from stops). */
+  const arc = (curve: CubicCurve, k: number, a: number, b: number) => {
+    const n = 64, h = (b - a) / n;
+    const speed = (t: number) => Math.hypot(...curve.derivative(k, t));
+    let sum = speed(a) + speed(b);
+    for (let i = 1; i < n; i++) sum += (i % 2 ? 4 : 2) * speed(a + i * h);
+    return (sum * h) / 3;
+  };
+  it('1/κ bends one way between knots, as bend() says, and slope() is dκ/dt', () => {
+    let checked = 0;
+    fc.assert(fc.property(segments, (curve: CubicCurve) => {
+      for (let k = 0; k < curve.segmentCount; k++) {
+        const m = Math.max(...curve.coefficients.subarray(k * 4 * curve.dimension + curve.dimension, (k + 1) * 4 * curve.dimension).map(Math.abs));
+        if (!(m > 0)) continue;
+        const shape = curvatureShape(curve, k);
+        const knots = [0, ...shape.knots, 1];
+        for (let i = 0; i + 1 < knots.length; i++) {
+          const a = knots[i]!, b = knots[i + 1]!;
+          if (b - a < 1e-3) continue;
+          // Three points equally spaced in arc length (by bisection on the Simpson length), 1/κ at each.
+          const total = arc(curve, k, a, b);
+          const tAt = (f: number) => {
+            let lo = a, hi = b;
+            for (let it = 0; it < 60; it++) { const mid = 0.5 * (lo + hi); if (arc(curve, k, a, mid) < f * total) lo = mid; else hi = mid; }
+            return 0.5 * (lo + hi);
+          };
+          const ts = [0.2, 0.5, 0.8].map(tAt);
+          const inv = ts.map((t) => 1 / Math.sqrt(kappa2(curve, k, t, m)));
+          if (!inv.every(Number.isFinite)) continue;
+          const second = inv[0]! - 2 * inv[1]! + inv[2]!;
+          if (Math.abs(second) < 1e-6 * Math.max(...inv.map(Math.abs))) continue;
+          expect(Math.sign(second)).toBe(shape.bend(ts[1]!));
+          // dκ/dt against a central difference of κ (κ of the scaled segment divided by m).
+          const kap = (t: number) => Math.sqrt(kappa2(curve, k, t, m)) / m;
+          const t = ts[1]!, h = 1e-6 * (b - a);
+          const diff = (kap(t + h) - kap(t - h)) / (2 * h);
+          expect(Math.abs(shape.slope(t, kap(t)) - diff)).toBeLessThanOrEqual(1e-3 * (Math.abs(diff) + kap(t)));
+          checked++;
+        }
+      }
+    }), { numRuns: 200 });
+    expect(checked).toBeGreaterThan(200);
+  }, 30000);
 });
