@@ -208,7 +208,10 @@ export function curvatureShape(curve: CubicCurve, segment: number): CurvatureSha
     for (const tau of signChanges(part.Q, lo, hi)) knots.push(part.t0 + tau);
     knots.push(part.hi);
   }
-  const at = (t: number) => list.find((part) => t <= part.hi) ?? list[list.length - 1]!;
+  const at = (t: number) => {
+    for (let i = 0; i + 1 < list.length; i++) if (t <= list[i]!.hi) return list[i]!;
+    return list[list.length - 1]!;
+  };
   const m = sc.m;
   const stops: number[] = [];
   for (let i = 1; i < list.length; i++) {

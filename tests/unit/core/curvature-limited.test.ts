@@ -1,0 +1,244 @@
+// curvatureLimited: the fastest motion under limits on speed, lateral and tangential acceleration.
+// Checked against tests/planReference.ts (10⁶ samples and the textbook passes, no shared code), on closed
+// forms, and for every error message.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  arcLengthPath, bezier, catmullRom, checkProfile, curvatureLimited, graph, hermite, motion, polyline,
+  type CubicCurve, type CurvatureLimitedOptions, type CurvatureLimitedPlan,
+} from 'arcpace';
+import { bruteForceDuration, sampleCurve, type Samples } from '../../planReference.js';
+
+/** The worst ratio of each limit over the samples (speed, v²κ, dv/dt both ways), for the plan's speeds. */
+function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOptions) {
+  const dec = lim.maxDeceleration ?? lim.maxAcceleration;
+  let speed = 0, lateral = 0, accel = 0, brake = 0, previous = plan.speedAt(sm.s[0]!);
+  for (let i = 0; i < sm.s.length; i++) {
+    const v = plan.speedAt(sm.s[i]!);
+    speed = Math.max(speed, v / lim.maxSpeed);
+    // Where κ is infinite (a stop or cusp) the speed must be 0, to within the ramp from rest over the 1e-14
+    // by which the reference's sample and the plan's stop can differ.
+    if (sm.kappa[i] === Infinity) lateral = Math.max(lateral, v <= 1e-6 * lim.maxSpeed ? 0 : Infinity);
+    else if (v > 0) lateral = Math.max(lateral, (v * v * sm.kappa[i]!) / lim.maxLateralAcceleration);
+    if (i > 0 && sm.s[i]! > sm.s[i - 1]!) {
+      // dv/dt = ½ d(v²)/ds: a chord of v² over s has a slope within the limits whenever v² does.
+      const a = (v * v - previous * previous) / (2 * (sm.s[i]! - sm.s[i - 1]!));
+      accel = Math.max(accel, a / lim.maxAcceleration);
+      brake = Math.max(brake, -a / dec);
+    }
+    previous = v;
+  }
+  return { speed, lateral, accel, brake };
+}
+
+const limitsArb = fc.record({
+  maxSpeed: fc.double({ min: 1, max: 100, noNaN: true }),
+  maxLateralAcceleration: fc.double({ min: 0.5, max: 50, noNaN: true }),
+  maxAcceleration: fc.double({ min: 0.2, max: 20, noNaN: true }),
+  maxDeceleration: fc.option(fc.double({ min: 0.2, max: 20, noNaN: true }), { nil: undefined }),
+}).map((l) => (l.maxDeceleration === undefined ? { maxSpeed: l.maxSpeed, maxLateralAcceleration: l.maxLateralAcceleration, maxAcceleration: l.maxAcceleration } : l) as CurvatureLimitedOptions);
+const keysArb = fc.array(fc.tuple(fc.integer({ min: -100, max: 100 }), fc.integer({ min: -100, max: 100 })), { minLength: 3, maxLength: 9 });
+const curveArb = fc.tuple(keysArb, fc.constantFrom(0, 0.5, 1), fc.boolean()).map(([k, alpha, closed]) => catmullRom(k, { alpha, closed }));
+
+describe('curvatureLimited against the 10⁶-step brute force', () => {
+  it('meets every limit at every sample, and its duration is within 0.1 % of the optimum', () => {
+    fc.assert(fc.property(curveArb, limitsArb, (curve, lim) => {
+      const path = arcLengthPath(curve);
+      fc.pre(path.length > 1);
+      const plan = curvatureLimited(path, lim);
+      const sm = sampleCurve(curve, 1e6);
+      const w = worst(plan, sm, lim);
+      for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+      const best = bruteForceDuration(sm, lim);
+      expect(Math.abs(plan.duration - best) / best).toBeLessThanOrEqual(1e-3);
+      expect(checkProfile(plan).problems).toEqual([]);
+    }), { numRuns: 6, endOnFailure: true });
+  }, 120000);
+
+  it('every curve family, with corners and given start and end speeds: limits met, duration near the optimum, or a named error', () => {
+    const coord = fc.integer({ min: -50, max: 50 });
+    const pts = (n: number) => fc.array(fc.tuple(coord, coord), { minLength: n, maxLength: n });
+    const anyCurve: fc.Arbitrary<CubicCurve> = fc.oneof(
+      fc.integer({ min: 1, max: 3 }).chain((k) => pts(3 * k + 1)).map((p) => bezier(p)),
+      fc.integer({ min: 2, max: 5 }).chain((n) => fc.tuple(pts(n), pts(n))).map(([p, m]) => hermite(p, m)),
+      fc.integer({ min: 2, max: 6 }).chain(pts).map((p) => polyline(p)),
+      curveArb,
+    );
+    const ends = fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean());
+    fc.assert(fc.property(anyCurve, limitsArb, ends, (curve, base, [f0, f1, still]) => {
+      const path = arcLengthPath(curve);
+      fc.pre(path.length > 1);
+      const lim = still ? base : { ...base, startSpeed: f0 * base.maxSpeed, endSpeed: f1 * base.maxSpeed };
+      let plan: CurvatureLimitedPlan;
+      try {
+        plan = curvatureLimited(path, lim);
+      } catch (e) {
+        expect(e).toBeInstanceOf(RangeError);
+        expect(String(e)).toMatch(/options\.(startSpeed|endSpeed) \(.*\) (is too fast to keep to the limits|cannot be reached by the end|is above the speed limit at the end)/);
+        return;
+      }
+      const sm = sampleCurve(curve, 2e5);
+      const w = worst(plan, sm, lim);
+      for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+      expect(plan.speedAt(0)).toBeCloseTo(lim.startSpeed ?? 0, 9);
+      expect(plan.speedAt(path.length)).toBeCloseTo(lim.endSpeed ?? 0, 9);
+      const best = bruteForceDuration(sm, lim);
+      expect(Math.abs(plan.duration - best) / best).toBeLessThanOrEqual(1e-3);
+    }), { numRuns: 25, endOnFailure: true });
+  }, 120000);
+
+  it('slows for a bend at the start of a Bézier whose first handle is retracted (κ = ∞ there)', () => {
+    const curve = bezier([[0, 0], [0, 0], [10, 10], [20, 0], [30, -10], [40, 0], [50, 0]]);
+    const lim = { maxSpeed: 10, maxLateralAcceleration: 2, maxAcceleration: 3 };
+    const plan = curvatureLimited(arcLengthPath(curve), lim);
+    const sm = sampleCurve(curve, 1e6);
+    const w = worst(plan, sm, lim);
+    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    expect(Math.abs(plan.duration - bruteForceDuration(sm, lim)) / plan.duration).toBeLessThanOrEqual(1e-3);
+  }, 30000);
+});
+
+describe('curvatureLimited on closed forms', () => {
+  it('a straight line is the trapezoid: accelerate, cruise, brake', () => {
+    const path = arcLengthPath(polyline([[0, 0], [100, 0]]));
+    const plan = curvatureLimited(path, { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 2, maxDeceleration: 5 });
+    // 25 m to reach 10 m/s in 5 s, 10 m to stop in 2 s, 65 m at 10 m/s in 6.5 s.
+    expect(plan.duration).toBeCloseTo(13.5, 12);
+    expect(plan.speedAt(25)).toBeCloseTo(10, 12);
+    expect(plan.speedAt(6.25)).toBeCloseTo(5, 12);
+    expect(plan.speedAt(97.5)).toBeCloseTo(5, 12);
+    expect(plan.limitAt(50)).toBe(10);
+    const m = motion({ path, plan });
+    expect(m.duration).toBe(plan.duration);
+    expect(m.distanceAt(5)).toBeCloseTo(25, 10);
+    expect(m.speedAt(2.5)).toBeCloseTo(5, 10);
+    expect(m.speedAt(12.5)).toBeCloseTo(5, 10);
+    // The same plan as a profile with its own duration: the same positions.
+    const asProfile = motion({ path, profile: plan, duration: plan.duration });
+    expect(asProfile.pointAt(7.3)).toEqual(m.pointAt(7.3));
+  });
+
+  it('a short line is a triangle, and start and end speeds are kept', () => {
+    const path = arcLengthPath(polyline([[0, 0], [4, 0]]));
+    const tri = curvatureLimited(path, { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 2 });
+    expect(tri.duration).toBeCloseTo(2 * Math.sqrt(2), 12); // 2 m up at 2 m/s², 2 m down
+    expect(tri.speedAt(2)).toBeCloseTo(2 * Math.SQRT2, 12);
+    const cruise = curvatureLimited(path, { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 2, startSpeed: 4, endSpeed: 4 });
+    expect(cruise.speedAt(0)).toBeCloseTo(4, 12);
+    expect(cruise.speedAt(4)).toBeCloseTo(4, 12);
+    expect(cruise.speedAt(2)).toBeCloseTo(Math.sqrt(16 + 8), 12);
+  });
+
+  it('a circle of radius r is taken at √(a_lat · r)', () => {
+    // Four Bézier quarters of a circle of radius 50; maxSpeed above the lateral limit √(2 · 50) = 10.
+    const k = (4 / 3) * (Math.SQRT2 - 1) * 50;
+    const circle = bezier([[50, 0], [50, k], [k, 50], [0, 50], [-k, 50], [-50, k], [-50, 0], [-50, -k], [-k, -50], [0, -50], [k, -50], [50, -k], [50, 0]]);
+    const path = arcLengthPath(circle);
+    const plan = curvatureLimited(path, { maxSpeed: 20, maxLateralAcceleration: 2, maxAcceleration: 1, startSpeed: 9, endSpeed: 9 });
+    const half = path.length / 2;
+    // The cubic quarters' κ stays within 2 % of 1/50 (the classic 4/3·(√2 − 1) handles).
+    expect(plan.limitAt(half)).toBeCloseTo(Math.sqrt(2 / path.curvatureAt(0.5)), 12);
+    expect(Math.abs(plan.limitAt(half) / 10 - 1)).toBeLessThan(0.02);
+    for (const d of [0.2, 0.4, 0.5, 0.6, 0.8].map((f) => f * path.length)) {
+      expect(plan.speedAt(d)).toBeLessThanOrEqual(plan.limitAt(d) * (1 + 1e-9));
+      expect(plan.speedAt(d)).toBeGreaterThan(0.97 * 10);
+    }
+  });
+
+  it('stops at every corner of a polyline', () => {
+    const path = arcLengthPath(polyline([[0, 0], [10, 0], [10, 10], [0, 10]]));
+    const plan = curvatureLimited(path, { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    for (const d of [10, 20]) {
+      expect(plan.speedAt(d)).toBe(0);
+      expect(plan.limitAt(d)).toBe(0);
+    }
+    expect(plan.speedAt(5)).toBeCloseTo(Math.sqrt(10), 12); // the top of a triangle on each 10-unit side: √(2 · 1 · 5)
+    expect(plan.duration).toBeCloseTo(3 * 2 * Math.sqrt(10), 10);
+  });
+
+  it('stops at a cusp, where κ is infinite', () => {
+    const cusp = bezier([[0, 0], [2, 2], [0, 2], [2, 0]]);
+    const path = arcLengthPath(cusp);
+    const plan = curvatureLimited(path, { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    expect(plan.speedAt(path.length / 2)).toBeLessThan(1e-6);
+    expect(Number.isFinite(plan.duration)).toBe(true);
+    const w = worst(plan, sampleCurve(cusp, 2e5), { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+  });
+
+  it('a path of length 0 takes no time', () => {
+    const plan = curvatureLimited(arcLengthPath(polyline([[1, 1], [1, 1]])), { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    expect(plan.duration).toBe(0);
+    expect(plan.distance(0.3)).toBe(0.3);
+    expect(plan.speedAt(0)).toBe(0);
+    expect(checkProfile(plan).problems).toEqual([]);
+  });
+
+  it('works in 3-D and 5-D', () => {
+    for (const dim of [3, 5]) {
+      const keys = [0, 1, 2, 3, 4, 5].map((i) => Array.from({ length: dim }, (_, k) => 10 * Math.sin(i * (k + 1))));
+      const curve = catmullRom(keys);
+      const lim = { maxSpeed: 8, maxLateralAcceleration: 3, maxAcceleration: 2 };
+      const plan = curvatureLimited(arcLengthPath(curve), lim);
+      const sm = sampleCurve(curve, 2e5);
+      const w = worst(plan, sm, lim);
+      for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+      expect(Math.abs(plan.duration - bruteForceDuration(sm, lim)) / plan.duration).toBeLessThanOrEqual(1e-3);
+    }
+  });
+});
+
+describe('curvatureLimited errors', () => {
+  const path = arcLengthPath(polyline([[0, 0], [4, 0]]));
+  const lim = { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 2 };
+  const q = (4 / 3) * (Math.SQRT2 - 1);
+  const bend = arcLengthPath(bezier([[1, 0], [1, q], [q, 1], [0, 1]])); // a quarter circle of radius 1: limit about 1 at the end
+  it('names what is wrong', () => {
+    const cases: [string, () => unknown, ErrorConstructor, RegExp][] = [
+      ['no path', () => curvatureLimited(null as never, lim), TypeError, /^curvatureLimited: path must be an ArcLengthPath \(from arcLengthPath\), got null$/],
+      ['a table method', () => curvatureLimited(arcLengthPath(polyline([[0, 0], [1, 0]]), { method: 'spline' }), lim), RangeError,
+        /^curvatureLimited: the path's method is "spline"; a plan needs method 'exact' \(the default of arcLengthPath\), whose lengths are exact, where a table's chords shift every distance and limit$/],
+      ['a graph', () => curvatureLimited(arcLengthPath(graph(Math.cos, 0, 6, 4)), lim), TypeError,
+        /the path's curve must be a cubic chain \(catmullRom, hermite, bezier or polyline\), whose curvature maxima can be found; a graph or a custom Curve can bend between any two samples, got an object/],
+      ['no options', () => curvatureLimited(path, undefined as never), TypeError, /options\.maxSpeed must be a number, got undefined/],
+      ['options not an object', () => curvatureLimited(path, 3 as never), TypeError, /^curvatureLimited: options must be an object, got 3$/],
+      ['maxSpeed 0', () => curvatureLimited(path, { ...lim, maxSpeed: 0 }), RangeError, /^curvatureLimited: options\.maxSpeed must be more than 0, got 0$/],
+      ['lateral infinite', () => curvatureLimited(path, { ...lim, maxLateralAcceleration: Infinity }), RangeError, /options\.maxLateralAcceleration must be a finite number, got Infinity/],
+      ['acceleration as text', () => curvatureLimited(path, { ...lim, maxAcceleration: '2' as never }), TypeError, /options\.maxAcceleration must be a number, got "2"/],
+      ['negative deceleration', () => curvatureLimited(path, { ...lim, maxDeceleration: -1 }), RangeError, /options\.maxDeceleration must be more than 0, got -1/],
+      ['negative start speed', () => curvatureLimited(path, { ...lim, startSpeed: -1 }), RangeError, /^curvatureLimited: options\.startSpeed must be 0 or more, got -1$/],
+      ['start above maxSpeed', () => curvatureLimited(path, { ...lim, startSpeed: 11 }), RangeError, /^curvatureLimited: options\.startSpeed \(11\) must not be more than options\.maxSpeed \(10\)$/],
+      ['end NaN', () => curvatureLimited(path, { ...lim, endSpeed: NaN }), RangeError, /options\.endSpeed must be a finite number, got NaN/],
+      ['too fast to brake', () => curvatureLimited(path, { ...lim, startSpeed: 9 }), RangeError,
+        /^curvatureLimited: options\.startSpeed \(9\) is too fast to keep to the limits \(a bend or the end comes too soon to brake for\); it can be at most about 4$/],
+      ['end out of reach', () => curvatureLimited(path, { ...lim, endSpeed: 9 }), RangeError,
+        /^curvatureLimited: options\.endSpeed \(9\) cannot be reached by the end within maxAcceleration and the limits; at most about 4$/],
+      ['end above its limit', () => curvatureLimited(bend, { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 100, endSpeed: 2 }), RangeError,
+        /^curvatureLimited: options\.endSpeed \(2\) is above the speed limit at the end of the curve, 1\.0109$/],
+      ['speedAt of text', () => curvatureLimited(path, lim).speedAt('1' as never), TypeError, /^curvatureLimited\.speedAt: distance must be a number of curve units, got "1"$/],
+      ['limitAt of NaN', () => curvatureLimited(path, lim).limitAt(NaN), RangeError, /^curvatureLimited\.limitAt: distance must be a number of curve units, got NaN$/],
+      ['distance of NaN', () => curvatureLimited(path, lim).distance(NaN), RangeError, /curvatureLimited\.distance: time must be a number, got NaN/],
+    ];
+    for (const [what, f, kind, message] of cases) {
+      expect(f, what).toThrow(kind);
+      expect(f, what).toThrow(message);
+    }
+  });
+  it('clamps distances and times like every query', () => {
+    const plan = curvatureLimited(path, lim);
+    expect(plan.speedAt(-5)).toBe(plan.speedAt(0));
+    expect(plan.speedAt(99)).toBe(plan.speedAt(4));
+    expect(plan.distance(2)).toBe(1);
+    expect(plan.velocity(-1)).toBe(plan.velocity(0));
+  });
+  it('stops where the curve turns back on a straight line inside a segment', () => {
+    // Out along a line and back: C′ = 0 at t = 1/2 with C″ ≠ 0, and κ = 0 there by geometry/curvature.ts's
+    // rule, yet the direction reverses in no distance, so the plan stops there as at a corner.
+    const back = arcLengthPath(hermite([[0, 0], [0, 0]], [[4, 4], [-4, -4]]));
+    const plan = curvatureLimited(back, { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    expect(plan.speedAt(back.length / 2)).toBeLessThan(1e-6);
+    expect(plan.limitAt(back.length / 2)).toBe(0);
+    // Each half is a triangle from rest to rest over back.length / 2 at 1 unit/s².
+    expect(plan.duration).toBeCloseTo(2 * 2 * Math.sqrt(back.length / 2), 9);
+  });
+});
