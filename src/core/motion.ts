@@ -84,26 +84,20 @@ function checkLoop(fn: string, value: unknown): Loop {
  */
 function clock(fn: string, duration: number, loop: Loop) {
   const period = loop === 'pingpong' ? 2 * duration : duration;
-  const check = (name: string, time: unknown): number => {
-    if (typeof time !== 'number') typeError(`${fn}.${name}`, 'time must be a number of seconds', time);
-    if (time !== time) rangeError(`${fn}.${name}`, 'time must be a number of seconds', time);
-    return time;
-  };
-  /** time wrapped into [0, period), or NaN when it is not wrapped. */
+  /** time wrapped into [0, period), or NaN when it is held instead. */
   const wrapped = (time: number): number => {
-    if (loop === false || !Number.isFinite(time) || !(duration > 0)) return NaN;
-    const r = time % period;
+    const r = loop && duration > 0 ? time % period : NaN;
     return r < 0 ? r + period : r;
   };
   const unit = (name: string, time: number): number => {
-    const t = check(name, time);
-    if (!(duration > 0)) return 0;
-    const r = wrapped(t);
+    const problem = 'time must be a number of seconds';
+    if (typeof time !== 'number') typeError(`${fn}.${name}`, problem, time);
+    if (time !== time) rangeError(`${fn}.${name}`, problem, time);
+    const r = wrapped(time);
     if (r === r) return r <= duration ? r / duration : (period - r) / duration;
-    return t <= 0 ? 0 : t >= duration ? 1 : t / duration;
+    return time > 0 && duration > 0 ? Math.min(1, time / duration) : 0;
   };
-  const back = (time: number): boolean => wrapped(time) > duration;
-  return { unit, back };
+  return { unit, back: (time: number) => wrapped(time) > duration };
 }
 
 /** The Motion, from where the traveller is at `time` (s, named for the query's errors) and how fast it goes. */
@@ -127,43 +121,23 @@ export function motion(options: MotionOptions): Motion {
   const fn = 'motion';
   const opts = checkOptions(fn, options);
   const path = checkPath(fn, opts.path);
-  const given = (key: string) => opts[key] !== undefined;
-  let profile: SpeedProfile | null = null;
-  let duration: number;
-  let speed = 0;
-  if (given('plan')) {
-    for (const key of ['profile', 'duration', 'speed']) {
-      if (given(key)) typeError(fn, `options.plan carries its own profile and duration, so give it without options.${key}`, opts[key]);
-    }
-    const plan = opts.plan as TimedProfile;
-    if (!plan || typeof plan.distance !== 'function' || typeof plan.velocity !== 'function' || typeof plan.duration !== 'number') {
-      typeError(fn, 'options.plan must be a plan with distance(time), velocity(time) and duration (from curvatureLimited)', plan);
-    }
-    if (plan.path !== path) throw new RangeError(`${fn}: options.plan was made for another path; plan this path with curvatureLimited(path, …)`);
-    duration = plan.duration;
-    if (!(duration >= 0 && duration < Infinity) || (duration === 0 && path.length > 0)) {
-      rangeError(fn, 'options.plan.duration must be a finite number of seconds, more than 0 on a path with length', duration);
-    }
-    profile = plan;
-  } else if (given('speed')) {
-    if (given('duration')) {
-      throw new TypeError(`${fn}: give options.speed (${show(opts.speed)}) or options.duration (${show(opts.duration)}), not both: a speed sets the duration to length / speed`);
-    }
-    if (given('profile')) typeError(fn, 'options.speed means constant speed and takes no options.profile; give a profile with options.duration', opts.profile);
-    speed = checkFinite(fn, 'options.speed', opts.speed);
-    if (!(speed > 0)) rangeError(fn, 'options.speed must be more than 0 units per second', speed);
-    duration = path.length / speed;
-    if (path.length > 0 && !(duration > 0 && duration < Infinity)) {
-      throw new RangeError(`${fn}: the duration length / speed (${show(path.length)} / ${show(speed)}) is not a finite number of seconds above 0`);
-    }
-  } else {
-    profile = opts.profile as SpeedProfile;
-    if (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function') {
-      typeError(fn, 'options.profile must be a SpeedProfile with distance(time) and velocity(time), or give options.speed or options.plan', profile);
-    }
-    duration = checkFinite(fn, 'options.duration', opts.duration);
-    if (!(duration > 0)) rangeError(fn, 'options.duration must be more than 0 seconds', duration);
+  const plan = opts.plan as TimedProfile | undefined;
+  const speed = opts.speed === undefined ? undefined : checkFinite(fn, 'options.speed', opts.speed);
+  const given = ['profile', 'duration', 'speed', 'plan'].filter((key) => opts[key] !== undefined);
+  if (given.length > 1 && given.join() !== 'profile,duration') {
+    throw new TypeError(`${fn}: options.${given.join(' and options.')} cannot go together: give a profile and a duration, a speed (the duration is length / speed), or a plan`);
   }
+  const profile = speed === undefined ? plan ?? (opts.profile as SpeedProfile | undefined) : undefined;
+  if (speed === undefined && (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function')) {
+    typeError(fn, `options.${plan ? 'plan' : 'profile'} must have distance(time) and velocity(time)`, profile);
+  }
+  if (plan && plan.path !== path) throw new RangeError(`${fn}: options.plan was made for another path`);
+  if (speed !== undefined && !(speed > 0)) rangeError(fn, 'options.speed must be more than 0', speed);
+  const duration = speed === undefined
+    ? checkFinite(fn, plan ? 'options.plan.duration' : 'options.duration', plan ? plan.duration : opts.duration)
+    : checkFinite(fn, 'the duration length / speed', path.length / speed);
+  // Only a path of no length, timed by a speed or a plan, may take no time.
+  if (!(duration > 0) && !(duration === 0 && !(path.length > 0) && !opts.profile)) rangeError(fn, 'the duration must be more than 0 seconds', duration);
   const loop = checkLoop(fn, opts.loop);
   const { unit, back } = clock(fn, duration, loop);
   const p = profile;
@@ -181,7 +155,7 @@ export function motion(options: MotionOptions): Motion {
     (time) => {
       const u = unit('speedAt', time);
       if (!(duration > 0)) return 0;
-      const v = p ? (p.velocity(u) * path.length) / duration : speed;
+      const v = speed ?? (p!.velocity(u) * path.length) / duration;
       return back(time) ? -v : v;
     },
   );

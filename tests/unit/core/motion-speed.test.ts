@@ -55,17 +55,17 @@ describe('motion({ path, speed }): constant speed in the curve units per second'
   it('the errors name what is wrong', () => {
     const cases: [string, () => unknown, ErrorConstructor, RegExp][] = [
       ['speed and duration', () => motion({ path, speed: 3, duration: 4 } as never), TypeError,
-        /^motion: give options\.speed \(3\) or options\.duration \(4\), not both: a speed sets the duration to length \/ speed$/],
+        /^motion: options\.duration and options\.speed cannot go together: give a profile and a duration, a speed \(the duration is length \/ speed\), or a plan$/],
       ['speed and profile', () => motion({ path, speed: 3, profile: uniform() } as never), TypeError,
-        /options\.speed means constant speed and takes no options\.profile; give a profile with options\.duration, got an object/],
-      ['speed 0', () => motion({ path, speed: 0 }), RangeError, /options\.speed must be more than 0 units per second, got 0/],
-      ['negative speed', () => motion({ path, speed: -1 }), RangeError, /more than 0 units per second, got -1/],
+        /^motion: options\.profile and options\.speed cannot go together/],
+      ['speed 0', () => motion({ path, speed: 0 }), RangeError, /^motion: options\.speed must be more than 0, got 0$/],
+      ['negative speed', () => motion({ path, speed: -1 }), RangeError, /options\.speed must be more than 0, got -1/],
       ['speed NaN', () => motion({ path, speed: NaN }), RangeError, /options\.speed must be a finite number, got NaN/],
       ['speed as text', () => motion({ path, speed: '3' as never }), TypeError, /options\.speed must be a number, got "3"/],
       ['a duration that overflows', () => motion({ path: arcLengthPath(polyline([[0, 0], [1e150, 0]])), speed: 1e-200 }), RangeError,
-        /the duration length \/ speed \(1e\+150 \/ 1e-200\) is not a finite number of seconds above 0/],
+        /^motion: the duration length \/ speed must be a finite number, got Infinity$/],
       ['neither profile nor speed', () => motion({ path } as never), TypeError,
-        /options\.profile must be a SpeedProfile with distance\(time\) and velocity\(time\), or give options\.speed or options\.plan, got undefined/],
+        /^motion: options\.profile must have distance\(time\) and velocity\(time\), got undefined$/],
       ['a loop word it does not know', () => motion({ path, speed: 1, loop: 'bounce' as never }), RangeError,
         /motion: options\.loop must be true, false, 'repeat' or 'pingpong', got "bounce"/],
       ['a loop of the wrong kind', () => segmentWiseMotion({ path, duration: 1, loop: 1 as never }), TypeError,
@@ -141,14 +141,15 @@ describe('motion({ path, plan })', () => {
     const other = arcLengthPath(polyline([[0, 0], [2, 0]]));
     const cases: [string, () => unknown, ErrorConstructor, RegExp][] = [
       ['with a duration', () => motion({ path, plan, duration: 2 } as never), TypeError,
-        /^motion: options\.plan carries its own profile and duration, so give it without options\.duration, got 2$/],
-      ['with a speed', () => motion({ path, plan, speed: 2 } as never), TypeError, /without options\.speed, got 2/],
+        /^motion: options\.duration and options\.plan cannot go together: give a profile and a duration, a speed \(the duration is length \/ speed\), or a plan$/],
+      ['with a speed', () => motion({ path, plan, speed: 2 } as never), TypeError, /^motion: options\.speed and options\.plan cannot go together/],
       ['another path', () => motion({ path: other, plan }), RangeError,
-        /^motion: options\.plan was made for another path; plan this path with curvatureLimited\(path, …\)$/],
+        /^motion: options\.plan was made for another path$/],
       ['not a plan', () => motion({ path, plan: { duration: 1 } as never }), TypeError,
-        /options\.plan must be a plan with distance\(time\), velocity\(time\) and duration \(from curvatureLimited\), got an object/],
+        /^motion: options\.plan must have distance\(time\) and velocity\(time\), got an object$/],
+      ['a plan without a duration', () => motion({ path, plan: { ...plan, duration: '1' as never } }), TypeError, /^motion: options\.plan\.duration must be a number, got "1"$/],
       ['a plan with no time', () => motion({ path, plan: { ...plan, duration: 0 } }), RangeError,
-        /options\.plan\.duration must be a finite number of seconds, more than 0 on a path with length, got 0/],
+        /^motion: the duration must be more than 0 seconds, got 0$/],
     ];
     for (const [what, f, kind, message] of cases) {
       expect(f, what).toThrow(kind);
