@@ -143,7 +143,13 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
     },
     limitAt(d: number): number {
       const x = checkDistance('limitAt', d);
-      for (const c of corners) if (Math.abs(c - x) <= 1e-12) return 0;
+      // The corners are in order: the nearest one by binary search.
+      let lo = 0, hi = corners.length;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (corners[mid]! < x) lo = mid + 1; else hi = mid;
+      }
+      for (const c of [corners[lo - 1], corners[lo]]) if (c !== undefined && Math.abs(c - x) <= 1e-12) return 0;
       return limitOf(path.curvatureAt(x));
     },
   };

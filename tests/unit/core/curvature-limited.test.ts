@@ -154,6 +154,15 @@ describe('curvatureLimited on closed forms', () => {
     }
     expect(plan.speedAt(5)).toBeCloseTo(Math.sqrt(10), 12); // the top of a triangle on each 10-unit side: √(2 · 1 · 5)
     expect(plan.duration).toBeCloseTo(3 * 2 * Math.sqrt(10), 10);
+    // A zigzag of 60 corners: 0 at each, and the straight limit just beside it.
+    const zigzag = arcLengthPath(polyline(Array.from({ length: 61 }, (_, i) => [i, i % 2])));
+    const z = curvatureLimited(zigzag, { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
+    for (let k = 1; k < 60; k++) {
+      const d = zigzag.segmentStarts[k]! * zigzag.length;
+      expect(z.limitAt(d)).toBe(0);
+      expect(z.speedAt(d)).toBeLessThan(1e-6);
+      expect(z.limitAt(d + 0.01)).toBe(5);
+    }
   });
 
   it('stops at a cusp, where κ is infinite', () => {
