@@ -55,7 +55,7 @@ async function boot(): Promise<void> {
   fadeMessages(store);
   for (const action of start.messages) store.dispatch(action);
   persist(store, storage);
-  const clock = startClock(store);
+  const clock = startClock(store, () => derive(store.getState().doc).duration);
   followFullscreen(store);
   if (wasPresenting()) store.dispatch({ type: 'presenter', on: true });
 

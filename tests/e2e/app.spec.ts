@@ -414,10 +414,10 @@ test('focus stays on the page when a control disables itself: the last Undo, Nex
   await page.keyboard.press('Enter');
   await expect(undo).toBeDisabled();
   await expect(page.getByRole('button', { name: 'Redo' })).toBeFocused();
-  await page.goto('/#lesson/8');
+  await page.goto('/#lesson/9');
   await page.getByRole('button', { name: 'Next', exact: true }).focus();
   await page.keyboard.press('Enter');
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 10 of 10');
   await expect(page.getByRole('button', { name: 'Previous', exact: true })).toBeFocused();
   await page.locator('#lesson-leave').focus();
   await page.keyboard.press('Enter');

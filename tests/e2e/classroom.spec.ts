@@ -2,7 +2,7 @@
 // 4-sample table, whose Watson visibly wobbles), a curve that fills the canvas, presenter mode, Watson facing
 // where he goes, and a click on the curve that reads its arc length. Screenshots go to reports/screenshots/.
 import type { Page } from '@playwright/test';
-import { arcLengthPath, catmullRom } from '../../src/core/index.js';
+import { arcLengthPath, catmullRom, curvatureLimited } from '../../src/core/index.js';
 import { LECTURE_KEYFRAMES } from '../fixtures/lecture.js';
 import { appState, dispatch, expect, manualClock, openFresh, ready, seek, shots, shown, test } from './support.js';
 
@@ -140,9 +140,9 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1], [1280, 72
     await expect(page.getByRole('region', { name: 'Controls' })).toBeHidden();
     await expect(page.getByRole('button', { name: 'Export JSON' })).toBeHidden();
     await page.screenshot({ path: `${shots}/presenter-${width}x${height}@${scale}.png` });
-    for (let n = 1; n <= 9; n++) {
+    for (let n = 1; n <= 10; n++) {
       await page.goto(`/#lesson/${n}`);
-      await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 9`);
+      await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
       const m = await page.evaluate(() => {
         const panel = document.querySelector<HTMLElement>('.lesson')!;
         const table = document.querySelector<HTMLElement>('.side-table .table-scroll');
@@ -190,4 +190,51 @@ test('the legend explains the ghost trails, the stats line agrees with the table
   await page.getByRole('combobox', { name: 'Preset' }).selectOption('loop');
   await expect(page.getByRole('combobox', { name: 'Preset' })).toHaveValue('loop');
   await expect(page.locator('#message')).toContainText('Loaded the preset "Closed loop"');
+});
+
+test('Slow in bends on the Lecture example: Watson stays under the limit at the tightest bend and reaches the top speed where the curve is straighter', async ({ page }) => {
+  await openFresh(page);
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('lecture');
+  await page.getByRole('combobox', { name: 'Speed profile' }).selectOption('curvatureLimited');
+  // The plan needs exact arc lengths: the method follows, and says so.
+  await expect(page.getByLabel('Method')).toHaveValue('exact');
+  await expect(page.locator('#message')).toContainText('Slow in bends plans on exact arc lengths');
+  await page.getByRole('spinbutton', { name: 'Speed' }).fill('1.2');
+  await page.getByRole('spinbutton', { name: 'Speed' }).press('Enter');
+  await page.getByRole('spinbutton', { name: 'Max lateral acceleration' }).fill('0.5');
+  await page.getByRole('spinbutton', { name: 'Max lateral acceleration' }).press('Enter');
+  await page.getByRole('spinbutton', { name: 'Max acceleration' }).fill('1');
+  await page.getByRole('spinbutton', { name: 'Max acceleration' }).press('Enter');
+  await expect(page.locator('#limit-legend')).toBeVisible();
+  await manualClock(page);
+  // Walk the playback; at each moment the true speed is at most the limit shown; find the tightest point.
+  const duration = await page.evaluate(() => window.__arcpace!.vm()!.playback.duration);
+  const readings: { speed: number; limit: number }[] = [];
+  for (let i = 1; i < 60; i++) {
+    await dispatch(page, { type: 'seek', time: (i / 60) * duration, duration });
+    await expect(page.locator('#time-out')).toHaveText(new RegExp(`^${((i / 60) * duration).toFixed(2)} s`));
+    readings.push({ speed: await shown(page, '#spd-speed'), limit: await shown(page, '#spd-limit') });
+  }
+  for (const r of readings) expect(r.speed).toBeLessThanOrEqual(r.limit + 1e-3);
+  const tightest = readings.reduce((a, b) => (b.limit < a.limit ? b : a));
+  expect(tightest.limit).toBeLessThan(0.6);
+  expect(tightest.speed).toBeLessThanOrEqual(tightest.limit + 1e-3);
+  // Where the limit is the top speed, he gets there.
+  expect(Math.max(...readings.map((r) => r.speed))).toBeCloseTo(1.2, 2);
+  await page.screenshot({ path: `${shots}/slow-in-bends.png` });
+});
+
+test('step 10, beyond the lecture: the tightest bend, its limit and the plan\'s duration, from the core', async ({ page }) => {
+  await page.goto('/#lesson/10');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 10 of 10');
+  // The largest curvature: a dense scan, and both sides of each keyframe (where κ may jump: Catmull-Rom is C¹).
+  let kMax = 0;
+  for (let i = 0; i <= 20000; i++) kMax = Math.max(kMax, lecturePath.curvatureAt(i / 20000));
+  for (const s of lecturePath.segmentStarts) kMax = Math.max(kMax, lecturePath.curvatureAt(s), lecturePath.curvatureAt(Math.max(0, s - 1e-12)));
+  const val = (k: string) => page.locator(`#lesson-text output[data-k="${k}"]`);
+  await expect.poll(async () => Number(await val('kappa-max').textContent())).toBeCloseTo(kMax, 3);
+  await expect.poll(async () => Number(await val('limit-at-bend').textContent())).toBeCloseTo(Math.sqrt(0.5 / kMax), 3);
+  await expect(val('constant-duration')).toHaveText((lecturePath.length / 1.2).toFixed(3));
+  const plan = curvatureLimited(lecturePath, { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 });
+  await expect(val('plan-duration')).toHaveText(plan.duration.toFixed(3));
 });

@@ -24,10 +24,10 @@ const lectureCurve = catmullRom(LECTURE_KEYFRAMES);
 
 async function open(page: Page, step: number) {
   await page.goto(`/#lesson/${step}`);
-  await expect(page.locator('#lesson-counter')).toHaveText(`Step ${step} of 9`);
+  await expect(page.locator('#lesson-counter')).toHaveText(`Step ${step} of 10`);
 }
 
-test('Previous / Next, the arrow keys and the URL walk all nine steps', async ({ page }) => {
+test('Previous / Next, the arrow keys and the URL walk all ten steps', async ({ page }) => {
   await page.goto('/');
   await ready(page);
   await page.getByRole('button', { name: 'Lesson', exact: true }).click();
@@ -35,24 +35,24 @@ test('Previous / Next, the arrow keys and the URL walk all nine steps', async ({
   await expect(page.getByRole('region', { name: 'Lesson' })).toBeVisible();
   await expect(page.getByRole('button', { name: 'Previous' })).toBeDisabled();
   const titles: string[] = [];
-  for (let n = 1; n <= 9; n++) {
-    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 9`);
+  for (let n = 1; n <= 10; n++) {
+    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
     await expect(page).toHaveURL(new RegExp(`#lesson/${n}$`));
     titles.push((await page.locator('#lesson-title').textContent())!);
     await page.screenshot({ path: `${shots}/lesson-${n}-1280x720.png` });
-    if (n < 9) await page.getByRole('button', { name: 'Next', exact: true }).click();
+    if (n < 10) await page.getByRole('button', { name: 'Next', exact: true }).click();
   }
   await expect(page.getByRole('button', { name: 'Next', exact: true })).toBeDisabled();
-  expect(new Set(titles).size).toBe(9);
+  expect(new Set(titles).size).toBe(10);
   // Arrow keys, with the focus on the page (not in an input).
   await page.locator('#lesson-title').click();
   await page.keyboard.press('ArrowLeft');
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 8 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 10');
   await page.keyboard.press('ArrowRight');
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 10 of 10');
   // The browser's Back button goes back a step.
   await page.goBack();
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 8 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 10');
   await page.setViewportSize({ width: 1920, height: 1080 });
   for (const n of [1, 3, 5, 6, 8]) {
     await open(page, n);
@@ -238,7 +238,7 @@ test('leaving the lesson brings back the user\'s own document, and its undo stil
   await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
   await expect.poll(() => page.evaluate(() => Object.keys(localStorage).some((k) => k.startsWith('arcpace.work.v2.') && localStorage.getItem(k)!.includes('[3,0.5]')))).toBe(true);
   await page.goto('/#lesson/4');
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 4 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 4 of 10');
   await page.keyboard.press('Escape');
   await page.getByRole('button', { name: 'Leave lesson' }).first().click();
   await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
@@ -247,7 +247,7 @@ test('leaving the lesson brings back the user\'s own document, and its undo stil
 test('on a 1280×720 or 1366×768 projector no step scrolls, and at 1024×768 none scrolls sideways', async ({ page }) => {
   for (const [width, height] of [[1280, 720], [1366, 768]] as const) {
     await page.setViewportSize({ width, height });
-    for (let n = 1; n <= 9; n++) {
+    for (let n = 1; n <= 10; n++) {
       await open(page, n);
       const overflow = await page.evaluate(() => {
         const panel = document.querySelector<HTMLElement>('.lesson')!;
@@ -266,7 +266,7 @@ test('on a 1280×720 or 1366×768 projector no step scrolls, and at 1024×768 no
   }
   // A 1024-pixel laptop stacks the table under the lesson and the curve: it may scroll down, never sideways.
   await page.setViewportSize({ width: 1024, height: 768 });
-  for (let n = 1; n <= 9; n++) {
+  for (let n = 1; n <= 10; n++) {
     await open(page, n);
     const sideways = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
     expect(sideways, `step ${n} at 1024×768 scrolls sideways`).toBeLessThanOrEqual(0);

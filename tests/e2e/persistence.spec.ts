@@ -175,15 +175,15 @@ test('choosing a preset during a lesson leaves the lesson and keeps the preset a
 test('Copy link in a lesson copies the step; an odd lesson address opens the nearest step and names it', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.goto('/#lesson/5');
-  await expect(page.locator('#lesson-counter')).toHaveText('Step 5 of 9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 5 of 10');
   await page.getByRole('button', { name: 'Copy link' }).click();
   await expect(page.locator('#message')).toContainText('it opens step 5 of the lesson');
   const link = await page.evaluate(() => navigator.clipboard.readText());
   expect(new URL(link).hash).toBe('#lesson/5');
   expect(new URL(link).search).toBe('');
-  for (const [hash, step] of [['#lesson/0', 1], ['#lesson/12', 9], ['#lesson/abc', 1]] as const) {
+  for (const [hash, step] of [['#lesson/0', 1], ['#lesson/12', 10], ['#lesson/abc', 1]] as const) {
     await page.goto(`/${hash}`);
-    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${step} of 9`);
+    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${step} of 10`);
     await expect(page).toHaveURL(new RegExp(`#lesson/${step}$`));
   }
 });

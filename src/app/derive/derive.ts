@@ -5,9 +5,9 @@
  * instead of being rebuilt.
  */
 import {
-  arcLengthPath, buildSampleTable, checkProfile, customProfile, keyframeTiming, motion, parabolicEase,
+  arcLengthPath, buildSampleTable, checkProfile, curvatureLimited, customProfile, keyframeTiming, motion, parabolicEase,
   rebuildSegments, segmentWiseMotion, sineEase, uniform, updateArcLengthPath,
-  type ArcLengthPath, type Curve, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
+  type ArcLengthPath, type Curve, type CurvatureLimitedPlan, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
 } from 'arcpace';
 import { buildCurve } from '../model/curve.js';
 import { evenTimes, type Doc, type Point } from '../model/doc.js';
@@ -33,6 +33,10 @@ export interface Geometry {
 export interface Derived extends Geometry {
   doc: Doc;
   profile: SpeedProfile;
+  /** Seconds of one playback: the Duration field's, or what the speed and the curve make it (constant speed, slow in bends). */
+  duration: number;
+  /** The slow-in-bends plan, when that is the profile. */
+  plan: CurvatureLimitedPlan | null;
   check: ProfileCheck;
   profileError: string | null;
   controlled: Motion;
@@ -100,21 +104,36 @@ function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): 
   return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full' };
 }
 
-export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array): { profile: SpeedProfile; error: string | null; timingHandles: Point[] } {
+export interface BuiltProfile {
+  profile: SpeedProfile;
+  error: string | null;
+  timingHandles: Point[];
+  duration: number;
+  plan: CurvatureLimitedPlan | null;
+}
+
+export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array): BuiltProfile {
   const p = doc.profile;
   const count = segmentStarts.length;
   const times = p.times.length === count ? p.times : evenTimes(count);
   const timingHandles = times.map((t, k) => [t, segmentStarts[k]!] as Point);
+  const plain = (profile: SpeedProfile): BuiltProfile => ({ profile, error: null, timingHandles, duration: doc.duration, plan: null });
   try {
     switch (p.kind) {
-      case 'uniform': return { profile: uniform(), error: null, timingHandles };
-      case 'parabolicEase': return { profile: parabolicEase(p.t1, p.t2), error: null, timingHandles };
-      case 'sineEase': return { profile: sineEase(p.t1, p.t2), error: null, timingHandles };
-      case 'custom': return { profile: customProfile(p.handles.map(([t, s]) => ({ t, s }))), error: null, timingHandles };
-      case 'keyframeTiming': return { profile: keyframeTiming(path, times), error: null, timingHandles };
+      case 'uniform': return plain(uniform());
+      case 'parabolicEase': return plain(parabolicEase(p.t1, p.t2));
+      case 'sineEase': return plain(sineEase(p.t1, p.t2));
+      case 'custom': return plain(customProfile(p.handles.map(([t, s]) => ({ t, s }))));
+      case 'keyframeTiming': return plain(keyframeTiming(path, times));
+      // Constant speed in units per second: the uniform profile, over length ÷ speed seconds.
+      case 'constantSpeed': return { ...plain(uniform()), duration: path.length > 0 ? path.length / p.speed : doc.duration };
+      case 'curvatureLimited': {
+        const plan = curvatureLimited(path, { maxSpeed: p.speed, maxLateralAcceleration: p.maxLateral, maxAcceleration: p.maxAccel });
+        return { profile: plan, error: null, timingHandles, duration: plan.duration > 0 ? plan.duration : doc.duration, plan };
+      }
     }
   } catch (e) {
-    return { profile: uniform(), error: `${(e as Error).message} — playing the uniform profile instead.`, timingHandles };
+    return { ...plain(uniform()), error: `${(e as Error).message} — playing the uniform profile instead.` };
   }
 }
 
@@ -133,19 +152,24 @@ export function createDerive(): DeriveFn {
     lastGeometry = { doc, geometry };
     const prev = last;
     // Only keyframe timing depends on the path; the other profiles (and their guideline check) survive a drag.
-    const reuseProfile = prev && prev.doc.profile === doc.profile && (doc.profile.kind !== 'keyframeTiming' || prev.path === geometry.path);
-    const built = reuseProfile ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles } : buildProfile(doc, geometry.path, geometry.segmentStarts);
+    const pathBound = doc.profile.kind === 'keyframeTiming' || doc.profile.kind === 'constantSpeed' || doc.profile.kind === 'curvatureLimited';
+    const reuseProfile = prev && prev.doc.profile === doc.profile && prev.doc.duration === doc.duration && (!pathBound || prev.path === geometry.path);
+    const built: BuiltProfile = reuseProfile
+      ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles, duration: prev.duration, plan: prev.plan }
+      : buildProfile(doc, geometry.path, geometry.segmentStarts);
     const check = reuseProfile ? prev.check : checkProfile(built.profile, { samples: 512 });
-    const sameMotion = reuseProfile && prev.path === geometry.path && prev.doc.duration === doc.duration && prev.doc.loop === doc.loop;
+    const sameMotion = reuseProfile && prev.path === geometry.path && prev.duration === built.duration && prev.doc.loop === doc.loop;
     const d: Derived = {
       ...geometry,
       doc,
       profile: built.profile,
+      duration: built.duration,
+      plan: built.plan,
       check,
       profileError: built.error,
       timingHandles: built.timingHandles,
-      controlled: sameMotion ? prev.controlled : motion({ path: geometry.path, profile: built.profile, duration: doc.duration, loop: doc.loop }),
-      segmentWise: sameMotion ? prev.segmentWise : segmentWiseMotion({ path: geometry.path, duration: doc.duration, loop: doc.loop }),
+      controlled: sameMotion ? prev.controlled : motion({ path: geometry.path, profile: built.profile, duration: built.duration, loop: doc.loop }),
+      segmentWise: sameMotion ? prev.segmentWise : segmentWiseMotion({ path: geometry.path, duration: built.duration, loop: doc.loop }),
     };
     last = d;
     return d;

@@ -48,7 +48,7 @@ export function cssExport(d: Derived, steps = 100, width = 800): CssExport {
   }
   const iterations = doc.loop ? 'infinite' : '1';
   const title = doc.title.replace(/\*\//g, '* /');
-  const css = `/* arcpace: "${title}", the speed-controlled motion as CSS (${path.method} method, ${doc.profile.kind} profile, ${n(doc.duration, 3)} s).
+  const css = `/* arcpace: "${title}", the speed-controlled motion as CSS (${path.method} method, ${doc.profile.kind} profile, ${n(d.duration, 3)} s).
    Curve units to pixels: x' = (x - ${n(v.xmin)}) * ${n(scale)}, y' = (${n(v.ymax)} - y) * ${n(scale)}; the stage is ${width} x ${height} px.
    .arcpace-along moves along the curve with offset-path, its easing the profile s(time) as a linear() function;
    .arcpace-translate is the same motion as @keyframes of translate positions, with linear timing. */
@@ -64,7 +64,7 @@ export function cssExport(d: Derived, steps = 100, width = 800): CssExport {
   offset-path: path("M ${pts.join(' L ')}");
   offset-rotate: 0deg;
   animation-name: arcpace-along;
-  animation-duration: ${n(doc.duration, 3)}s;
+  animation-duration: ${n(d.duration, 3)}s;
   animation-timing-function: ${easing};
   animation-iteration-count: ${iterations};
   animation-fill-mode: both;
@@ -78,7 +78,7 @@ export function cssExport(d: Derived, steps = 100, width = 800): CssExport {
   left: 0;
   top: 0;
   animation-name: arcpace-translate;
-  animation-duration: ${n(doc.duration, 3)}s;
+  animation-duration: ${n(d.duration, 3)}s;
   animation-timing-function: linear;
   animation-iteration-count: ${iterations};
   animation-fill-mode: both;

@@ -36,7 +36,7 @@ export function segmentWiseFacts(d: Derived): SegmentWiseFacts {
   const known = cache.get(d.segmentWise);
   if (known) return known;
   const N = d.curve.segmentCount;
-  const duration = d.doc.duration;
+  const duration = d.duration;
   const perSegment = duration / N;
   const lengths = Array.from({ length: N }, (_, k) => (d.segmentStarts[k + 1]! - d.segmentStarts[k]!) * d.path.length);
   const averages = lengths.map((l) => l / perSegment);
@@ -94,4 +94,44 @@ export function controlledFacts(d: Derived): SteadyFacts {
 /** The speed-controlled Watson's true speed at `time`, and the profile's planned speed there. */
 export function controlledAt(d: Derived, time: number): { actual: number; planned: number } {
   return { actual: controlledSpeed(d, time), planned: d.controlled.speedAt(time) };
+}
+
+export interface Bend {
+  /** The largest curvature on the curve, and where: normalized arc length s. */
+  kappa: number;
+  s: number;
+}
+
+const bends = new WeakMap<object, Bend>();
+
+/**
+ * The tightest bend: the largest curvature κ along the path, found by a scan of 2000 equal steps of s and of
+ * both sides of every keyframe, and a golden-section search around the largest. A corner or cusp (κ
+ * infinite) is reported as such.
+ */
+export function tightestBend(d: Derived): Bend {
+  const known = bends.get(d.path);
+  if (known) return known;
+  const n = 2000;
+  let best = 0, at = 0;
+  const probe = (s: number) => {
+    const k = d.path.curvatureAt(s);
+    if (k > best) { best = k; at = s; }
+  };
+  for (let i = 0; i <= n; i++) probe(i / n);
+  // Curvature may jump at a keyframe (the curve is C¹, not C²): the largest can be at one of its two sides.
+  for (const s of d.segmentStarts) { probe(s); probe(Math.max(0, s - 1e-12)); }
+  if (Number.isFinite(best)) {
+    let lo = Math.max(0, at - 1 / n), hi = Math.min(1, at + 1 / n);
+    const g = (Math.sqrt(5) - 1) / 2;
+    for (let i = 0; i < 60; i++) {
+      const a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+      if (d.path.curvatureAt(a) > d.path.curvatureAt(b)) hi = b; else lo = a;
+    }
+    const s = 0.5 * (lo + hi), k = d.path.curvatureAt(s);
+    if (k > best) { best = k; at = s; }
+  }
+  const bend = { kappa: best, s: at };
+  bends.set(d.path, bend);
+  return bend;
 }

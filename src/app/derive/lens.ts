@@ -112,7 +112,7 @@ export function lens(d: Derived): Lens {
   // (the exact sAt of where the method puts Watson; a straight line between frames would cut every bend and
   // report a ripple that is not there).
   // 60 frames a second, at least 240 and at most 3600 (a 600-second playback would be 36 000 lookups).
-  const frames = Math.min(3600, Math.max(240, Math.round(d.doc.duration * 60)));
+  const frames = Math.min(3600, Math.max(240, Math.round(d.duration * 60)));
   // Method 1's distance along its chords at s is s × the chords' total, by construction: it keeps an even
   // speed (off the curve, which its position error shows).
   const along = d.path.method === 'lerp'

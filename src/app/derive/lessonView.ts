@@ -20,7 +20,7 @@ export interface ButtonLook { label: string; pressed?: boolean; disabled?: boole
 
 export type ControlLook =
   | { kind: 'buttons'; label: string; buttons: ButtonLook[] }
-  | { kind: 'slider'; id: string; label: string; min: number; max: number; value: number };
+  | { kind: 'slider'; id: string; label: string; min: number; max: number; step?: number; value: number };
 
 export interface LessonView {
   step: number;

@@ -9,6 +9,7 @@ import { bezierLayout, keyLetter } from '../model/doc.js';
 import type { CurveOverlay } from './lessonView.js';
 import type { Derived } from './derive.js';
 import type { Frame } from './frame.js';
+import { viridis } from './lens.js';
 
 export interface Tick { x: number; y: number; nx: number; ny: number; major: boolean }
 export interface TrailMark { x: number; y: number; past: boolean }
@@ -52,6 +53,35 @@ export interface CurveScene {
   labels: Label[];
   sprites: Sprite[];
   lens: { points: Float64Array; colors: string[] } | null;
+  /** Slow in bends: the curve coloured by its speed limit (dark: slow), and the limit's range. */
+  limits: { points: Float64Array; colors: string[]; lo: number; hi: number } | null;
+}
+
+const limitCache = new WeakMap<object, NonNullable<CurveScene['limits']>>();
+
+/** The curve at 600 equal steps of s, each piece coloured by the plan's speed limit there (viridis). */
+function limitsOf(d: Derived): CurveScene['limits'] {
+  const plan = d.plan;
+  if (!plan) return null;
+  const known = limitCache.get(plan);
+  if (known) return known;
+  const n = 600;
+  const points = new Float64Array(2 * (n + 1));
+  const limit = new Float64Array(n + 1);
+  const p = [0, 0];
+  for (let i = 0; i <= n; i++) {
+    d.path.pointAt(i / n, p);
+    points[2 * i] = p[0]!; points[2 * i + 1] = p[1]!;
+    limit[i] = plan.limitAt((i / n) * d.path.length);
+  }
+  const hi = plan.limits.maxSpeed;
+  let lo = hi;
+  for (const v of limit) lo = Math.min(lo, v);
+  const colors: string[] = [];
+  for (let i = 0; i < n; i++) colors.push(viridis(Math.min(limit[i]!, limit[i + 1]!) / hi));
+  const made = { points, colors, lo, hi };
+  limitCache.set(plan, made);
+  return made;
 }
 
 export const TRAIL_STEPS = 24;
@@ -115,7 +145,7 @@ function heading(d: Derived, m: Motion, time: number): number {
   const v = d.curve.derivative(at.segment, at.t);
   if (v[0] === 0 && v[1] === 0) {
     // Standing still at a cusp or a coincident keyframe: face along the chord a little further on.
-    const a = m.pointAt(time), b = m.pointAt(Math.min(d.doc.duration, time + d.doc.duration * 1e-3));
+    const a = m.pointAt(time), b = m.pointAt(Math.min(d.duration, time + d.duration * 1e-3));
     return Math.atan2(b[1]! - a[1]!, b[0]! - a[0]!);
   }
   return Math.atan2(v[1]!, v[0]!);
@@ -141,7 +171,7 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
   const stride = Math.max(1, Math.ceil(rows / 3000));
   // The dots shrink as they crowd and are left out below 3 px apart (unless a step is about the samples).
   const spacing = (Math.max(table.totalLength, d.path.length) * frame.scale * stride) / Math.max(1, rows);
-  const duration = d.doc.duration;
+  const duration = d.duration;
   const t = Math.min(time, duration * (1 - 1e-9));
   const movers = ov.watsons === 'none' ? [] : ov.watsons === 'segment' ? ['segment' as const] : ['segment' as const, 'speed' as const];
   const motionOf = (k: 'segment' | 'speed') => (k === 'segment' ? d.segmentWise : d.controlled);
@@ -174,6 +204,7 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
     labels: labelsOf(d),
     sprites,
     lens,
+    limits: limitsOf(d),
   };
 }
 

@@ -15,7 +15,7 @@ import type { Derived } from './derive.js';
 
 /** The normalized playback time τ of `time` seconds (wrapped when looping, clamped otherwise). */
 export function normalizedTime(d: Derived, time: number): number {
-  const dur = d.doc.duration;
+  const dur = d.duration;
   if (d.doc.loop) {
     const r = time % dur;
     return (r < 0 ? r + dur : r) / dur;
@@ -53,7 +53,7 @@ export function controlledSpeed(d: Derived, time: number): number {
   const tau = normalizedTime(d, time);
   const s = d.controlled.sAt(time);
   const v = d.profile.velocity(tau);
-  return (positionRate(d, s) * Math.max(0, v)) / d.doc.duration;
+  return (positionRate(d, s) * Math.max(0, v)) / d.duration;
 }
 
 /** The segment-wise Watson's true speed at `time` seconds: the analytic |C′(t)|·N / duration. */
@@ -66,7 +66,12 @@ export function plannedSpeed(d: Derived, time: number): number {
   return d.controlled.speedAt(time);
 }
 
-export interface SpeedSeries { segmentWise: Float64Array; controlled: Float64Array }
+export interface SpeedSeries {
+  segmentWise: Float64Array;
+  controlled: Float64Array;
+  /** Slow in bends: the speed limit where the speed-controlled Watson is, min(v_max, √(a_lat / κ)). */
+  limit: Float64Array | null;
+}
 
 const series = new WeakMap<Derived['controlled'], SpeedSeries>();
 
@@ -74,13 +79,15 @@ const series = new WeakMap<Derived['controlled'], SpeedSeries>();
 export function speedSeries(d: Derived, count = 480): SpeedSeries {
   const known = series.get(d.controlled);
   if (known && known.controlled.length === count + 1) return known;
-  const out = { segmentWise: new Float64Array(count + 1), controlled: new Float64Array(count + 1) };
-  const dur = d.doc.duration;
+  const plan = d.plan;
+  const out: SpeedSeries = { segmentWise: new Float64Array(count + 1), controlled: new Float64Array(count + 1), limit: plan ? new Float64Array(count + 1) : null };
+  const dur = d.duration;
   for (let i = 0; i <= count; i++) {
     // The last sample just before the end, where playback is still under way.
     const time = Math.min((i / count) * dur, dur * (1 - 1e-9));
     out.segmentWise[i] = segmentWiseSpeed(d, time);
     out.controlled[i] = controlledSpeed(d, time);
+    if (plan && out.limit) out.limit[i] = plan.limitAt(d.controlled.distanceAt(time));
   }
   series.set(d.controlled, out);
   return out;

@@ -3,7 +3,7 @@
  * sizes. The views only put these on the page.
  */
 import { locate, paramAt, pointAtLerp, type SampleTable } from 'arcpace';
-import { keyLetter, maxSamplesPerSegment, type Doc } from '../model/doc.js';
+import { keyLetter, maxSamplesPerSegment, timedByCurve, type Doc } from '../model/doc.js';
 import { presetOf } from '../model/presets.js';
 import type { AppState, Message } from '../model/session.js';
 import type { LessonView } from './lessonView.js';
@@ -95,6 +95,8 @@ export interface ViewModel {
     curveType: string; ends: string; endsDisabled: boolean; closed: boolean; closedDisabled: boolean;
     spp: string; sppMax: number; sppSlider: string; segmentEnds: boolean; method: string; profileKind: string;
     lensOn: boolean; notice: string; stats: string;
+    /** The physical profiles' fields: none, the speed alone (constant speed), or the speed and its limits. */
+    physical: 'none' | 'speed' | 'limits'; speed: string; maxLateral: string; maxAccel: string;
   };
   keyframes: KeyRow[];
   frame: Frame;
@@ -103,8 +105,10 @@ export interface ViewModel {
   dense: boolean;
   legend: { ticks: boolean; segment: boolean; speed: boolean };
   lens: LensView | null;
-  playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean };
-  readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string } };
+  playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean; durationFixed: boolean };
+  readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string; limit: string | null } };
+  /** Slow in bends: the limit's range for the curve's colours (their legend). */
+  limitLegend: { lo: string; hi: string; ramp: string } | null;
   speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string };
   profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
   lookup: { value: string; follow: boolean; steps: string[]; picked: string | null };
@@ -112,6 +116,7 @@ export interface ViewModel {
 }
 
 const ROUND = (v: number) => String(Number(v.toFixed(4)));
+const rampOf = () => `linear-gradient(to right, ${VIRIDIS.map(([r, g, b]) => `rgb(${r}, ${g}, ${b})`).join(', ')})`;
 
 export function profileHandleSpecs(d: Derived): ProfileHandleSpec[] {
   const p = d.doc.profile;
@@ -154,6 +159,10 @@ function formula(d: Derived, t: number): string {
     case 'uniform': return `Uniform: s(t) = t, v(t) = 1; ${now}`;
     case 'custom': return `Custom: a piecewise cubic through the ${p.handles.length} handles that never overshoots them (double-click the plot to add one); ${now}`;
     case 'keyframeTiming': return `Keyframe timing: keyframe k is reached at its handle's time; ${now}`;
+    case 'constantSpeed': return `Constant speed: ${fmt(p.speed, 3)} units/s, so the whole curve (${fmt(d.path.length, 4)}) takes ${fmt(d.duration, 3)} s; ${now}`;
+    case 'curvatureLimited': return d.plan
+      ? `Slow in bends: at most ${fmt(p.speed, 3)} units/s, v²κ ≤ ${fmt(p.maxLateral, 3)}, |dv/dt| ≤ ${fmt(p.maxAccel, 3)}: the fastest such motion takes ${fmt(d.duration, 3)} s (${fmt(d.path.length / p.speed, 3)} s at the top speed throughout); ${now}`
+      : `Slow in bends could not be planned; ${now}`;
   }
 }
 
@@ -186,7 +195,7 @@ function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView
   const base = {
     max: sci(L.maxError), maxValue: L.maxError, rel: sci(L.relative), mean: sci(L.meanError), ripple: fmt(100 * L.ripple, 3),
     rippleNote: `(uniform profile, ${L.frames} equal time steps)`, rippleFor: `${d.doc.method} ${d.doc.samplesPerSegment}`,
-    legendHi: sci(L.maxError), ramp: `linear-gradient(to right, ${VIRIDIS.map(([r, g, b]) => `rgb(${r}, ${g}, ${b})`).join(', ')})`,
+    legendHi: sci(L.maxError), ramp: rampOf(),
   };
   // The search builds many tables: not while a drag is under way.
   if (dragging) return { ...base, needed: '…', neededFor: '', neededError: '', neededErrorValue: NaN, apply: null };
@@ -202,7 +211,10 @@ function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView
 }
 
 const METHOD_LABEL = { lerp: 'Method 1', spline: 'Method 2', exact: 'the exact method' } as const;
-const PROFILE_LABEL = { uniform: 'uniform', parabolicEase: 'parabolic ease', sineEase: 'sine ease', custom: 'custom', keyframeTiming: 'keyframe timing' } as const;
+const PROFILE_LABEL = {
+  uniform: 'uniform', parabolicEase: 'parabolic ease', sineEase: 'sine ease', custom: 'custom', keyframeTiming: 'keyframe timing',
+  constantSpeed: 'constant speed', curvatureLimited: 'slow-in-bends',
+} as const;
 
 /** What the speed plot shows, in words that are true for this curve: each Watson's true speed. */
 export function speedCaption(d: Derived): { segmentWise: string; controlled: string } {
@@ -226,8 +238,8 @@ export function speedCaption(d: Derived): { segmentWise: string; controlled: str
 export function viewModel(state: AppState, d: Derived, lessonV: LessonView | null, sizes: Sizes): ViewModel {
   const doc = state.doc;
   const session = state.session;
-  const time = Math.min(session.time, doc.duration);
-  const playT = Math.min(time, doc.duration * (1 - 1e-9));
+  const time = Math.min(session.time, d.duration);
+  const playT = Math.min(time, d.duration * (1 - 1e-9));
   const lookupS = doc.lookup ?? d.controlled.sAt(playT);
   const frame = curveFrame(doc.view, sizes.curve.width, sizes.curve.height);
   const L = session.lens.on && !lessonV ? lens(d) : null;
@@ -252,7 +264,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   });
 
   const pf = profilePlotFrame(d, sizes.profile.width, sizes.profile.height);
-  const tf = Math.min(1, time / doc.duration);
+  const tf = Math.min(1, time / d.duration);
   const profileHandles: Handle[] = profileHandleSpecs(d).map((h, i) => ({
     name: h.name, x: pf.x(h.t), y: pf.y(h.s), kind: 'profile', index: i, title: `${h.name}: t = ${fmt(h.t, 3)}, s = ${fmt(h.s, 3)}`,
     selected: false, disabled: !!h.fixed, cls: h.cls,
@@ -300,6 +312,8 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       method: doc.method,
       profileKind: doc.profile.kind,
       lensOn: session.lens.on,
+      physical: doc.profile.kind === 'constantSpeed' ? 'speed' : doc.profile.kind === 'curvatureLimited' ? 'limits' : 'none',
+      speed: String(doc.profile.speed), maxLateral: String(doc.profile.maxLateral), maxAccel: String(doc.profile.maxAccel),
       notice: [d.notice, d.profileError].filter(Boolean).join(' '),
       // The rows of the table on screen; the path's own table, which keeps every segment's end, only when it differs.
       stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== d.pathTable.rows ? ` (the path looks up ${d.pathTable.rows}, with segment ends)` : ''} · length ${lengthNote}`,
@@ -315,13 +329,18 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     legend: drawn,
     lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
     playback: {
-      playing: session.playing, time, duration: doc.duration, loop: doc.loop,
-      timeText: `${time.toFixed(2)} s / ${doc.duration.toFixed(2)} s`, durationText: String(doc.duration),
+      playing: session.playing, time, duration: d.duration, loop: doc.loop,
+      timeText: `${time.toFixed(2)} s / ${d.duration.toFixed(2)} s`, durationText: timedByCurve(doc.profile.kind) ? d.duration.toFixed(3) : String(doc.duration),
+      durationFixed: timedByCurve(doc.profile.kind),
     },
     readouts: {
       seg: { segment: String(a.segment), t: fmt(a.t, 3), speed: fmt(segmentWiseSpeed(d, playT), 3) },
-      spd: { segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(plannedSpeed(d, playT), 3) },
+      spd: {
+        segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(plannedSpeed(d, playT), 3),
+        limit: d.plan ? fmt(d.plan.limitAt(d.controlled.distanceAt(playT)), 3) : null,
+      },
     },
+    limitLegend: scene.limits ? { lo: fmt(scene.limits.lo, 2), hi: fmt(scene.limits.hi, 2), ramp: rampOf() } : null,
     speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d) },
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
     lookup: {

@@ -55,6 +55,9 @@ export function mountControls(ctx: AppContext): void {
   on('method', 'change', (el) => ({ type: 'method', value: el.value as Method }));
   on('profile-kind', 'change', (el) => ({ type: 'profileKind', value: el.value as ProfileKind }));
   field('duration', 'duration');
+  field('profile-speed', 'speed');
+  field('max-lateral', 'maxLateral');
+  field('max-accel', 'maxAccel');
   on('loop', 'change', (el) => ({ type: 'loop', value: el.checked }));
   // The lookup follows what is typed, live; when the field is left or Enter is pressed it shows the s in use.
   on('lookup-s', 'input', (el) => (el.value.trim() !== '' && Number.isFinite(Number(el.value)) ? { type: 'lookup', value: Number(el.value) } : null));
@@ -63,10 +66,11 @@ export function mountControls(ctx: AppContext): void {
     if (el.checked) return { type: 'lookup', value: null };
     const s = store.getState();
     const d = ctx.derive(s.doc);
-    return { type: 'lookup', value: Number(d.controlled.sAt(Math.min(s.session.time, s.doc.duration * (1 - 1e-9))).toFixed(4)) };
+    return { type: 'lookup', value: Number(d.controlled.sAt(Math.min(s.session.time, d.duration * (1 - 1e-9))).toFixed(4)) };
   });
-  on('time', 'input', (el) => ({ type: 'seek', time: Number(el.value) }));
-  on('play', 'click', () => ({ type: 'togglePlay' }));
+  const duration = () => ctx.derive(store.getState().doc).duration;
+  on('time', 'input', (el) => ({ type: 'seek', time: Number(el.value), duration: duration() }));
+  on('play', 'click', () => ({ type: 'togglePlay', duration: duration() }));
   on('restart', 'click', () => ({ type: 'restart' }));
   on('undo', 'click', () => ({ type: 'undo' }));
   on('redo', 'click', () => ({ type: 'redo' }));

@@ -17,7 +17,7 @@ export function mountShortcuts(ctx: AppContext): void {
       store.dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
     } else if (e.key === ' ' && !target.closest('input:not([type=range]), select, textarea, button, a, [contenteditable]')) {
       e.preventDefault();
-      store.dispatch({ type: 'togglePlay' });
+      store.dispatch({ type: 'togglePlay', duration: ctx.derive(store.getState().doc).duration });
     } else if ((e.key === 'p' || e.key === 'P') && !e.ctrlKey && !e.metaKey && !e.altKey && !target.closest('input, select, textarea, [contenteditable]')) {
       e.preventDefault();
       store.dispatch({ type: 'presenter', on: !store.getState().session.presenter });

@@ -12,12 +12,12 @@ export function lessonControls(state: AppState, d: Derived): LessonControl[] {
   const l = state.lesson;
   if (!l) return [];
   const step = STEPS[l.step - 1]!;
-  return step.controls?.(d, { time: Math.min(1, state.session.time / d.doc.duration), rows: Math.min(l.rows, d.table.rows) }) ?? [];
+  return step.controls?.(d, { time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows) }) ?? [];
 }
 
 /** How a control looks, without what it does. */
 const look = (c: LessonControl): ControlLook => (c.kind === 'slider'
-  ? { kind: 'slider', id: c.id, label: c.label, min: c.min, max: c.max, value: c.value }
+  ? { kind: 'slider', id: c.id, label: c.label, min: c.min, max: c.max, value: c.value, ...(c.step !== undefined ? { step: c.step } : {}) }
   : { kind: 'buttons', label: c.label, buttons: c.buttons.map(({ action: _, ...b }) => b) });
 
 export function lessonView(state: AppState, d: Derived): LessonView | null {
@@ -25,7 +25,7 @@ export function lessonView(state: AppState, d: Derived): LessonView | null {
   if (!l) return null;
   const step = STEPS[l.step - 1]!;
   const rows = Math.min(l.rows, d.table.rows);
-  const ctx = { time: Math.min(1, state.session.time / d.doc.duration), rows };
+  const ctx = { time: Math.min(1, state.session.time / d.duration), rows };
   return {
     step: l.step,
     count: STEP_COUNT,

@@ -8,7 +8,7 @@ import {
   locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
-import { controlledFacts, segmentWiseFacts, type SegmentWiseFacts } from '../derive/facts.js';
+import { controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
 import { fmt, fmtPoint, sci } from '../derive/format.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
@@ -30,7 +30,7 @@ export type { CurveOverlay };
 
 export type LessonControl =
   | { kind: 'buttons'; label: string; buttons: LessonButton[] }
-  | { kind: 'slider'; id: string; label: string; min: number; max: number; value: number; toAction: (value: number) => Action };
+  | { kind: 'slider'; id: string; label: string; min: number; max: number; step?: number; value: number; toAction: (value: number) => Action };
 
 export interface LessonStep {
   slug: string;
@@ -379,8 +379,8 @@ export const STEPS: readonly LessonStep[] = [
       const c = controlledFacts(d);
       const v = c.mean;
       return [
-        { p: ['Both Watsons cover the whole curve in ', fmt(d.doc.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
-        { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.doc.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] },
+        { p: ['Both Watsons cover the whole curve in ', fmt(d.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
+        { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] },
         { note: ['Press Play and watch the two ghost trails: the green circles are evenly spaced, the orange squares are not. The speed plot shows one flat line (speed-controlled) and one that ', segmentWiseFacts(d).jumps ? 'jumps at the keyframes' : 'rises and falls within each segment, with no jump at the keyframes', ' (segment-wise).'] },
       ];
     },
@@ -447,6 +447,8 @@ export const STEPS: readonly LessonStep[] = [
         sineEase: `Sine ease (t1 = ${fmt(p.t1, 2)}, t2 = ${fmt(p.t2, 2)}): like the parabolic ease, with the velocity ramps shaped by a quarter sine, so the acceleration starts and ends smoothly.`,
         custom: `Custom: a piecewise cubic through the ${p.handles.length} handles you drag (double-click the plot to add one) that never overshoots them (Fritsch–Carlson): it goes down where they go down, and jumps where two share a time.`,
         keyframeTiming: 'Keyframe timing: arrive at each keyframe at its handle\'s time; in between, the distance follows a piecewise cubic that never overshoots the handles.',
+        constantSpeed: `Constant speed: ${fmt(p.speed, 3)} units per second, the whole way.`,
+        curvatureLimited: 'Slow in bends: as fast as the limits on speed, lateral and forward acceleration allow (the next step).',
       }[p.kind];
       const c = d.check;
       const mark = (ok: boolean) => (ok ? 'yes' : 'NO');
@@ -455,6 +457,43 @@ export const STEPS: readonly LessonStep[] = [
         { p: ['The lecture\'s guidelines for a profile: monotonic (never goes back): ', K('monotonic', mark(c.monotonic)), '; continuous (no teleporting): ', K('continuous', mark(c.continuous)), '; normalized (starts at 0, ends at 1): ', K('normalized', mark(c.normalized)), '.'] },
         ...(c.problems.length ? c.problems.map((m): Block => ({ note: [K('problem', m)] })) : [{ note: ['All three hold: Watson moves forward, without jumps, from the start to the end.'] } as Block]),
         { note: ['Try each button, press Play, and watch what Watson does.'] },
+      ];
+    },
+  },
+  {
+    slug: 'speed-limits',
+    title: 'Beyond the lecture: speed limits from curvature',
+    show: 'playback',
+    doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'curvatureLimited' }; }),
+    overlay: { ...FULL, lookup: false },
+    controls: (d) => [
+      {
+        kind: 'slider', id: 'lesson-lateral', label: 'Max lateral acceleration', min: 0.05, max: 3, step: 0.05, value: d.doc.profile.maxLateral,
+        toAction: (value) => ({ type: 'field', field: 'maxLateral', text: String(value) }),
+      },
+    ],
+    text(d) {
+      const p = d.doc.profile;
+      const bend = tightestBend(d);
+      const limit = Math.min(p.speed, Math.sqrt(p.maxLateral / bend.kappa));
+      const atTop = d.path.length / p.speed;
+      const blocks: Block[] = [
+        { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
+        {
+          caption: 'the plan, with w = v²',
+          lines: [
+            ['v(s) ≤ min(v_max, √(a_lat / κ(s)))', '   the limit at each point'],
+            ['v² ≤ v_prev² + 2·a_acc·Δs', '   forward: it cannot speed up faster'],
+            ['v² ≤ v_next² + 2·a_dec·Δs', '   backward: it must brake in time'],
+          ],
+        },
+      ];
+      if (!d.plan) return [...blocks, { note: [d.profileError ?? 'This profile needs the exact method.'] }];
+      return [
+        ...blocks,
+        { p: ['The tightest bend of this curve has κ = ', K('kappa-max', fmt(bend.kappa, 4)), ' (radius ', fmt(1 / bend.kappa, 4), ') at s = ', fmt(bend.s, 3), ': there √(a_lat / κ) = √(', fmt(p.maxLateral, 3), ' / ', fmt(bend.kappa, 4), ') = ', K('limit-at-bend', fmt(limit, 4)), ' units/s, under the top speed ', fmt(p.speed, 3), '.'] },
+        { p: ['Planned so, from rest to rest, the curve takes ', K('plan-duration', fmt(d.duration, 3)), ' s; at the top speed all the way it would take ', K('constant-duration', fmt(atTop, 3)), ' s.'] },
+        { note: ['The curve is coloured by its speed limit (dark: slow). In the speed plot the dashed line is the limit where Watson is: his speed stays under it, so he brakes before the bend and speeds up after it. Move the slider to change a_lat.'] },
       ];
     },
   },

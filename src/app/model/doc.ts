@@ -9,7 +9,7 @@ export const CURVE_TYPES = ['catmullRom', 'centripetal', 'chordal', 'hermite', '
 export type CurveType = (typeof CURVE_TYPES)[number];
 
 /** Speed profiles, named as the core names them. */
-export const PROFILE_KINDS = ['uniform', 'parabolicEase', 'sineEase', 'custom', 'keyframeTiming'] as const;
+export const PROFILE_KINDS = ['uniform', 'parabolicEase', 'sineEase', 'custom', 'keyframeTiming', 'constantSpeed', 'curvatureLimited'] as const;
 export type ProfileKind = (typeof PROFILE_KINDS)[number];
 /** Names an earlier version of the app saved, read as today's. */
 export const OLD_PROFILE_KINDS: Readonly<Record<string, ProfileKind>> = { parabolic: 'parabolicEase', sine: 'sineEase', keyframes: 'keyframeTiming' };
@@ -37,7 +37,14 @@ export interface Doc {
   samplesPerSegment: number;
   segmentEnds: boolean;
   method: Method;
-  profile: { kind: ProfileKind; t1: number; t2: number; handles: Point[]; times: number[] };
+  profile: {
+    kind: ProfileKind; t1: number; t2: number; handles: Point[]; times: number[];
+    /** Constant speed and Slow in bends: the (top) speed, in curve units per second. */
+    speed: number;
+    /** Slow in bends: the largest lateral acceleration v²κ, and the largest speeding up or slowing down, units/s². */
+    maxLateral: number;
+    maxAccel: number;
+  };
   /** Seconds for the whole curve. */
   duration: number;
   loop: boolean;
@@ -59,7 +66,16 @@ export const LIMITS = {
   rows: 200_000,
   graphSegments: 512,
   graphX: 1000,
+  /** Speeds and accelerations of the physical profiles, in curve units per second (squared). */
+  speedMin: 1e-3,
+  speed: 1e6,
 } as const;
+
+/** The physical profiles' settings a new document (or an older one, without them) gets. */
+export const PHYSICAL_DEFAULTS = { speed: 1.2, maxLateral: 0.5, maxAccel: 1 } as const;
+
+/** Profiles whose duration comes from the curve and a speed, not from the Duration field. */
+export const timedByCurve = (kind: ProfileKind): boolean => kind === 'constantSpeed' || kind === 'curvatureLimited';
 
 /**
  * The most samples per segment a document of `keyframeCount` keyframes may use: its path table, at most

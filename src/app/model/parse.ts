@@ -9,7 +9,7 @@
  * base64url JSON, still open.
  */
 import {
-  CURVE_TYPES, ENDS, GRAPH_FNS, LIMITS, METHODS, OLD_PROFILE_KINDS, PROFILE_KINDS, defaultTangents, evenTimes,
+  CURVE_TYPES, ENDS, GRAPH_FNS, LIMITS, METHODS, OLD_PROFILE_KINDS, PHYSICAL_DEFAULTS, PROFILE_KINDS, defaultTangents, evenTimes,
   graphKeyframes, maxSamplesPerSegment, sanitizeView, timeCount, type Doc, type Point,
 } from './doc.js';
 import { PRESETS, PRESET_NAMES } from './presets.js';
@@ -116,6 +116,11 @@ function validate(input: unknown): { doc: Doc; note: string | null } {
   });
   if (!Array.isArray(p.times)) fail(`The keyframe times must be a list of numbers, but the document has ${describe(p.times)}.`);
   const times = (p.times as unknown[]).map((t, i) => num(t, `The time of keyframe ${i}`, 0, 1));
+  // Settings of the physical profiles, which documents from before them do not have.
+  const physical = (v: unknown, what: string, fallback: number) => (v === undefined ? fallback : num(v, what, LIMITS.speedMin, LIMITS.speed));
+  const speed = physical(p.speed, 'The speed (units per second)', PHYSICAL_DEFAULTS.speed);
+  const maxLateral = physical(p.maxLateral, 'The largest lateral acceleration', PHYSICAL_DEFAULTS.maxLateral);
+  const maxAccel = physical(p.maxAccel, 'The largest acceleration', PHYSICAL_DEFAULTS.maxAccel);
   const v = group(d.view, 'view');
   const raw = {
     xmin: coordView(v.xmin, 'left'), xmax: coordView(v.xmax, 'right'), ymin: coordView(v.ymin, 'bottom'), ymax: coordView(v.ymax, 'top'),
@@ -133,7 +138,7 @@ function validate(input: unknown): { doc: Doc; note: string | null } {
     samplesPerSegment: spp,
     segmentEnds: bool(d.segmentEnds, 'Segment ends'),
     method: oneOf(d.method, 'The method', METHODS),
-    profile: { kind, t1, t2, handles, times },
+    profile: { kind, t1, t2, handles, times, speed, maxLateral, maxAccel },
     duration: num(d.duration, 'The duration', LIMITS.durationMin, LIMITS.duration),
     loop: bool(d.loop, 'Loop playback'),
     lookup,

@@ -2,7 +2,7 @@
  * The documents the app starts from: the lecture's example (the default) and the other presets. Each is
  * made fresh on every call, so no caller can change another's copy.
  */
-import { defaultTangents, evenTimes, graphKeyframes, type Doc, type Point } from './doc.js';
+import { PHYSICAL_DEFAULTS, defaultTangents, evenTimes, graphKeyframes, type Doc, type Point } from './doc.js';
 
 export const LECTURE_KEYFRAMES: readonly Point[] = Object.freeze([[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]] as Point[]);
 
@@ -18,7 +18,7 @@ function base(keyframes: Point[], title: string): Doc {
     samplesPerSegment: 16,
     segmentEnds: true,
     method: 'exact',
-    profile: { kind: 'uniform', t1: 0.25, t2: 0.75, handles: [[0, 0], [0.3, 0.15], [0.7, 0.85], [1, 1]], times: evenTimes(keyframes.length) },
+    profile: { kind: 'uniform', t1: 0.25, t2: 0.75, handles: [[0, 0], [0.3, 0.15], [0.7, 0.85], [1, 1]], times: evenTimes(keyframes.length), ...PHYSICAL_DEFAULTS },
     duration: 6,
     loop: true,
     lookup: 0.7,

@@ -48,7 +48,7 @@ export function leaveLessonAddress(): void {
   if (location.hash) history.pushState(null, '', `${location.pathname}${location.search}`);
 }
 
-/** Names the step in the address without a new history entry (#lesson/12 becomes #lesson/9). */
+/** Names the step in the address without a new history entry (#lesson/12 becomes #lesson/10). */
 export function nameStep(n: number): void {
   if (location.hash !== `#lesson/${n}`) history.replaceState(history.state, '', `#lesson/${n}`);
 }

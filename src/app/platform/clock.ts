@@ -10,13 +10,14 @@ export interface Clock {
   advance(seconds: number): void;
 }
 
-export function startClock(store: Store): Clock {
+/** `duration` says how long a playback is now (the profile may make it depend on the curve). */
+export function startClock(store: Store, duration: () => number): Clock {
   const state = { manual: false, running: false, last: 0 };
   const frame = (now: number) => {
     if (!store.getState().session.playing) { state.running = false; return; }
     const dt = state.last ? (now - state.last) / 1000 : 0;
     state.last = now;
-    if (!state.manual && dt > 0) store.dispatch({ type: 'tick', dt: Math.min(dt, 0.1) });
+    if (!state.manual && dt > 0) store.dispatch({ type: 'tick', dt: Math.min(dt, 0.1), duration: duration() });
     requestAnimationFrame(frame);
   };
   const run = () => {
@@ -30,7 +31,7 @@ export function startClock(store: Store): Clock {
   return {
     manual(on) { state.manual = on; state.last = 0; },
     advance(seconds) {
-      for (let left = seconds; left > 1e-12; left -= 1 / 60) store.dispatch({ type: 'tick', dt: Math.min(left, 1 / 60) });
+      for (let left = seconds; left > 1e-12; left -= 1 / 60) store.dispatch({ type: 'tick', dt: Math.min(left, 1 / 60), duration: duration() });
     },
   };
 }

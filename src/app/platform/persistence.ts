@@ -92,7 +92,9 @@ export function persist(store: Store, storage: TabStorage, events: Pick<Window, 
   // The address is brought up to date at start too: after a reload straight after an edit it still holds the
   // copy from before the edit.
   pending = savedDoc;
-  void updateAddress(savedDoc);
+  // The address is a convenience: a browser that refuses to change it (a sandboxed frame) loses nothing.
+  const update = (doc: Doc) => updateAddress(doc).catch(() => {});
+  void update(savedDoc);
   store.subscribe((state) => {
     if (state.lesson || state.gesture || state.doc === savedDoc) return;
     savedDoc = state.doc;
@@ -100,7 +102,7 @@ export function persist(store: Store, storage: TabStorage, events: Pick<Window, 
     store.dispatch(r.ok ? { type: 'saved' } : { type: 'saveFailed', error: r.error });
     pending = state.doc;
     window.clearTimeout(timer);
-    timer = window.setTimeout(() => { void updateAddress(state.doc); }, 150);
+    timer = window.setTimeout(() => { void update(state.doc); }, 150);
   });
   // Another tab saved its work: offer it when it differs from this tab's, never take it by itself.
   events.addEventListener('storage', (e: StorageEvent) => {

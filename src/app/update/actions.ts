@@ -8,7 +8,7 @@ import type { PresetName } from '../model/presets.js';
 import type { MessageTone, Message } from '../model/session.js';
 
 /** Numbers typed into a field: the reducer parses, clamps and says what it did. */
-export type NumberField = 'samplesPerSegment' | 'duration' | 'lookup' | 'lensEps';
+export type NumberField = 'samplesPerSegment' | 'duration' | 'lookup' | 'lensEps' | 'speed' | 'maxLateral' | 'maxAccel';
 
 export type Edit =
   | { type: 'moveKeyframe'; index: number; point: Point }
@@ -57,11 +57,15 @@ export type GestureAction =
   | { type: 'dragCancel' };
 
 export type SessionAction =
-  | { type: 'tick'; dt: number }
-  | { type: 'seek'; time: number }
-  | { type: 'play' }
+  /**
+   * Playback time passes (or is set). `duration` is the playback's length when the profile, not the
+   * Duration field, decides it (constant speed, slow in bends): derived data the reducer cannot compute.
+   */
+  | { type: 'tick'; dt: number; duration?: number }
+  | { type: 'seek'; time: number; duration?: number }
+  | { type: 'play'; duration?: number }
   | { type: 'pause' }
-  | { type: 'togglePlay' }
+  | { type: 'togglePlay'; duration?: number }
   | { type: 'restart' }
   | { type: 'select'; index: number | null }
   | { type: 'lens'; on: boolean }

@@ -62,7 +62,21 @@ export function gridStep(v: number, dir: -1 | 1, grid: number): number {
 
 type FieldRule = { label: string; get: (d: Doc) => number; allowed: (d: Doc) => string; set: (d: Doc, v: number) => Doc };
 
+/** A physical setting of the profile: a positive number of units per second (or per second squared). */
+const physical = (key: 'speed' | 'maxLateral' | 'maxAccel', label: string, unit: string): FieldRule => ({
+  label,
+  get: (d) => d.profile[key],
+  allowed: () => `${LIMITS.speedMin} to ${LIMITS.speed} ${unit}`,
+  set: (d, v) => {
+    const c = clamp(v, LIMITS.speedMin, LIMITS.speed);
+    return c === d.profile[key] ? d : { ...d, profile: { ...d.profile, [key]: c } };
+  },
+});
+
 const FIELDS: Record<Exclude<NumberField, 'lensEps'>, FieldRule> = {
+  speed: physical('speed', 'Speed', 'units per second'),
+  maxLateral: physical('maxLateral', 'Max lateral acceleration', 'units per second²'),
+  maxAccel: physical('maxAccel', 'Max acceleration', 'units per second²'),
   samplesPerSegment: {
     label: 'Samples per segment',
     get: (d) => d.samplesPerSegment,
@@ -184,8 +198,15 @@ export function edit(doc: Doc, e: Edit): EditResult {
       return same(doc.segmentEnds === e.value ? doc : { ...doc, segmentEnds: e.value });
     case 'method':
       return same(doc.method === e.value ? doc : { ...doc, method: e.value });
-    case 'profileKind':
-      return same(doc.profile.kind === e.value ? doc : consistent({ ...doc, profile: { ...doc.profile, kind: e.value } }));
+    case 'profileKind': {
+      if (doc.profile.kind === e.value) return same(doc);
+      const next = consistent({ ...doc, profile: { ...doc.profile, kind: e.value } });
+      // Slow in bends plans on exact arc lengths and curvature: the method goes to Exact with it.
+      if (e.value === 'curvatureLimited' && doc.method !== 'exact') {
+        return { doc: { ...next, method: 'exact' }, message: { text: 'Slow in bends plans on exact arc lengths, so the method is now Exact (Undo brings back what you had).', tone: 'ok' } };
+      }
+      return same(next);
+    }
     case 'profile':
       return same(JSON.stringify(doc.profile) === JSON.stringify(e.profile) ? doc : consistent({ ...doc, profile: e.profile }));
     case 'ease': {

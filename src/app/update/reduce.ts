@@ -12,6 +12,9 @@ import { commit, dragBegin, dragCancel, dragCommit, dragStart, redo, undo } from
 
 const clamp = (v: number, lo: number, hi: number) => (v < lo ? lo : v > hi ? hi : v);
 
+/** The playback's length: the one an action brings (derived from the curve), else the Duration field's. */
+const durationOf = (state: AppState, given: number | undefined): number => (given !== undefined && given > 0 && Number.isFinite(given) ? given : state.doc.duration);
+
 function say(session: Session, text: string, tone: Message['tone'], offer?: Message['offer']): Session {
   const message: Message = offer ? { id: session.seq, text, tone, offer } : { id: session.seq, text, tone };
   return { ...session, message, seq: session.seq + 1 };
@@ -37,7 +40,8 @@ const isView = (a: Edit | ViewAction): a is ViewAction => a.type === 'view' || a
 function settle(before: AppState, state: AppState): AppState {
   if (state.doc === before.doc) return state;
   let s = state.session;
-  if (s.time > state.doc.duration) s = { ...s, time: state.doc.duration };
+  // The playback time is not clamped here: the duration may come from the curve (constant speed); the view
+  // model shows it clamped, and the next tick wraps or stops it.
   if (s.selected !== null && s.selected >= state.doc.keyframes.length) s = { ...s, selected: null };
   // An error said about an earlier document goes once the user has moved on (not during a drag's moves).
   if (!state.gesture && s.message?.tone === 'error' && s.message === before.session.message) s = { ...s, message: null };
@@ -80,7 +84,7 @@ function apply(state: AppState, action: Action): AppState {
 
     case 'tick': {
       if (!session.playing || !(action.dt > 0)) return state;
-      const d = state.doc.duration;
+      const d = durationOf(state, action.duration);
       let time = session.time + Math.min(action.dt, 0.25);
       let playing = true;
       if (time >= d) {
@@ -90,11 +94,11 @@ function apply(state: AppState, action: Action): AppState {
       return withSession(state, { ...session, time, playing });
     }
     case 'seek':
-      return Number.isFinite(action.time) ? withSession(state, { ...session, time: clamp(action.time, 0, state.doc.duration), playing: false }) : state;
+      return Number.isFinite(action.time) ? withSession(state, { ...session, time: clamp(action.time, 0, durationOf(state, action.duration)), playing: false }) : state;
     case 'play': case 'pause': case 'togglePlay': {
       const playing = action.type === 'play' ? true : action.type === 'pause' ? false : !session.playing;
       if (playing === session.playing) return state;
-      const time = playing && session.time >= state.doc.duration ? 0 : session.time;
+      const time = playing && session.time >= durationOf(state, action.type === 'pause' ? undefined : action.duration) ? 0 : session.time;
       return withSession(state, { ...session, playing, time });
     }
     case 'restart':

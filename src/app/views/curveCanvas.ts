@@ -51,8 +51,9 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
     ctx.stroke();
   }
 
-  if (scene.lens) {
-    const { points: lp, colors } = scene.lens;
+  for (const overlay of [scene.limits, scene.lens]) {
+    if (!overlay) continue;
+    const { points: lp, colors } = overlay;
     ctx.lineWidth = 6 * ui;
     for (let i = 0; i < colors.length; i++) {
       const [x0, y0] = S(lp[2 * i]!, lp[2 * i + 1]!);

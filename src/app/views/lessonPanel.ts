@@ -74,6 +74,7 @@ function renderControls(container: HTMLElement, view: LessonView): void {
         input.type = 'range';
         input.min = String(c.min);
         input.max = String(c.max);
+        if (c.step !== undefined) input.step = String(c.step);
         input.id = c.id;
         input.dataset.control = String(i);
         input.setAttribute('aria-label', c.label);

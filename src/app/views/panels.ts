@@ -60,6 +60,11 @@ export function renderControls(vm: ViewModel): void {
   setValue(q<HTMLSelectElement>('method'), c.method);
   setValue(q<HTMLSelectElement>('profile-kind'), c.profileKind);
   setChecked(q<HTMLInputElement>('lens'), c.lensOn);
+  setHidden(q('physical'), c.physical === 'none');
+  for (const el of q('physical').querySelectorAll<HTMLElement>('[data-physical="limits"]')) setHidden(el, c.physical !== 'limits');
+  setValue(q<HTMLInputElement>('profile-speed'), c.speed);
+  setValue(q<HTMLInputElement>('max-lateral'), c.maxLateral);
+  setValue(q<HTMLInputElement>('max-accel'), c.maxAccel);
   const notice = q('notice');
   setHidden(notice, !c.notice);
   setText(notice, c.notice);
@@ -74,6 +79,9 @@ export function renderPlayback(vm: ViewModel): void {
   setText(q('time-out'), p.timeText);
   setText(q('play'), p.playing ? 'Pause' : 'Play');
   setValue(q<HTMLInputElement>('duration'), p.durationText);
+  // A playback whose length comes from a speed (constant speed, slow in bends) shows it, but is not set here.
+  setDisabled(q<HTMLInputElement>('duration'), p.durationFixed);
+  q('duration').title = p.durationFixed ? 'Set by the speed and the curve\'s length' : '';
   setChecked(q<HTMLInputElement>('loop'), p.loop);
   const r = vm.readouts;
   setText(q('seg-segment'), r.seg.segment);
@@ -84,6 +92,16 @@ export function renderPlayback(vm: ViewModel): void {
   setText(q('spd-s'), r.spd.s);
   setText(q('spd-speed'), r.spd.speed);
   setText(q('spd-planned'), r.spd.planned);
+  setHidden(q('spd-limit-wrap'), r.spd.limit === null);
+  setText(q('spd-limit'), r.spd.limit ?? '');
+  const ll = vm.limitLegend;
+  setHidden(q('limit-legend'), ll === null);
+  if (ll) {
+    setText(q('limit-legend-lo'), ll.lo);
+    setText(q('limit-legend-hi'), ll.hi);
+    const ramp = q('limit-legend').querySelector<HTMLElement>('.ramp')!;
+    if (ramp.style.background !== ll.ramp) ramp.style.background = ll.ramp;
+  }
   setText(q('speed-caption-seg'), vm.speedPlot.segmentWise);
   setText(q('speed-caption-spd'), vm.speedPlot.controlled);
   for (const el of document.querySelectorAll<HTMLElement>('.legend [data-legend]')) {

@@ -75,11 +75,18 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
 export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number): void {
   const { ctx, width, height } = surface(canvas);
   let hi = 0;
-  for (const s of [series.segmentWise, series.controlled]) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
+  for (const s of [series.segmentWise, series.controlled, series.limit ?? []]) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
   hi = hi > 0 ? hi * 1.1 : 1;
   const f = plotFrame(width, height, 0, hi, { l: 40 * ui, r: 10, t: 8, b: 18 * ui });
   axes(ctx, f, 'true speed (units/s) over time', gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui);
   line(ctx, f, series.segmentWise, COLORS.wseg, 2 * ui);
+  if (series.limit) {
+    // The speed limit where the speed-controlled Watson is, dashed: his speed stays under it.
+    ctx.save();
+    ctx.setLineDash([6 * ui, 4 * ui]);
+    line(ctx, f, series.limit, COLORS.ink, 1.5 * ui);
+    ctx.restore();
+  }
   line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
   playhead(ctx, f, time, ui);
 }

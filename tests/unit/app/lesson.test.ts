@@ -176,3 +176,25 @@ describe('step 8: the lecture\'s three pieces, the current one marked', () => {
     }
   });
 });
+
+describe('step 10: speed limits from curvature', () => {
+  it('states the tightest bend, its limit and the plan\'s duration for the curve shown', () => {
+    const { d, blocks } = stepState(10);
+    const path = d.path;
+    let k = 0;
+    for (let i = 0; i <= 20000; i++) k = Math.max(k, path.curvatureAt(i / 20000));
+    for (const s of path.segmentStarts) k = Math.max(k, path.curvatureAt(s), path.curvatureAt(Math.max(0, s - 1e-12)));
+    expect(num(blocks, 'kappa-max')).toBeCloseTo(k, 4);
+    expect(num(blocks, 'limit-at-bend')).toBeCloseTo(Math.sqrt(d.doc.profile.maxLateral / k), 4);
+    expect(num(blocks, 'plan-duration')).toBeCloseTo(d.plan!.duration, 3);
+    expect(num(blocks, 'constant-duration')).toBeCloseTo(path.length / d.doc.profile.speed, 3);
+    expect(d.duration).toBe(d.plan!.duration);
+  });
+
+  it('says why there is no plan when the method is not exact, instead of numbers', () => {
+    const { d, blocks } = stepState(10, (doc) => { doc.method = 'spline'; });
+    expect(d.plan).toBe(null);
+    expect(text(blocks)).toMatch(/exact/);
+    expect(() => num(blocks, 'plan-duration')).toThrow();
+  });
+});

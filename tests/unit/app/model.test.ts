@@ -196,3 +196,13 @@ describe('the document\'s rules', () => {
     expect(presetOf({ ...lecture(), title: 'Mine' })).toBe(null);
   });
 });
+
+describe('documents from before the physical profiles', () => {
+  it('read with the default speed and limits', () => {
+    const doc = withFittedView(PRESETS.lecture.make());
+    const { speed: _, maxLateral: __, maxAccel: ___, ...old } = doc.profile;
+    const p = parse({ ...doc, profile: old });
+    expect(p.ok && p.doc.profile).toMatchObject({ speed: 1.2, maxLateral: 0.5, maxAccel: 1 });
+    expect(error({ ...doc, profile: { ...doc.profile, speed: -1 } })).toMatch(/^The speed \(units per second\) must be from 0.001/);
+  });
+});

@@ -174,7 +174,8 @@ describe('the session', () => {
     expect(run(once, { type: 'play' }).session.time).toBe(0);
     expect(run(s, { type: 'seek', time: 99 }).session).toMatchObject({ time: 6, playing: false });
     expect(run(start(), { type: 'tick', dt: 1 }).session.time).toBe(0);
-    expect(run(start(), { type: 'seek', time: 5 }, { type: 'duration', value: 2 }).session.time).toBe(2);
+    // A shorter duration than the time reached: playing again starts from the beginning.
+    expect(run(start(), { type: 'seek', time: 5 }, { type: 'duration', value: 2 }, { type: 'play' }).session.time).toBe(0);
   });
 
   it('a pick puts its s into the lookup, as an Undo step', () => {
@@ -225,5 +226,26 @@ describe('the lesson', () => {
     const s = run(start(), step(3), { type: 'lessonRows', rows: 4 });
     expect(s.lesson?.rows).toBe(4);
     expect(run(s, { type: 'lessonRows', rows: -3 }).lesson?.rows).toBe(1);
+  });
+});
+
+describe('the physical profiles', () => {
+  it('Slow in bends takes the exact method with it, and says so; its fields are clamped and said', () => {
+    const s = run(start(), { type: 'profileKind', value: 'curvatureLimited' });
+    expect(s.doc.method).toBe('exact');
+    expect(s.session.message?.text).toMatch(/^Slow in bends plans on exact arc lengths/);
+    expect(run(s, { type: 'undo' }).doc.method).toBe('spline');
+    const f = run(s, { type: 'field', field: 'maxLateral', text: '0' });
+    expect(f.doc.profile.maxLateral).toBe(1e-3);
+    expect(f.session.message?.text).toBe('Max lateral acceleration takes 0.001 to 1000000 units per second²: 0 became 0.001.');
+    expect(run(s, { type: 'field', field: 'speed', text: 'fast' }).session.message?.text).toBe('Speed must be a number; kept 1.2.');
+  });
+
+  it("the playback wraps at the duration the action brings (the curve's length ÷ speed), not the Duration field's", () => {
+    const s = run(start(), { type: 'profileKind', value: 'constantSpeed' }, { type: 'play', duration: 20 });
+    const t = run(s, ...Array.from({ length: 40 }, () => ({ type: 'tick', dt: 0.25, duration: 20 }) as Action));
+    expect(t.session.time).toBeCloseTo(10, 9);
+    expect(run(s, { type: 'seek', time: 15, duration: 20 }).session.time).toBe(15);
+    expect(run(s, { type: 'seek', time: 15 }).session.time).toBe(6);
   });
 });
