@@ -264,6 +264,11 @@ test('presets: cos(x), the closed loop, and the 200-keyframe curve', async ({ pa
   await page.getByRole('combobox', { name: 'Preset' }).selectOption('random');
   await expect(keyframe(page, 199)).toHaveCount(1);
   await expect(page.locator('#row-count')).toHaveText(`${199 * 17} rows`);
+  // Far down a large table, the rows around the lookup are scrolled into view (the scroller was clamped
+  // to the old content's height before).
+  await seek(page, 12);
+  await expect(table(page).locator('tr.enclosing').first()).toBeInViewport();
+  expect(Number(await table(page).locator('tr.enclosing').first().getAttribute('data-row'))).toBeGreaterThan(900);
   await page.screenshot({ path: `${shots}/preset-random.png` });
 });
 

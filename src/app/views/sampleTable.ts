@@ -22,16 +22,22 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   setText(count, v.countText);
   el.classList.toggle('with-error', !!v.errors);
   const viewHeight = scroller.clientHeight || 300;
+  // Where the scroller should be: where it is, or (following the lookup) with the highlighted rows in view.
+  // It is set after the rows are in place: before, the browser would clamp it to the old content's height.
+  let scrollTop = scroller.scrollTop;
   if (scrollToHighlight && v.follow && v.highlight >= 0) {
     const top = v.highlight * ROW_HEIGHT, bottom = top + 2 * ROW_HEIGHT;
     const head = 24;
-    if (top < scroller.scrollTop || bottom + head > scroller.scrollTop + viewHeight) scroller.scrollTop = Math.max(0, top - viewHeight / 2);
+    if (top < scrollTop || bottom + head > scrollTop + viewHeight) scrollTop = Math.max(0, top - viewHeight / 2);
   }
-  const first = Math.max(0, Math.floor(scroller.scrollTop / ROW_HEIGHT) - OVERSCAN);
-  const last = Math.min(rows - 1, Math.ceil((scroller.scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
+  const first = Math.max(0, Math.floor(scrollTop / ROW_HEIGHT) - OVERSCAN);
+  const last = Math.min(rows - 1, Math.ceil((scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
   const key = `${first}:${last}:${v.highlight}:${rows}`;
   const before = shown.get(body);
-  if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized) return;
+  if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized) {
+    if (scroller.scrollTop !== scrollTop) scroller.scrollTop = scrollTop;
+    return;
+  }
   shown.set(body, { table, errors: v.errors, key, normalized: v.normalized });
   const frag = document.createDocumentFragment();
   frag.append(spacer(first * ROW_HEIGHT));
@@ -55,6 +61,7 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   }
   frag.append(spacer(Math.max(0, rows - 1 - last) * ROW_HEIGHT));
   body.replaceChildren(frag);
+  if (scroller.scrollTop !== scrollTop) scroller.scrollTop = scrollTop;
 }
 
 function spacer(height: number): HTMLTableRowElement {
