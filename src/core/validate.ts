@@ -45,11 +45,24 @@ export function checkInteger(fn: string, name: string, value: unknown, min: numb
   return value;
 }
 
-/** A segment index of a curve of `count` segments (RangeError for anything else, whatever its type). */
+/** A segment index of a curve of `count` segments: a TypeError for a non-number, a RangeError for a wrong one. */
 export function checkSegment(fn: string, name: string, segment: number, count: number): void {
   if (!Number.isInteger(segment) || segment < 0 || segment >= count) {
+    if (typeof segment !== 'number') typeError(fn, `${name} must be an integer`, segment);
     rangeError(fn, `${name} must be an integer from 0 to ${count - 1}`, segment);
   }
+}
+
+/**
+ * The `out` argument of a function that writes a point of `dimension` coordinates: a new array when
+ * undefined, else an array-like with at least `dimension` entries (the rest are left as they are).
+ */
+export function outFor<O>(fn: string, out: O | undefined, dimension: number): O {
+  if (out === undefined) return new Array<number>(dimension) as O;
+  const length = out !== null && typeof out === 'object' ? (out as { length?: unknown }).length : undefined;
+  if (typeof length !== 'number') typeError(fn, 'out must be an array or typed array to write the point into', out);
+  if (length < dimension) throw new RangeError(`${fn}: out must have at least ${dimension} entries (one per coordinate), got ${length}`);
+  return out;
 }
 
 /** A query parameter such as s or time: NaN is an error, anything else is clamped to [0, 1]. */

@@ -9,8 +9,10 @@
  * Rows of zero length (coincident keyframes) are stepped over, so the inverse lerp never divides by zero.
  */
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
-import { clampUnit, typeError } from '../validate.js';
-import type { SampleTable } from './sampleTable.js';
+import { clampUnit, outFor } from '../validate.js';
+import { CubicCurve } from '../curves/cubicCurve.js';
+import { nonFinite } from './quadrature.js';
+import { checkCurve, checkTable, type SampleTable } from './sampleTable.js';
 
 export interface Location {
   /** Row i: the lower of the two rows that enclose s. */
@@ -23,8 +25,9 @@ export function locate(table: SampleTable, s: number): Location {
   return find('locate', table, s);
 }
 
-/** Rows and fraction of s (checked and clamped for `fn`). */
+/** Rows and fraction of s (table and s checked, s clamped, for `fn`). */
 function find(fn: string, table: SampleTable, s: number): Location {
+  checkTable(fn, table);
   const ss = clampUnit(fn, 's', s);
   const index = findRow(table, ss);
   return { index, fraction: fractionAt(table, index, ss) };
@@ -55,7 +58,7 @@ export function fractionAt(table: SampleTable, i: number, s: number): number {
 export function pointAtLerp<O extends MutablePoint = number[]>(table: SampleTable, s: number, out?: O): O {
   const { index, fraction } = find('pointAtLerp', table, s);
   const dim = table.dimension;
-  const o = (out ?? new Array<number>(dim)) as O;
+  const o = outFor('pointAtLerp', out, dim);
   lerpRows(table.samples, index * dim, dim, fraction, o);
   return o;
 }
@@ -79,13 +82,23 @@ export function paramAtRow(table: SampleTable, i: number, f: number): SegmentPar
 
 /** Method 2: the point at normalized arc length s, by evaluating the curve at t′ on its segment. */
 export function pointAtSpline<O extends MutablePoint = number[]>(curve: Curve, table: SampleTable, s: number, out?: O): O {
-  checkMatch('pointAtSpline', curve, table);
-  const { segment, t } = paramAt(table, s);
-  return curve.point(segment, t, out);
+  const fn = 'pointAtSpline';
+  checkCurve(fn, curve);
+  checkTable(fn, table);
+  checkMatch(fn, curve, table);
+  const { index, fraction } = find(fn, table, s);
+  const { segment, t } = paramAtRow(table, index, fraction);
+  const o = curve.point(segment, t, outFor(fn, out, curve.dimension));
+  if (!(curve instanceof CubicCurve)) checkPoint(fn, o, curve.dimension, segment, t);
+  return o;
+}
+
+/** A custom curve's point must be finite: a RangeError naming segment and t otherwise. */
+export function checkPoint(fn: string, o: MutablePoint, dim: number, segment: number, t: number): void {
+  for (let d = 0; d < dim; d++) if (!(Math.abs(o[d]!) < Infinity)) nonFinite(fn, 'point', segment, t, o, dim);
 }
 
 export function checkMatch(fn: string, curve: Curve, table: SampleTable): void {
-  if (!curve || typeof curve.point !== 'function') typeError(fn, 'curve must be a Curve', curve);
   if (curve.dimension !== table.dimension || curve.segmentCount < table.segmentCount) {
     throw new RangeError(`${fn}: the table (${table.segmentCount} segments, dimension ${table.dimension}) was not built from this curve (${curve.segmentCount} segments, dimension ${curve.dimension})`);
   }

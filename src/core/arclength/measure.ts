@@ -13,7 +13,7 @@ export function arcLengthBetween(curve: Curve, from?: SegmentParam, to?: Segment
   const a = param(fn, 'from', curve, from ?? { segment: 0, t: 0 });
   const b = param(fn, 'to', curve, to ?? { segment: curve.segmentCount - 1, t: 1 });
   if (a.segment > b.segment || (a.segment === b.segment && a.t > b.t)) return -arcLengthBetween(curve, to, from);
-  const lengths = integratorFor(curve);
+  const lengths = integratorFor(curve, fn);
   let total = 0;
   for (let k = a.segment; k <= b.segment; k++) {
     total += lengths.length(k, k === a.segment ? a.t : 0, k === b.segment ? b.t : 1, segmentTolerance(lengths, k));

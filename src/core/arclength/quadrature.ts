@@ -6,9 +6,14 @@
  * A single fixed rule is not enough: where the speed nearly vanishes (a tight turn of a Catmull-Rom segment
  * on random keyframes), |C'| has a kink-like minimum that a 24-point rule integrates to only ~1e-3 of the
  * segment. The adaptive rule splits such panels until the embedded 7-point estimate agrees with the
- * 15-point one to the tolerance.
+ * 15-point one to the tolerance, and panels never straddle a turning point of the speed.
+ *
+ * Scale: a cubic segment whose velocity coefficients are beyond 2^±450 (coordinates under about 1e-135 or
+ * over 1e135) is integrated in units of its own size, its coefficients multiplied by a power of two (exact),
+ * so that squared speeds neither underflow nor overflow; lengths are scaled back at the end.
  */
-import type { Curve } from '../types.js';
+import type { Curve, MutablePoint } from '../types.js';
+import { show } from '../validate.js';
 import { CubicCurve, speedTurningPoints } from '../curves/cubicCurve.js';
 
 /** |C'(t)| of one segment. */
@@ -18,12 +23,23 @@ export type SpeedFn = (segment: number, t: number) => number;
 export function speedOf(curve: Curve): SpeedFn {
   if (curve instanceof CubicCurve) return (segment, t) => curve.speed(segment, t);
   const scratch = new Array<number>(curve.dimension).fill(0);
-  return (segment, t) => {
-    curve.derivative(segment, t, scratch);
-    let sum = 0;
-    for (let k = 0; k < scratch.length; k++) sum += scratch[k]! * scratch[k]!;
-    return Math.sqrt(sum);
-  };
+  return (segment, t) => norm(curve.derivative(segment, t, scratch), curve.dimension);
+}
+
+/** √(Σ v_k²), in units of the largest |v_k| when the squares would underflow or overflow. */
+export function norm(v: ArrayLike<number>, dim: number): number {
+  let sum = 0;
+  for (let k = 0; k < dim; k++) sum += v[k]! * v[k]!;
+  if (sum >= 1e-290 && sum <= 1e290) return Math.sqrt(sum);
+  let big = 0;
+  for (let k = 0; k < dim; k++) big = Math.max(big, Math.abs(v[k]!));
+  if (!(big > 0) || big === Infinity) return big === big ? big : NaN;
+  sum = 0;
+  for (let k = 0; k < dim; k++) {
+    const x = v[k]! / big;
+    sum += x * x;
+  }
+  return Math.sqrt(sum) * big;
 }
 
 const XK = [
@@ -42,6 +58,8 @@ const WK0 = 0.209482141084727828012999174891714;
 /** Gauss 7-point weights, at the Kronrod nodes XK[1], XK[3], XK[5] and 0. */
 const WG = [0.129484966168869693270611432679082, 0.279705391489276667901467771423780, 0.381830050505118944950369775488975];
 const WG0 = 0.417959183673469387755102040816327;
+/** The Gauss 7-point nodes, XK[1], XK[3], XK[5], as constants for the kernels that use only them. */
+const G7X1 = 0.949107912342758524526189684047851, G7X2 = 0.741531185599394439863864773280788, G7X3 = 0.405845151377397166906606412076961;
 
 let lastError = 0;
 
@@ -60,6 +78,18 @@ function kronrod(speed: SpeedFn, segment: number, a: number, b: number): number 
   }
   lastError = Math.abs((k - g) * h);
   return k * h;
+}
+
+/** The 7-point Gauss rule on [a, b] (the Kronrod pair's embedded rule). */
+function gauss7(speed: SpeedFn, segment: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let g = WG0 * speed(segment, c);
+  for (let j = 0; j < 3; j++) {
+    const dx = h * XK[2 * j + 1]!;
+    g += WG[j]! * (speed(segment, c - dx) + speed(segment, c + dx));
+  }
+  return g * h;
 }
 
 /**
@@ -115,23 +145,6 @@ function refine(rule: PanelRule, segment: number, a: number, b: number, whole: n
   return refine(rule, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(rule, segment, m, b, right, errRight, tol / 2, depth + 1);
 }
 
-/**
- * ∫ from a to b of |C'(t)| dt with panels split at the given breakpoints (ascending t, `count` of them),
- * the speed's turning points, so no panel straddles a kink.
- */
-export function integrateSpeedSplit(speed: SpeedFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
-  let sum = 0;
-  let from = a;
-  for (let i = 0; i < count; i++) {
-    const x = breaks[offset + i]!;
-    if (x <= from) continue;
-    if (x >= b) break;
-    sum += integrateSpeed(speed, segment, from, x, tol);
-    from = x;
-  }
-  return sum + integrateSpeed(speed, segment, from, b, tol);
-}
-
 const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
 const G5W = [0.236926885056189087514264040719917, 0.478628670499366468041981970449161];
 const G5W0 = 0.568888888888888888888888888888889;
@@ -148,138 +161,282 @@ export function gauss5(speed: SpeedFn, segment: number, a: number, b: number): n
   return sum * h;
 }
 
+/**
+ * A panel whose 15-point Kronrod value differs from its own 7-point Gauss value by at most this fraction of
+ * the value is "smooth": the 7-point rule alone is then accurate to well within the exact method's 1e-13 on
+ * every part of it, which is what lets a query integrate a part of a row with 7 nodes instead of 15+.
+ */
+export const SMOOTH = 1e-14;
+
 /** Arc length of a curve's segments between parameters: the speed, and ∫|C'| split at its turning points. */
 export interface Integrator {
+  /** The function named in an error about a custom curve's non-finite values. */
+  name: string;
+  /** Whether the last rowLength was one smooth panel with no turning point inside (see SMOOTH). */
+  readonly smooth: boolean;
   /** |C'(t)| on `segment` (call it as a method). */
   speed(segment: number, t: number): number;
   /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
   length(segment: number, a: number, b: number, tol: number): number;
+  /** length(), and whether it was one smooth panel (left in `smooth`): a row of a table being built. */
+  rowLength(segment: number, a: number, b: number, tol: number): number;
   /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
   step(segment: number, a: number, b: number, tol: number): number;
-  /** C'·C'' at t, which is |C'|·d|C'|/dt, for Halley's correction; NaN where unknown. */
-  speedDot(segment: number, t: number): number;
+  /** The 7-point Gauss rule on [a, b], trusted only inside a smooth row. */
+  gauss7(segment: number, a: number, b: number): number;
+  /** (d|C'|/dt) / |C'| = C'·C'' / |C'|² at t, for Halley's correction (scale-free); NaN where unknown. */
+  bend(segment: number, t: number): number;
+  /**
+   * |C'(t)|, leaving v'/v in `bend1` and v''/v in `bend2` (v = |C'|; both scale-free, NaN where unknown):
+   * v' = C'·C''/v and v'' = (|C''|² + C'·C''' − v'²)/v.
+   */
+  speedBends(segment: number, t: number): number;
+  readonly bend1: number;
+  readonly bend2: number;
 }
-
-const integrators = new WeakMap<Curve, Integrator>();
 
 /**
- * The integrator of a curve, made once per curve. Integrators are class instances, so every curve's calls
- * go to the same few methods and optimized code does not have to be thrown away when another curve comes
- * along (per-curve closures made V8 deoptimize at every switch).
+ * The integrator of a curve: cubic chains get kernels that read a segment's coefficients once per panel,
+ * other curves go through their derivative. Made per path or per call (cheap: no per-segment storage), and
+ * class instances, so every curve's calls go to the same few methods and optimized code serves them all.
  */
-export function integratorFor(curve: Curve): Integrator {
-  const known = integrators.get(curve);
-  if (known) return known;
-  const made: Integrator = curve instanceof CubicCurve ? new CubicIntegrator(curve) : new GenericIntegrator(speedOf(curve));
-  integrators.set(curve, made);
-  return made;
+export function integratorFor(curve: Curve, name: string): Integrator {
+  return curve instanceof CubicCurve ? new CubicIntegrator(curve, name) : new GenericIntegrator(curve, name);
 }
 
-/** Any curve, through its derivative. */
+/** Any curve, through its derivative; a non-finite derivative is an error naming segment and t. */
 class GenericIntegrator implements Integrator {
-  constructor(private readonly fn: SpeedFn) {}
+  smooth = false;
+  private readonly fn: SpeedFn;
+
+  constructor(curve: Curve, public name: string) {
+    const dim = curve.dimension;
+    const scratch = new Array<number>(dim).fill(0);
+    this.fn = (segment, t) => {
+      const v = norm(curve.derivative(segment, t, scratch), dim);
+      if (!(v < Infinity)) nonFinite(this.name, 'derivative', segment, t, scratch, dim);
+      return v;
+    };
+  }
   speed(segment: number, t: number): number {
     return this.fn(segment, t);
   }
   length(segment: number, a: number, b: number, tol: number): number {
     return integrateSpeed(this.fn, segment, a, b, tol);
   }
+  rowLength(segment: number, a: number, b: number, tol: number): number {
+    this.smooth = false;
+    if (!(b > a)) return 0;
+    const whole = kronrod(this.fn, segment, a, b);
+    const err = lastError;
+    this.smooth = err <= SMOOTH * whole;
+    if (err <= tol) return whole;
+    return adaptive(new SpeedPanels(this.fn), segment, a, b, whole, err, tol);
+  }
   step(segment: number, a: number, b: number, tol: number): number {
     return integrateSpeed(this.fn, segment, a, b, tol);
   }
-  speedDot(): number {
+  gauss7(segment: number, a: number, b: number): number {
+    return gauss7(this.fn, segment, a, b);
+  }
+  bend(): number {
     return NaN;
+  }
+  readonly bend1 = NaN;
+  readonly bend2 = NaN;
+  speedBends(segment: number, t: number): number {
+    return this.fn(segment, t);
   }
 }
 
+/** The RangeError for a custom curve's non-finite point or derivative: which method, segment and t. */
+export function nonFinite(fn: string, method: string, segment: number, t: number, value: MutablePoint, dim: number): never {
+  const shown = Array.from({ length: dim }, (_, k) => show(value[k]));
+  throw new RangeError(`${fn}: curve.${method}(${segment}, ${t}) returned [${shown.join(', ')}], which is not a finite point`);
+}
+
 /**
- * A cubic chain: turning points found per segment on first use (their store allocated then, so a table of
- * chords never pays for it), and for planar and spatial cubics the kernels below, which read a segment's
- * coefficients once per panel instead of once per node; they compute every node's speed with the same
- * operations as CubicCurve.speed, so the integrals are the same numbers.
+ * A cubic chain. The frame of one segment (its coefficients, or a copy scaled by a power of two when they are
+ * extreme) is selected on first use and kept while the calls stay on that segment; so are its turning points.
+ * The kernels compute every node's speed with the same operations as CubicCurve.speed, so on ordinary
+ * segments the integrals are the same numbers.
  */
 class CubicIntegrator implements Integrator, PanelRule {
+  smooth = false;
+  bend1 = NaN;
+  bend2 = NaN;
   private readonly cf: Float64Array;
   private readonly dim: number;
-  private readonly fn: SpeedFn;
-  private breaks: Float64Array | undefined;
-  private counts: Int8Array | undefined;
+  /** The selected segment, its coefficients' array and offset, and the length of one scaled unit. */
+  private seg = -1;
+  private src: Float64Array;
+  private off = 0;
+  private unit = 1;
+  private scratch: Float64Array | null = null;
+  /** Turning points of the speed on segment breakSeg (up to 3) and how many. */
+  private readonly breaks = new Float64Array(3);
+  private breakSeg = -1;
+  private nb = 0;
 
-  constructor(private readonly curve: CubicCurve) {
+  constructor(private readonly curve: CubicCurve, public name: string) {
     this.cf = curve.coefficients;
+    this.src = this.cf;
     this.dim = curve.dimension;
-    this.fn = speedOf(curve);
   }
 
   speed(segment: number, t: number): number {
-    const dim = this.dim;
-    return dim === 2 ? speed2(this.cf, segment * 8, t) : dim === 3 ? speed3(this.cf, segment * 12, t) : this.fn(segment, t);
+    this.select(segment);
+    return this.speedScaled(t) * this.unit;
   }
 
-  panel(segment: number, a: number, b: number): number {
+  panel(_segment: number, a: number, b: number): number {
     const dim = this.dim;
-    return dim === 2 ? kronrod2(this.cf, segment * 8, a, b) : dim === 3 ? kronrod3(this.cf, segment * 12, a, b) : kronrod(this.fn, segment, a, b);
+    return dim === 2 ? kronrod2(this.src, this.off, a, b) : dim === 3 ? kronrod3(this.src, this.off, a, b) : kronrodN(this.src, this.off, dim, a, b);
   }
 
   length(segment: number, a: number, b: number, tol: number): number {
+    this.select(segment);
     const c = this.countOf(segment);
-    if (c === 0) return this.plain(segment, a, b, tol);
-    const breaks = this.breaks!;
+    const unit = this.unit;
+    const scaledTol = tol / unit;
+    if (c === 0) return this.plain(a, b, scaledTol) * unit;
+    const breaks = this.breaks;
     let sum = 0;
     let from = a;
     for (let i = 0; i < c; i++) {
-      const x = breaks[segment * 3 + i]!;
+      const x = breaks[i]!;
       if (x <= from) continue;
       if (x >= b) break;
-      sum += this.plain(segment, from, x, tol);
+      sum += this.plain(from, x, scaledTol);
       from = x;
     }
-    return sum + this.plain(segment, from, b, tol);
+    return (sum + this.plain(from, b, scaledTol)) * unit;
+  }
+
+  rowLength(segment: number, a: number, b: number, tol: number): number {
+    this.smooth = false;
+    this.select(segment);
+    const c = this.countOf(segment);
+    for (let i = 0; i < c; i++) {
+      const x = this.breaks[i]!;
+      if (x > a && x < b) return this.length(segment, a, b, tol);
+    }
+    if (!(b > a)) return 0;
+    const unit = this.unit;
+    const whole = this.panel(segment, a, b);
+    const err = lastError;
+    this.smooth = err <= SMOOTH * whole;
+    if (err <= tol / unit) return whole * unit;
+    return adaptive(this, segment, a, b, whole, err, tol / unit) * unit;
   }
 
   step(segment: number, a: number, b: number, tol: number): number {
+    this.select(segment);
     const c = this.countOf(segment);
-    const breaks = this.breaks!;
+    const breaks = this.breaks;
     for (let i = 0; i < c; i++) {
-      const x = breaks[segment * 3 + i]!;
+      const x = breaks[i]!;
       if (x > a && x < b) return this.length(segment, a, b, tol);
     }
     const dim = this.dim;
-    return dim === 2 ? gauss5of2(this.cf, segment * 8, a, b) : dim === 3 ? gauss5of3(this.cf, segment * 12, a, b) : gauss5(this.fn, segment, a, b);
+    const g = dim === 2 ? gauss5of2(this.src, this.off, a, b) : dim === 3 ? gauss5of3(this.src, this.off, a, b) : gauss5N(this.src, this.off, dim, a, b);
+    return g * this.unit;
   }
 
-  speedDot(segment: number, t: number): number {
+  gauss7(segment: number, a: number, b: number): number {
+    this.select(segment);
     const dim = this.dim;
-    const cf = this.cf;
-    const base = segment * 4 * dim;
-    let dot = 0;
+    const g = dim === 2 ? gauss7of2(this.src, this.off, a, b) : dim === 3 ? gauss7of3(this.src, this.off, a, b) : gauss7N(this.src, this.off, dim, a, b);
+    return g * this.unit;
+  }
+
+  bend(segment: number, t: number): number {
+    this.select(segment);
+    const dim = this.dim;
+    const cf = this.src;
+    const base = this.off;
+    let dot = 0, sum = 0;
     for (let k = 0; k < dim; k++) {
       const i = base + k;
       const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
-      dot += (cf[i + dim]! + t * (2 * c + 3 * t * d)) * (2 * c + 6 * t * d);
+      const v = cf[i + dim]! + t * (2 * c + 3 * t * d);
+      dot += v * (2 * c + 6 * t * d);
+      sum += v * v;
     }
-    return dot;
+    return dot / sum;
   }
 
-  /** One panel, refined until its estimate meets tol (a ≤ b). */
-  private plain(segment: number, a: number, b: number, tol: number): number {
+  speedBends(segment: number, t: number): number {
+    this.select(segment);
+    const dim = this.dim;
+    const cf = this.src;
+    const base = this.off;
+    let vv = 0, va = 0, aa = 0, vj = 0;
+    for (let k = 0; k < dim; k++) {
+      const i = base + k;
+      const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
+      const v = cf[i + dim]! + t * (2 * c + 3 * t * d);
+      const a = 2 * c + 6 * t * d;
+      vv += v * v;
+      va += v * a;
+      aa += a * a;
+      vj += v * 6 * d;
+    }
+    const b1 = va / vv;
+    this.bend1 = b1;
+    this.bend2 = (aa + vj) / vv - b1 * b1;
+    return Math.sqrt(vv) * this.unit;
+  }
+
+  /** |C'(t)| of the selected segment, in its scaled units. */
+  private speedScaled(t: number): number {
+    const dim = this.dim;
+    return dim === 2 ? speed2(this.src, this.off, t) : dim === 3 ? speed3(this.src, this.off, t) : speedN(this.src, this.off, dim, t);
+  }
+
+  /** One panel, refined until its estimate meets tol (a ≤ b), in the selected segment's units. */
+  private plain(a: number, b: number, tol: number): number {
     if (!(b > a)) return 0;
-    const whole = this.panel(segment, a, b);
+    const whole = this.panel(this.seg, a, b);
     if (lastError <= tol) return whole;
-    return adaptive(this, segment, a, b, whole, lastError, tol);
+    return adaptive(this, this.seg, a, b, whole, lastError, tol);
+  }
+
+  /** Makes `segment` the selected one: its coefficients as they are, or scaled when they are extreme. */
+  private select(segment: number): void {
+    if (segment === this.seg) return;
+    this.seg = segment;
+    const dim = this.dim;
+    const cf = this.cf;
+    const base = segment * 4 * dim;
+    let big = 0;
+    for (let i = base + dim; i < base + 4 * dim; i++) {
+      const v = Math.abs(cf[i]!);
+      if (v > big) big = v;
+    }
+    if (big === 0 || (big > 2 ** -450 && big < 2 ** 450)) {
+      this.src = cf;
+      this.off = base;
+      this.unit = 1;
+      return;
+    }
+    // Coefficients times 2^−e (in two halves, each a representable power of two) are about 1; a length
+    // measured in those units is a length times 2^−e.
+    const e = Math.floor(Math.log2(big));
+    const s1 = 2 ** -Math.trunc(e / 2), s2 = 2 ** (Math.trunc(e / 2) - e);
+    const scratch = this.scratch ??= new Float64Array(4 * dim);
+    for (let i = 0; i < 4 * dim; i++) scratch[i] = cf[base + i]! * s1 * s2;
+    this.src = scratch;
+    this.off = 0;
+    this.unit = 2 ** e;
   }
 
   private countOf(segment: number): number {
-    if (!this.counts || !this.breaks) {
-      this.breaks = new Float64Array(this.curve.segmentCount * 3);
-      this.counts = new Int8Array(this.curve.segmentCount).fill(-1);
+    if (segment !== this.breakSeg) {
+      this.breakSeg = segment;
+      this.nb = speedTurningPoints(this.curve, segment, this.breaks);
     }
-    let c = this.counts[segment]!;
-    if (c < 0) {
-      c = speedTurningPoints(this.curve, segment, this.breaks.subarray(segment * 3, segment * 3 + 3));
-      this.counts[segment] = c;
-    }
-    return c;
+    return this.nb;
   }
 }
 
@@ -302,6 +459,17 @@ function speed3(cf: Float64Array, o: number, t: number): number {
   const vy = cf[o + 4]! + t * (2 * cf[o + 7]! + 3 * t * cf[o + 10]!);
   const vz = cf[o + 5]! + t * (2 * cf[o + 8]! + 3 * t * cf[o + 11]!);
   return Math.sqrt(vx * vx + vy * vy + vz * vz);
+}
+
+/** CubicCurve.speed of a segment of any dimension. */
+function speedN(cf: Float64Array, o: number, dim: number, t: number): number {
+  let sum = 0;
+  for (let k = 0; k < dim; k++) {
+    const i = o + k;
+    const v = cf[i + dim]! + t * (2 * cf[i + 2 * dim]! + 3 * t * cf[i + 3 * dim]!);
+    sum += v * v;
+  }
+  return Math.sqrt(sum);
 }
 
 /** kronrod() for a planar cubic segment. */
@@ -355,6 +523,23 @@ function kronrod3(cf: Float64Array, o: number, a: number, b: number): number {
   return k * h;
 }
 
+/** kronrod() for a cubic segment of any dimension. */
+function kronrodN(cf: Float64Array, o: number, dim: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  const f0 = speedN(cf, o, dim, c);
+  let k = WK0 * f0;
+  let g = WG0 * f0;
+  for (let j = 0; j < 7; j++) {
+    const step = h * XK[j]!;
+    const fsum = speedN(cf, o, dim, c - step) + speedN(cf, o, dim, c + step);
+    k += WK[j]! * fsum;
+    if (j & 1) g += WG[j >> 1]! * fsum;
+  }
+  lastError = Math.abs((k - g) * h);
+  return k * h;
+}
+
 /** gauss5() for a planar cubic segment. */
 function gauss5of2(cf: Float64Array, o: number, a: number, b: number): number {
   const bx = cf[o + 2]!, by = cf[o + 3]!;
@@ -394,4 +579,63 @@ function gauss5of3(cf: Float64Array, o: number, a: number, b: number): number {
     sum += G5W[j]! * (Math.sqrt(vx * vx + vy * vy + vz * vz) + Math.sqrt(wx * wx + wy * wy + wz * wz));
   }
   return sum * h;
+}
+
+/** gauss5() for a cubic segment of any dimension. */
+function gauss5N(cf: Float64Array, o: number, dim: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let sum = G5W0 * speedN(cf, o, dim, c);
+  for (let j = 0; j < 2; j++) {
+    const step = h * G5X[j]!;
+    sum += G5W[j]! * (speedN(cf, o, dim, c - step) + speedN(cf, o, dim, c + step));
+  }
+  return sum * h;
+}
+
+/** gauss7() for a planar cubic segment, written out: the exact method's query step. */
+function gauss7of2(cf: Float64Array, o: number, a: number, b: number): number {
+  const bx = cf[o + 2]!, by = cf[o + 3]!;
+  const cx = 2 * cf[o + 4]!, cy = 2 * cf[o + 5]!;
+  const dx = cf[o + 6]!, dy = cf[o + 7]!;
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  const s1 = h * G7X1, s2 = h * G7X2, s3 = h * G7X3;
+  const t0 = c, t1 = c - s1, t2 = c + s1, t3 = c - s2, t4 = c + s2, t5 = c - s3, t6 = c + s3;
+  const x0 = bx + t0 * (cx + 3 * t0 * dx), y0 = by + t0 * (cy + 3 * t0 * dy);
+  const x1 = bx + t1 * (cx + 3 * t1 * dx), y1 = by + t1 * (cy + 3 * t1 * dy);
+  const x2 = bx + t2 * (cx + 3 * t2 * dx), y2 = by + t2 * (cy + 3 * t2 * dy);
+  const x3 = bx + t3 * (cx + 3 * t3 * dx), y3 = by + t3 * (cy + 3 * t3 * dy);
+  const x4 = bx + t4 * (cx + 3 * t4 * dx), y4 = by + t4 * (cy + 3 * t4 * dy);
+  const x5 = bx + t5 * (cx + 3 * t5 * dx), y5 = by + t5 * (cy + 3 * t5 * dy);
+  const x6 = bx + t6 * (cx + 3 * t6 * dx), y6 = by + t6 * (cy + 3 * t6 * dy);
+  const g = WG0 * Math.sqrt(x0 * x0 + y0 * y0)
+    + WG[0]! * (Math.sqrt(x1 * x1 + y1 * y1) + Math.sqrt(x2 * x2 + y2 * y2))
+    + WG[1]! * (Math.sqrt(x3 * x3 + y3 * y3) + Math.sqrt(x4 * x4 + y4 * y4))
+    + WG[2]! * (Math.sqrt(x5 * x5 + y5 * y5) + Math.sqrt(x6 * x6 + y6 * y6));
+  return g * h;
+}
+
+/** gauss7() for a spatial cubic segment. */
+function gauss7of3(cf: Float64Array, o: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let g = WG0 * speed3(cf, o, c);
+  for (let j = 0; j < 3; j++) {
+    const step = h * XK[2 * j + 1]!;
+    g += WG[j]! * (speed3(cf, o, c - step) + speed3(cf, o, c + step));
+  }
+  return g * h;
+}
+
+/** gauss7() for a cubic segment of any dimension. */
+function gauss7N(cf: Float64Array, o: number, dim: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let g = WG0 * speedN(cf, o, dim, c);
+  for (let j = 0; j < 3; j++) {
+    const step = h * XK[2 * j + 1]!;
+    g += WG[j]! * (speedN(cf, o, dim, c - step) + speedN(cf, o, dim, c + step));
+  }
+  return g * h;
 }

@@ -15,8 +15,13 @@ import {
   checkBetween, checkBoolean, checkChoice, checkFinite, checkInteger, checkList, checkOptions, rangeError, typeError,
 } from '../validate.js';
 import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
-import { integratorFor, type Integrator } from './quadrature.js';
+import { integratorFor, nonFinite, type Integrator } from './quadrature.js';
 
+/**
+ * A table is a frozen object: none of its fields can be replaced. Its columns are typed arrays, which
+ * JavaScript cannot make read-only; a table belongs to whoever asked for it (every call returns a new one,
+ * and `path.table` too), so what is written into one reaches no other table and no path.
+ */
 export interface SampleTable {
   /** Number of rows. */
   readonly rows: number;
@@ -58,12 +63,60 @@ export interface SampleTableOptions {
   lengths?: 'chords' | 'exact';
 }
 
-interface MutableTable {
-  rows: number; dimension: number; segmentCount: number; samplesPerSegment: number; segmentEnds: boolean;
-  lengths: 'chords' | 'exact' | 'given'; totalLength: number;
-  segment: Int32Array; t: Float64Array; arcLength: Float64Array; normalized: Float64Array; samples: Float64Array; buckets: Int32Array;
+/**
+ * The only maker of SampleTables, so that every function given one can tell a real table (instanceof) from
+ * something shaped like one. All columns share one ArrayBuffer: one allocation per table.
+ */
+class Table implements SampleTable {
+  totalLength = 0;
+  readonly segment: Int32Array;
+  readonly t: Float64Array;
+  readonly arcLength: Float64Array;
+  readonly normalized: Float64Array;
+  readonly samples: Float64Array;
+  readonly buckets: Int32Array;
   /** Length from each segment's last stored row to its end (0 with segment ends). */
-  tails: Float64Array;
+  readonly tails: Float64Array;
+
+  constructor(
+    readonly rows: number, readonly dimension: number, readonly segmentCount: number, readonly samplesPerSegment: number,
+    public segmentEnds: boolean, readonly lengths: SampleTable['lengths'],
+  ) {
+    // A table from given rows has no tails (and its segment numbers are only what the rows say).
+    const tails = lengths === 'given' ? 0 : segmentCount;
+    const doubles = rows * (3 + dimension) + tails;
+    const buffer = new ArrayBuffer(doubles * 8 + (2 * rows + 1) * 4);
+    let at = 0;
+    const f64 = (n: number) => { const a = new Float64Array(buffer, at, n); at += n * 8; return a; };
+    this.t = f64(rows);
+    this.arcLength = f64(rows);
+    this.normalized = f64(rows);
+    this.samples = f64(rows * dimension);
+    this.tails = f64(tails);
+    this.segment = new Int32Array(buffer, at, rows);
+    this.buckets = new Int32Array(buffer, at + rows * 4, rows + 1);
+  }
+}
+
+/** A new, empty table of the given shape (filled by fill, or by an ArcLengthPath from its index). */
+export function emptyTable(
+  rows: number, dimension: number, segmentCount: number, samplesPerSegment: number, segmentEnds: boolean,
+  lengths: SampleTable['lengths'],
+): Table {
+  return new Table(rows, dimension, segmentCount, samplesPerSegment, segmentEnds, lengths);
+}
+
+/** Indexes a filled table (totalLength, normalized, buckets) and freezes it. */
+export function finishTable(table: Table): SampleTable {
+  index(table);
+  return Object.freeze(table);
+}
+
+/** The `table` argument of `fn`: a SampleTable made by this library, or a TypeError. */
+export function checkTable(fn: string, table: unknown): asserts table is SampleTable {
+  if (!(table instanceof Table)) {
+    typeError(fn, 'table must be a SampleTable (from buildSampleTable, sampleTableFromRows or path.table)', table);
+  }
 }
 
 export function buildSampleTable(curve: Curve, options?: SampleTableOptions): SampleTable {
@@ -80,9 +133,9 @@ export function buildSampleTable(curve: Curve, options?: SampleTableOptions): Sa
   if (rows > DEFAULTS.maxRows) {
     throw new RangeError(`${fn}: ${count} segments × ${n} samples per segment make ${rows} rows, more than the ${DEFAULTS.maxRows} a table may hold`);
   }
-  const table = allocate(rows, curve.dimension, count, n, segmentEnds, lengths);
-  fill(curve, table, 0, count - 1);
-  return table;
+  const table = new Table(rows, curve.dimension, count, n, segmentEnds, lengths);
+  fill(fn, curve, table, 0, count - 1);
+  return finishTable(table);
 }
 
 /**
@@ -92,6 +145,7 @@ export function buildSampleTable(curve: Curve, options?: SampleTableOptions): Sa
  */
 export function rebuildSegments(table: SampleTable, curve: Curve, first: number, last: number): SampleTable {
   const fn = 'rebuildSegments';
+  checkTable(fn, table);
   checkCurve(fn, curve);
   if (table.lengths === 'given') throw new RangeError(`${fn}: a table made from given rows cannot be resampled`);
   const count = curve.segmentCount;
@@ -100,18 +154,19 @@ export function rebuildSegments(table: SampleTable, curve: Curve, first: number,
   }
   checkInteger(fn, 'first', first, 0, count - 1);
   checkInteger(fn, 'last', last, 0, count - 1);
-  const next = allocate(table.rows, table.dimension, count, table.samplesPerSegment, table.segmentEnds, table.lengths);
+  const old = table as Table;
+  const next = new Table(table.rows, table.dimension, count, table.samplesPerSegment, table.segmentEnds, table.lengths);
   next.segment.set(table.segment);
   next.t.set(table.t);
   next.samples.set(table.samples);
-  next.tails.set((table as MutableTable).tails);
+  next.tails.set(old.tails);
   // Make every segment's arc lengths local (starting at 0) so the changed ones can be refilled alone.
   for (let k = 0; k < count; k++) {
     const [start, end] = segmentRows(next, k);
     for (let r = start; r < end; r++) next.arcLength[r] = table.arcLength[r]! - table.arcLength[start]!;
   }
-  fill(curve, next, first, last);
-  return next;
+  fill(fn, curve, next, first, last);
+  return finishTable(next);
 }
 
 /** Builds a table from rows as they stand, e.g. the lecture's printed one. */
@@ -124,7 +179,9 @@ export function sampleTableFromRows(rows: ArrayLike<SampleRow>): SampleTable {
   const first = list[0];
   const dimension = first && first.sample && typeof first.sample.length === 'number' ? first.sample.length : 0;
   if (dimension < 1) typeError(fn, 'rows[0].sample must be an array of numbers', first?.sample);
-  const table = allocate(n, dimension, 0, 0, false, 'given');
+  const last = list[n - 1];
+  const segmentCount = last && typeof last === 'object' && Number.isInteger(last.segment) && last.segment >= 0 ? last.segment + 1 : 0;
+  const table = new Table(n, dimension, segmentCount, 0, false, 'given');
   const { segment: segments, t: ts, arcLength: arcs } = table;
   for (let i = 0; i < n; i++) {
     const row = list[i];
@@ -151,13 +208,12 @@ export function sampleTableFromRows(rows: ArrayLike<SampleRow>): SampleTable {
     ts[i] = t;
     arcs[i] = arcLength;
   }
-  table.segmentCount = segments[n - 1]! + 1;
-  index(table);
-  return table;
+  return finishTable(table);
 }
 
 /** The table's row r as a plain object, for display and export. */
 export function tableRow(table: SampleTable, r: number): SampleRow & { normalized: number } {
+  checkTable('tableRow', table);
   checkInteger('tableRow', 'row', r, 0, table.rows - 1);
   const d = table.dimension;
   return {
@@ -177,18 +233,6 @@ export function checkCurve(fn: string, curve: unknown): asserts curve is Curve {
   }
 }
 
-function allocate(
-  rows: number, dimension: number, segmentCount: number, samplesPerSegment: number, segmentEnds: boolean,
-  lengths: SampleTable['lengths'],
-): MutableTable {
-  return {
-    rows, dimension, segmentCount, samplesPerSegment, segmentEnds, lengths, totalLength: 0,
-    segment: new Int32Array(rows), t: new Float64Array(rows), arcLength: new Float64Array(rows),
-    normalized: new Float64Array(rows), samples: new Float64Array(rows * dimension), buckets: new Int32Array(rows + 1),
-    tails: new Float64Array(segmentCount),
-  };
-}
-
 /**
  * The absolute tolerance of exact lengths on segment k, from a first estimate of the segment's length (a
  * point-like segment gets a floor).
@@ -198,46 +242,64 @@ export function segmentTolerance(lengths: Integrator, k: number): number {
 }
 
 /** Rows [start, end) of segment k. */
-function segmentRows(table: MutableTable, k: number): [number, number] {
+function segmentRows(table: Table, k: number): [number, number] {
   const per = table.segmentEnds ? table.samplesPerSegment + 1 : table.samplesPerSegment;
   const start = k * per;
   return [start, table.segmentEnds || k < table.segmentCount - 1 ? start + per : table.rows];
 }
 
 /**
- * Samples segments first … last (wrapping round when first > last) into their rows, with arc lengths local
- * to each segment, then accumulates the lengths of all segments, normalizes and indexes the table.
+ * |p − q| of two points at offsets a and b of `xs` (dim coordinates each), in units of the largest coordinate
+ * difference when the squares would underflow (coordinates under about 1e-145) or overflow.
  */
-function fill(curve: Curve, table: MutableTable, first: number, last: number): void {
+export function chord(xs: ArrayLike<number>, a: number, ys: ArrayLike<number>, b: number, dim: number): number {
+  let sum = 0;
+  for (let d = 0; d < dim; d++) {
+    const diff = ys[b + d]! - xs[a + d]!;
+    sum += diff * diff;
+  }
+  if (sum >= 1e-290 && sum <= 1e290) return Math.sqrt(sum);
+  let big = 0;
+  for (let d = 0; d < dim; d++) big = Math.max(big, Math.abs(ys[b + d]! - xs[a + d]!));
+  if (!(big > 0)) return 0;
+  sum = 0;
+  for (let d = 0; d < dim; d++) {
+    const diff = (ys[b + d]! - xs[a + d]!) / big;
+    sum += diff * diff;
+  }
+  return Math.sqrt(sum) * big;
+}
+
+/**
+ * Samples segments first … last (wrapping round when first > last) into their rows, with arc lengths local
+ * to each segment, then accumulates the lengths of all segments (indexing is left to finishTable). A custom
+ * curve's non-finite point is an error that names it.
+ */
+function fill(fn: string, curve: Curve, table: Table, first: number, last: number): void {
   const scratch = new Array<number>(curve.dimension).fill(0);
   // A cubic chain is sampled without re-checking each (segment, t): this loop makes them.
   const cubic = curve instanceof CubicCurve ? curve : null;
-  const lengths = integratorFor(curve);
+  const exact = table.lengths === 'exact';
+  const lengths = exact ? integratorFor(curve, fn) : null;
   const n = table.samplesPerSegment;
   const dim = table.dimension;
   const samples = table.samples;
-  const exact = table.lengths === 'exact';
   for (let k = first; ; k = (k + 1) % table.segmentCount) {
     // Segment k, its first row at arc length 0. Without segment ends, the length from the segment's last
     // stored row to its end goes to tails[k].
     const [start, end] = segmentRows(table, k);
-    const tolerance = exact ? segmentTolerance(lengths, k) : 0;
+    const tolerance = lengths ? segmentTolerance(lengths, k) : 0;
     let local = 0;
     let step = 0;
     for (let j = 0; j <= n; j++) {
       const t = j === n ? 1 : j / n;
-      if (cubic) cubicPoint(cubic, k, t, scratch); else curve.point(k, t, scratch);
+      if (cubic) cubicPoint(cubic, k, t, scratch);
+      else {
+        curve.point(k, t, scratch);
+        for (let d = 0; d < dim; d++) if (!(Math.abs(scratch[d]!) < Infinity)) nonFinite(fn, 'point', k, t, scratch, dim);
+      }
       if (j > 0) {
-        if (exact) step = lengths.length(k, (j - 1) / n, t, tolerance / n);
-        else {
-          const o = (start + j - 1) * dim;
-          let sum = 0;
-          for (let d = 0; d < dim; d++) {
-            const diff = scratch[d]! - samples[o + d]!;
-            sum += diff * diff;
-          }
-          step = Math.sqrt(sum);
-        }
+        step = lengths ? lengths.length(k, (j - 1) / n, t, tolerance / n) : chord(samples, (start + j - 1) * dim, scratch, 0, dim);
         local += step;
       }
       const r = start + j;
@@ -257,7 +319,6 @@ function fill(curve: Curve, table: MutableTable, first: number, last: number): v
     for (let r = start; r < end; r++) arc[r] = arc[r]! + base;
     base = arc[end - 1]! + table.tails[k]!;
   }
-  index(table);
 }
 
 /**
@@ -265,7 +326,7 @@ function fill(curve: Curve, table: MutableTable, first: number, last: number): v
  * A curve with no length at all has no arc length to normalize: its rows are spread by parameter instead,
  * (segment + t) / segments, so every segment still gets an equal share of s and sAt inverts paramAt.
  */
-function index(table: MutableTable): void {
+function index(table: Table): void {
   const { rows, arcLength: arc, normalized: norm, segment, t } = table;
   const a0 = arc[0]!;
   const total = arc[rows - 1]! - a0;

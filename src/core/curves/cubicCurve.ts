@@ -9,7 +9,7 @@
  * The end points of each segment are kept as given, so C(0) and C(1) are the keyframes to the last bit.
  */
 import type { Curve, MutablePoint } from '../types.js';
-import { checkSegment, rangeError } from '../validate.js';
+import { checkSegment, outFor, rangeError, typeError } from '../validate.js';
 
 export class CubicCurve implements Curve {
   /** segmentCount × 4 × dimension coefficients: [segment][a, b, c, d][coordinate]. */
@@ -30,20 +30,23 @@ export class CubicCurve implements Curve {
     private readonly affected: (index: number) => [first: number, last: number],
     private readonly keyframeCount: number = closed ? segmentCount : segmentCount + 1,
   ) {
-    this.coefficients = new Float64Array(segmentCount * 4 * dimension);
-    this.ends = new Float64Array(segmentCount * dimension);
+    // One allocation for both: a typed array of more than 64 bytes costs a backing store of its own.
+    const size = segmentCount * 4 * dimension;
+    const buffer = new ArrayBuffer((size + segmentCount * dimension) * 8);
+    this.coefficients = new Float64Array(buffer, 0, size);
+    this.ends = new Float64Array(buffer, size * 8, segmentCount * dimension);
   }
 
   point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
-    const o = (out ?? new Array<number>(this.dimension)) as O;
-    return cubicPoint(this, segment, segmentParam(this.name, 'point', this.segmentCount, segment, t), o);
+    const tt = segmentParam(this.name, 'point', this.segmentCount, segment, t);
+    return cubicPoint(this, segment, tt, outFor(`${this.name}.point`, out, this.dimension));
   }
 
   derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
-    const o = (out ?? new Array<number>(this.dimension)) as O;
     const tt = segmentParam(this.name, 'derivative', this.segmentCount, segment, t);
+    const o = outFor(`${this.name}.derivative`, out, this.dimension);
     for (let k = 0; k < this.dimension; k++) o[k] = this.velocity(segment, k, tt);
-    return o;
+    return o as O;
   }
 
   /** |C'(t)| without allocating: the integrand of arc length. Trusts its arguments. */
@@ -52,6 +55,19 @@ export class CubicCurve implements Curve {
     for (let k = 0; k < this.dimension; k++) {
       const v = this.velocity(segment, k, t);
       sum += v * v;
+    }
+    // Below 1e-290 the squares have lost digits to underflow (coordinates under about 1e-145), above 1e290
+    // they are near overflow: measure those in units of the largest coordinate instead.
+    if (sum < 1e-290 || sum > 1e290) {
+      let big = 0;
+      for (let k = 0; k < this.dimension; k++) big = Math.max(big, Math.abs(this.velocity(segment, k, t)));
+      if (!(big > 0)) return 0;
+      sum = 0;
+      for (let k = 0; k < this.dimension; k++) {
+        const v = this.velocity(segment, k, t) / big;
+        sum += v * v;
+      }
+      return Math.sqrt(sum) * big;
     }
     return Math.sqrt(sum);
   }
@@ -96,6 +112,8 @@ export function cubicPoint<O extends MutablePoint>(curve: CubicCurve, segment: n
  */
 export function segmentParam(curve: string, method: string, count: number, segment: number, t: number): number {
   if (!(Number.isInteger(segment) && segment >= 0 && segment < count)) checkSegment(`${curve}.${method}`, 'segment', segment, count);
+  // typeof first: '0.5', null, true and {} compare with numbers too, by coercion.
+  if (typeof t !== 'number') typeError(`${curve}.${method}`, 't must be a number', t);
   if (t >= 0) return t > 1 ? 1 : t;
   if (t !== t) rangeError(`${curve}.${method}`, 't must be a number', t);
   return 0;
@@ -136,43 +154,85 @@ export function segmentRange(first: number, last: number, count: number, closed:
 /**
  * The t in (0, 1) where |C'(t)|² of a cubic segment has a turning point: the roots of
  *   ½·d/dt |C'|² = Σ_k (b + 2c·t + 3d·t²)(2c + 6d·t) = Σ 2bc + (6bd + 4c²)·t + 18cd·t² + 18d²·t³,
- * written into out (up to 3, ascending); returns how many. Where the speed dips towards zero (a cusp, or a
- * 1-D curve turning back) |C'| has a kink there; splitting quadrature panels at these points keeps every
- * panel smooth, so Gauss–Kronrod's error estimate can be trusted.
+ * written into out from `offset` (up to 3, ascending); returns how many. Where the speed dips towards zero
+ * (a cusp, or a 1-D curve turning back) |C'| has a kink there; splitting quadrature panels at these points
+ * keeps every panel smooth, so Gauss–Kronrod's error estimate can be trusted.
+ *
+ * The coefficients grow as coordinate⁴, so b, c and d are first scaled by a power of two (exactly) to the
+ * segment's own size: the roots are the same, and nothing overflows or underflows at any scale a curve
+ * accepts. Each root is bracketed between the turning points of the cubic itself, where it is monotone, and
+ * found by Newton's method kept inside the bracket by bisection.
  */
-export function speedTurningPoints(curve: CubicCurve, segment: number, out: Float64Array): number {
+export function speedTurningPoints(curve: CubicCurve, segment: number, out: Float64Array, offset = 0): number {
   const dim = curve.dimension;
   const cf = curve.coefficients;
   const base = segment * 4 * dim;
+  let big = 0;
+  for (let i = base + dim; i < base + 4 * dim; i++) big = Math.max(big, Math.abs(cf[i]!));
+  if (!(big > 0)) return 0;
+  // 2^−e with big·2^−e in [1, 2), applied in two halves so that neither factor overflows.
+  const e = Math.floor(Math.log2(big));
+  const s1 = 2 ** -Math.trunc(e / 2), s2 = 2 ** (Math.trunc(e / 2) - e);
   let p0 = 0, p1 = 0, p2 = 0, p3 = 0;
   for (let k = 0; k < dim; k++) {
-    const b = cf[base + dim + k]!, c = cf[base + 2 * dim + k]!, d = cf[base + 3 * dim + k]!;
+    const b = cf[base + dim + k]! * s1 * s2, c = cf[base + 2 * dim + k]! * s1 * s2, d = cf[base + 3 * dim + k]! * s1 * s2;
     p0 += 2 * b * c;
     p1 += 6 * b * d + 4 * c * c;
     p2 += 18 * c * d;
     p3 += 18 * d * d;
   }
-  const f = (t: number) => p0 + t * (p1 + t * (p2 + t * p3));
-  // The cubic is monotone between the roots of its derivative p1 + 2p2·t + 3p3·t²: bracket there, bisect.
-  const disc = p2 * p2 - 3 * p3 * p1;
-  const turns = p3 !== 0 ? (disc > 0 ? [-1, 1].map((sign) => (-p2 + sign * Math.sqrt(disc)) / (3 * p3)) : [])
-    : p2 !== 0 ? [-p1 / (2 * p2)] : [];
-  const edges = [0, ...turns.filter((e) => e > 0 && e < 1).sort((x, y) => x - y), 1];
-  let count = 0;
-  for (let i = 0; i + 1 < edges.length; i++) {
-    let lo = edges[i]!, hi = edges[i + 1]!;
-    let flo = f(lo);
-    const fhi = f(hi);
-    if (flo === 0 && lo > 0) { out[count++] = lo; continue; }
-    if (!(flo * fhi < 0)) continue;
-    for (let it = 0; it < 64 && hi - lo > 1e-16; it++) {
-      const mid = 0.5 * (lo + hi);
-      const fm = f(mid);
-      if (fm === 0) { lo = hi = mid; break; }
-      if ((fm < 0) === (flo < 0)) { lo = mid; flo = fm; } else hi = mid;
+  // The cubic's own turning points, roots of p1 + 2p2·t + 3p3·t², in (0, 1) and ascending: u ≤ w.
+  let u = NaN, w = NaN;
+  if (p3 !== 0) {
+    const disc = p2 * p2 - 3 * p3 * p1;
+    if (disc > 0) {
+      // The root pair without cancellation: q = −(B + sign(B)·√disc) with B = 2p2 halved.
+      const q = -(p2 + (p2 < 0 ? -1 : 1) * Math.sqrt(disc));
+      const r1 = q / (3 * p3), r2 = q !== 0 ? p1 / q : r1;
+      u = Math.min(r1, r2);
+      w = Math.max(r1, r2);
     }
-    const root = 0.5 * (lo + hi);
-    if (root > 0 && root < 1 && (count === 0 || root > out[count - 1]!)) out[count++] = root;
+  } else if (p2 !== 0) u = -p1 / (2 * p2);
+  if (!(u > 0 && u < 1)) { u = w; w = NaN; }
+  if (!(u > 0 && u < 1)) u = NaN;
+  if (!(w > 0 && w < 1)) w = NaN;
+  let count = 0;
+  let lo = 0;
+  for (let piece = 0; piece < 3; piece++) {
+    // Pieces [0, u], [u, w], [w, 1], as far as u and w exist (w only when u does).
+    const hi = piece === 0 ? (u === u ? u : 1) : piece === 1 ? (w === w ? w : 1) : 1;
+    const root = monotoneRoot(p0, p1, p2, p3, lo, hi);
+    if (root > 0 && root < 1 && (count === 0 || root > out[offset + count - 1]!)) out[offset + count++] = root;
+    if (hi >= 1) break;
+    lo = hi;
   }
   return count;
+}
+
+/**
+ * The root of p0 + p1·t + p2·t² + p3·t³ in (lo, hi], where it is monotone; NaN when there is none. A root at
+ * lo itself belongs to the piece before (or is t = 0, which is no turning point inside the segment).
+ */
+function monotoneRoot(p0: number, p1: number, p2: number, p3: number, lo: number, hi: number): number {
+  const f = (t: number) => p0 + t * (p1 + t * (p2 + t * p3));
+  const flo = f(lo), fhi = f(hi);
+  if (fhi === 0) return hi;
+  // Signs by comparison, not by the product, which could underflow to 0.
+  if (flo === 0 || (flo < 0) === (fhi < 0)) return NaN;
+  const rising = fhi > 0;
+  let a = lo, b = hi;
+  let x = 0.5 * (a + b);
+  for (let it = 0; it < 100; it++) {
+    const fx = f(x);
+    if (fx === 0) return x;
+    if ((fx > 0) === rising) b = x; else a = x;
+    if (!(b - a > 1e-16 * Math.max(1, Math.abs(b)))) break;
+    // Newton from x, or bisection when its step leaves the bracket.
+    const slope = p1 + x * (2 * p2 + 3 * x * p3);
+    let next = x - fx / slope;
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (next === x) break;
+    x = next;
+  }
+  return x;
 }

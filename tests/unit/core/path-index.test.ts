@@ -1,0 +1,204 @@
+// The path's own index against the lecture's table: what a path answers is what the table methods answer on
+// a table of the same settings (spline and lerp to 1e-14 of the length), `path.table` is that table, a drag
+// gives the path a full rebuild would (to the last bit) while the old path stays as it was, and nothing a
+// caller writes into a returned table or segmentStarts reaches the path.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  arcLengthPath, bezier, buildSampleTable, catmullRom, hermite, keyframeTiming, locate, pointAtLerp, pointAtSpline,
+  polyline, rebuildSegments, sampleTableFromRows, updateArcLengthPath, type ArcLengthPath, type Curve, type SampleTable,
+} from 'arcpace';
+import { randomKeyframes } from '../../reference.js';
+
+const METHODS = ['lerp', 'spline', 'exact'] as const;
+const grid = (count: number) => Array.from({ length: count + 1 }, (_, i) => i / count);
+
+function columns(t: SampleTable) {
+  return { segment: Array.from(t.segment), t: Array.from(t.t), arcLength: Array.from(t.arcLength), normalized: Array.from(t.normalized), samples: Array.from(t.samples), buckets: Array.from(t.buckets) };
+}
+
+/** The first column entry where two tables differ (bit for bit), or null: quicker than a deep equal of 50 000 rows. */
+function firstDifference(a: SampleTable, b: SampleTable): string | null {
+  for (const key of ['rows', 'dimension', 'segmentCount', 'samplesPerSegment', 'segmentEnds', 'lengths'] as const) {
+    if (a[key] !== b[key]) return `${key}: ${a[key]} vs ${b[key]}`;
+  }
+  for (const key of ['segment', 't', 'arcLength', 'normalized', 'samples', 'buckets'] as const) {
+    const x = a[key], y = b[key];
+    if (x.length !== y.length) return `${key}.length: ${x.length} vs ${y.length}`;
+    for (let i = 0; i < x.length; i++) if (!Object.is(x[i], y[i])) return `${key}[${i}]: ${x[i]} vs ${y[i]}`;
+  }
+  return null;
+}
+
+/** Every observable answer of a path, at a fixed set of s. */
+function snapshot(path: ArcLengthPath) {
+  const s = grid(300);
+  return {
+    length: path.length,
+    points: s.map((x) => path.pointAt(x)),
+    params: s.map((x) => path.paramAt(x)),
+    tangents: s.map((x) => path.tangentAt(x)),
+    sAt: s.map((x) => path.sAt(Math.min(path.curve.segmentCount - 1, Math.floor(x * path.curve.segmentCount)), x)),
+    starts: Array.from(path.segmentStarts),
+    table: columns(path.table),
+  };
+}
+
+const curves: [string, Curve][] = [
+  ['lecture', catmullRom([[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]])],
+  ['coincident keyframes', catmullRom([[0, 0], [1, 1], [1, 1], [1, 1], [3, 0], [3, 0]])],
+  ['3000 random keyframes (several index levels)', catmullRom(randomKeyframes(3000, 11))],
+  ['closed 3-D', catmullRom([[0, 0, 0], [1, 0, 1], [1, 1, 2], [0, 1, 1]], { closed: true, alpha: 0.5 })],
+  ['standing still', polyline([[2, 3], [2, 3], [2, 3]])],
+];
+
+describe('a path answers what the lecture\'s table methods answer', () => {
+  it.each(curves)('%s: path.table is buildSampleTable with segment ends, column for column', (_name, curve) => {
+    for (const method of METHODS) {
+      for (const n of [1, 4, 16]) {
+        const path = arcLengthPath(curve, { method, samplesPerSegment: n });
+        const table = buildSampleTable(curve, { samplesPerSegment: n, lengths: method === 'exact' ? 'exact' : 'chords' });
+        expect(firstDifference(path.table, table), `${method} ${n}`).toBe(null);
+        expect(path.table.totalLength, `${method} ${n}`).toBeCloseTo(table.totalLength, 9);
+        expect(path.samplesPerSegment).toBe(n);
+      }
+    }
+  });
+  it.each(curves)('%s: spline and lerp points equal pointAtSpline and pointAtLerp on that table, to 1e-14 of the length', (_name, curve) => {
+    for (const method of ['lerp', 'spline'] as const) {
+      const path = arcLengthPath(curve, { method, samplesPerSegment: 8 });
+      const table = buildSampleTable(curve, { samplesPerSegment: 8 });
+      const scale = Math.max(path.length, 1e-300);
+      for (const s of [...grid(997), 1 + 2 ** -52, -1, 0.5 - 2 ** -54]) {
+        const want = method === 'lerp' ? pointAtLerp(table, s) : pointAtSpline(curve, table, s);
+        const got = path.pointAt(s);
+        const d = Math.hypot(...got.map((v, k) => v - want[k]!));
+        expect(d / scale, `${method} s = ${s}`).toBeLessThanOrEqual(1e-14);
+      }
+    }
+  });
+  it('segmentStarts are sAt at each keyframe, and pointAt there is the keyframe', () => {
+    const curve = catmullRom(randomKeyframes(500, 5));
+    for (const method of METHODS) {
+      const path = arcLengthPath(curve, { method });
+      const starts = path.segmentStarts;
+      expect(starts.length).toBe(curve.segmentCount + 1);
+      expect(starts[0]).toBe(0);
+      expect(starts[curve.segmentCount]).toBe(1);
+      for (let k = 0; k < curve.segmentCount; k++) {
+        expect(starts[k]).toBe(path.sAt(k, 0));
+        const at = path.pointAt(starts[k]!), key = curve.point(k, 0);
+        expect(Math.hypot(at[0]! - key[0]!, at[1]! - key[1]!) / path.length).toBeLessThan(1e-14);
+      }
+    }
+  });
+});
+
+describe('returned tables and segmentStarts cannot be changed from outside', () => {
+  it('writing into path.table changes neither the path nor the next path.table', () => {
+    for (const method of METHODS) {
+      const path = arcLengthPath(catmullRom(randomKeyframes(20, 3)), { method, samplesPerSegment: 4 });
+      const before = snapshot(path);
+      const table = path.table;
+      // Make the lookup of s = 0.3 land elsewhere: the row above it now reads just past 0.3.
+      const { index } = locate(table, 0.3);
+      table.normalized[index + 1] = 0.3 + 1e-9;
+      table.normalized.fill(0.5, 0, index);
+      table.arcLength.fill(0);
+      table.samples.fill(7);
+      table.buckets.fill(0);
+      expect(snapshot(path), method).toEqual(before);
+    }
+  });
+  it('writing into path.segmentStarts changes neither the next read nor keyframe timing', () => {
+    const path = arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1], [4, 4]]));
+    const starts = Array.from(path.segmentStarts);
+    const timing = keyframeTiming(path, [0, 0.3, 0.6, 1]).distance(0.3);
+    path.segmentStarts[1] = 0.99;
+    path.segmentStarts.fill(0);
+    expect(Array.from(path.segmentStarts)).toEqual(starts);
+    expect(keyframeTiming(path, [0, 0.3, 0.6, 1]).distance(0.3)).toBe(timing);
+    expect(path.segmentStarts).not.toBe(path.segmentStarts);
+  });
+  it('tables are frozen: no field can be replaced', () => {
+    const curve = catmullRom([[0, 0], [1, 2], [3, 1]]);
+    const tables = [
+      buildSampleTable(curve), buildSampleTable(curve, { segmentEnds: false, lengths: 'exact' }), arcLengthPath(curve).table,
+      rebuildSegments(buildSampleTable(curve), curve, 0, 0),
+      sampleTableFromRows([{ segment: 0, t: 0, arcLength: 0, sample: [0] }, { segment: 0, t: 1, arcLength: 1, sample: [1] }]),
+    ];
+    for (const table of tables) {
+      expect(Object.isFrozen(table)).toBe(true);
+      expect(() => { (table as { rows: number }).rows = 99; }).toThrow(TypeError);
+      expect(() => { (table as { normalized: Float64Array }).normalized = new Float64Array(3); }).toThrow(TypeError);
+    }
+    const path = arcLengthPath(curve);
+    expect(() => { (path as { length: number }).length = 1; }).toThrow(TypeError);
+  });
+});
+
+describe('a keyframe drag', () => {
+  /** Keyframes with keyframe k moved by (dx, dy). */
+  const moved = (keys: number[][], k: number, dx: number, dy: number) => keys.map((p, i) => (i === k ? [p[0]! + dx, p[1]! + dy] : p));
+
+  it('gives exactly the path a full rebuild gives, and leaves the old path as it was', () => {
+    const builders: [string, (k: number[][]) => Curve][] = [
+      ['catmullRom', (k) => catmullRom(k)],
+      ['closed centripetal', (k) => catmullRom(k, { alpha: 0.5, closed: true })],
+      ['polyline', (k) => polyline(k)],
+      ['hermite', (k) => hermite(k, k.map(() => [10, 5]))],
+      ['bezier', (k) => bezier(k.slice(0, 400))],
+    ];
+    const keys: number[][] = randomKeyframes(401, 9);
+    for (const [name, build] of builders) {
+      for (const method of METHODS) {
+        const old = arcLengthPath(build(keys), { method });
+        const before = snapshot(old);
+        let path = old;
+        // Drag keyframe 200 through a few positions, then keyframe 0 and 399 (a closed curve wraps).
+        let current = keys;
+        for (const [k, dx, dy] of [[200, 31, -12], [200, 40, 3], [0, -5, 9], [399, 2, 2], [200, -1, 0]] as const) {
+          current = moved(current, k, dx, dy);
+          const curve = build(current);
+          const [first, last] = curve.segmentsAffectedBy(k);
+          path = updateArcLengthPath(path, curve, first, last);
+          const fresh = arcLengthPath(curve, { method });
+          expect(path.length, `${name} ${method} key ${k}`).toBe(fresh.length);
+          for (const s of [0, 0.1234, 0.5, 0.5001, 0.77, 1]) expect(path.pointAt(s), `${name} ${method} s ${s}`).toEqual(fresh.pointAt(s));
+        }
+        expect(snapshot(path)).toEqual(snapshot(arcLengthPath(build(current), { method })));
+        expect(snapshot(old), `${name} ${method}: the old path`).toEqual(before);
+      }
+    }
+  });
+
+  it('random drags on random curves agree with full rebuilds (fast-check)', () => {
+    const point = fc.tuple(fc.double({ min: -100, max: 100, noNaN: true }), fc.double({ min: -100, max: 100, noNaN: true }));
+    fc.assert(fc.property(
+      fc.array(point, { minLength: 2, maxLength: 120 }), fc.array(fc.tuple(fc.nat(), point), { minLength: 1, maxLength: 6 }),
+      fc.constantFrom(...METHODS), fc.boolean(), fc.integer({ min: 1, max: 5 }),
+      (points, drags, method, closed, n) => {
+        let keys = points.map(([x, y]) => [x, y]);
+        let path = arcLengthPath(catmullRom(keys, { closed }), { method, samplesPerSegment: n });
+        for (const [i, [x, y]] of drags) {
+          const k = i % keys.length;
+          keys = keys.map((p, j) => (j === k ? [x, y] : p));
+          const curve = catmullRom(keys, { closed });
+          path = updateArcLengthPath(path, curve, ...curve.segmentsAffectedBy(k));
+        }
+        const fresh = arcLengthPath(catmullRom(keys, { closed }), { method, samplesPerSegment: n });
+        expect(path.length).toBe(fresh.length);
+        for (const s of grid(50)) expect(path.pointAt(s)).toEqual(fresh.pointAt(s));
+        expect(Array.from(path.segmentStarts)).toEqual(Array.from(fresh.segmentStarts));
+      },
+    ), { numRuns: 80 });
+  });
+
+  it('refuses a curve of another shape, a wrong range, or something that is not a path', () => {
+    const path = arcLengthPath(catmullRom([[0, 0], [1, 1], [2, 0]]));
+    expect(() => updateArcLengthPath(path, catmullRom([[0, 0], [1, 1], [2, 0], [3, 3]]), 0, 1)).toThrow(/updateArcLengthPath: the curve has 3 segments of dimension 2, the path 2 of dimension 2/);
+    expect(() => updateArcLengthPath(path, catmullRom([[0, 0], [1, 1], [2, 0]]), 0, 2)).toThrow(/last must be an integer from 0 to 1, got 2/);
+    expect(() => updateArcLengthPath(path, catmullRom([[0, 0], [1, 1], [2, 0]]), '0' as never, 1)).toThrow(TypeError);
+    expect(() => updateArcLengthPath({ ...path }, catmullRom([[0, 0], [1, 1], [2, 0]]), 0, 1)).toThrow(/path must be an ArcLengthPath/);
+  });
+});
