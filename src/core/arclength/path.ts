@@ -19,7 +19,7 @@ import { checkPoint } from './lookup.js';
 import { norm, nonFinite } from './quadrature.js';
 import { checkCurve, type SampleTable } from './sampleTable.js';
 import {
-  buildIndex, hitSegment, lerpAt, sOf, segmentStartsOf, tableOf, tAt, updateIndex, type Method, type PathIndex,
+  buildIndex, HIT, indexBytes, lerpAt, sOf, segmentStartsOf, tableOf, tAt, updateIndex, type Method, type PathIndex,
 } from './pathIndex.js';
 
 export type { Method };
@@ -111,7 +111,7 @@ function makePath(ix: PathIndex): ArcLengthPath {
     checkPoint(fn, o, dim, segment, t);
     return o;
   };
-  /** t at s, with the segment in hitSegment; a custom curve's errors name `fn`. */
+  /** t at s, with the segment in HIT.segment; a custom curve's errors name `fn`. */
   const paramT = (fn: string, s: number): number => {
     if (lengths) lengths.name = fn;
     return tAt(ix, clampUnit(fn, 's', s));
@@ -133,16 +133,16 @@ function makePath(ix: PathIndex): ArcLengthPath {
       const o = outFor('pointAt', out, dim);
       if (method === 'lerp') return lerpAt(ix, clampUnit('pointAt', 's', s), o) as O;
       const t = paramT('pointAt', s);
-      return evaluate('pointAt', hitSegment, t, o) as O;
+      return evaluate('pointAt', HIT.segment, t, o) as O;
     },
     paramAt(s: number): SegmentParam {
       const t = paramT('paramAt', s);
-      return { segment: hitSegment, t };
+      return { segment: HIT.segment, t };
     },
     tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
       const o = outFor('tangentAt', out, dim);
       const t = paramT('tangentAt', s);
-      const segment = hitSegment;
+      const segment = HIT.segment;
       curve.derivative(segment, t, o);
       const len = norm(o, dim);
       if (!(len < Infinity)) nonFinite('tangentAt', 'derivative', segment, t, o, dim);
@@ -160,3 +160,7 @@ function makePath(ix: PathIndex): ArcLengthPath {
   return Object.freeze(path);
 }
 
+/** Payload bytes of a path's index (internal: for the benchmark, not exported by the package). */
+export function pathBytes(path: ArcLengthPath): number {
+  return indexBytes((path as unknown as Indexed)[INDEX]);
+}

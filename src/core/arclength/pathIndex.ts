@@ -3,14 +3,18 @@
  * that cannot be derived, local to the segment,
  *   L_k(j) = arc length of segment k from t = 0 to t_j = j / n,   j = 1 … n   (L_k(0) = 0, L_k(n) its length)
  * (summed chords for 'lerp' and 'spline', adaptive Gauss–Kronrod for 'exact'), plus the samples for 'lerp';
- * t and the segment number follow from the position, the normalized column from the total. Segments are
- * grouped LEAF to a leaf (one Float64Array: their data, then the inclusive prefix sums of their lengths) and
- * leaves FAN to a branch (the inclusive prefix sums of its children's totals), so that
- *   s → segment:  descend from the root, at each level the first child whose prefix exceeds s·length;
- *   segment → s:  the sum of the prefixes to its left on the way down;
- * both O(log N). Nodes are never written after they are built: a keyframe drag (updateIndex) copies the
- * leaves of the segments it changes and the branches above them, O(touched segments + log N), and shares
- * everything else with the index it came from, which stays valid and unchanged (undo relies on it).
+ * t and the segment number follow from the position, the normalized column from the total.
+ *
+ * Segments are grouped LEAF to a leaf: their data, the inclusive prefix sums of their lengths, and a bucket
+ * index over the leaf's rows (bucket b of nb holds the row where the leaf's arc length b/nb·total falls, as
+ * the lecture table's bucket index does for a whole table). Leaves are grouped FAN to a branch, which holds
+ * the inclusive prefix sums of its children's totals. So
+ *   s → segment, row:  descend from the root to the first child whose prefix exceeds s·length (interpolation
+ *                      search), then the leaf's bucket and a step or two: O(depth) = O(log N);
+ *   segment → s:       the sum of the prefixes to its left on the way down, O(log N).
+ * Nodes are never written after they are built: a keyframe drag (updateIndex) copies the leaves of the
+ * segments it changes and the branches above them, O(touched segments + log N), and shares everything else
+ * with the index it came from, which stays valid and unchanged (undo relies on it).
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
@@ -26,13 +30,22 @@ const LEAF = 32;
 const FAN = 32;
 /** Row flags per word of a segment's flag words (bits of a double that stay exact through >>>). */
 const FLAG_BITS = 32;
+/** Rows per bucket of a leaf's index. */
+const ROWS_PER_BUCKET = 2;
 
+/**
+ * m segments: `data` holds each segment's stride doubles (lengths, then flags or samples), then the m prefix
+ * sums; `cells` the bucket index, each entry a row packed as segment·2^16 + row.
+ */
+class Leaf {
+  constructor(readonly data: Float64Array, readonly cells: Int32Array, readonly m: number) {}
+}
 interface Branch {
   /** prefix[i]: the total length of children 0 … i. */
   readonly prefix: readonly number[];
   readonly kids: readonly Node[];
 }
-type Node = Float64Array | Branch;
+type Node = Leaf | Branch;
 
 export interface PathIndex {
   readonly method: Method;
@@ -60,14 +73,31 @@ function strideOf(method: Method, n: number, dim: number): number {
   return n + (method === 'exact' ? Math.ceil(n / FLAG_BITS) : method === 'lerp' ? (n + 1) * dim : 0);
 }
 
-/** Segments under one child of a node at `level` (0: a leaf's segments are its children). */
-function spanOf(level: number): number {
-  return level === 0 ? 1 : LEAF * FAN ** (level - 1);
-}
+/**
+ * Segments under one child of a node at `level` (0: a leaf's segments are its children): 1, LEAF, LEAF·FAN, …
+ * Small integers from a table, as are all index computations here (`| 0`): an index that V8 holds as a
+ * double makes every typed-array access it reaches a slow one.
+ */
+const SPANS = [1, LEAF, LEAF * FAN, LEAF * FAN * FAN, LEAF * FAN * FAN * FAN, LEAF * FAN * FAN * FAN * FAN];
 
 function totalOf(node: Node): number {
-  if (node instanceof Float64Array) return node[node.length - 1]!;
+  if (node instanceof Leaf) return node.data[node.data.length - 1]!;
   return node.prefix[node.prefix.length - 1]!;
+}
+
+/** Buckets of a leaf of m segments of n rows. */
+function bucketsOf(m: number, n: number): number {
+  return Math.max(1, Math.ceil((m * n) / ROWS_PER_BUCKET));
+}
+
+/** Doubles of a leaf's data (segment data and prefix sums); its buckets follow as Int32, rounded up to doubles. */
+function leafDoubles(m: number, n: number, stride: number): number {
+  return m * (stride + 1) + Math.ceil(bucketsOf(m, n) / 2);
+}
+
+function makeLeaf(buffer: ArrayBuffer, at: number, m: number, n: number, stride: number): Leaf {
+  const size = m * (stride + 1);
+  return new Leaf(new Float64Array(buffer, at, size), new Int32Array(buffer, at + size * 8, bucketsOf(m, n)), m);
 }
 
 /** Fills a segment's lengths (and its flags or samples) into `leaf` from offset o. */
@@ -86,7 +116,7 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
         // Rows whose one Kronrod panel was smooth are the ones a query may integrate by 7-point Gauss.
         if (lengths.smooth) flags |= 1 << ((j - 1) % FLAG_BITS);
         if (j % FLAG_BITS === 0 || j === n) {
-          leaf[o + n + Math.floor((j - 1) / FLAG_BITS)] = flags >>> 0;
+          leaf[o + n + (((j - 1) / FLAG_BITS) | 0)] = flags >>> 0;
           flags = 0;
         }
       }
@@ -113,22 +143,38 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
   };
 }
 
-/** The leaf's inclusive prefix sums of its m segments' lengths, after their data. */
-function sumLeaf(leaf: Float64Array, m: number, stride: number, n: number): void {
+/** The leaf's prefix sums of its segments' lengths, after their data, and its bucket index. */
+function finishLeaf(leaf: Leaf, stride: number, n: number): void {
+  const { data, cells, m } = leaf;
   const at = m * stride;
   let sum = 0;
   for (let i = 0; i < m; i++) {
-    sum += leaf[i * stride + n - 1]!;
-    leaf[at + i] = sum;
+    sum += data[i * stride + n - 1]!;
+    data[at + i] = sum;
+  }
+  // Bucket b: the row holding arc length b/nb·total, i.e. the first whose end lies past it (rows of no length
+  // stepped over). Rows are walked once, in order.
+  const nb = cells.length;
+  let seg = 0, row = 0, base = 0;
+  for (let b = 0; b < nb; b++) {
+    const x = (b / nb) * sum;
+    while (!(base + data[seg * stride + row]! > x) && (seg < m - 1 || row < n - 1)) {
+      if (++row === n) {
+        row = 0;
+        base = data[at + seg]!;
+        seg++;
+      }
+    }
+    cells[b] = seg * 65536 + row;
   }
 }
 
 function branch(kids: Node[]): Branch {
-  const prefix = new Array<number>(kids.length);
+  const prefix: number[] = [];
   let sum = 0;
   for (let i = 0; i < kids.length; i++) {
     sum += totalOf(kids[i]!);
-    prefix[i] = sum;
+    prefix.push(sum);
   }
   return { prefix, kids };
 }
@@ -141,14 +187,15 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
   const stride = strideOf(method, n, dim);
   const fill = fillerOf(fn, method, curve, cubic, n, lengths);
   // Every leaf in one ArrayBuffer: one allocation for the whole index.
-  const size = count * (stride + 1);
-  const buffer = count > LEAF ? new ArrayBuffer(size * 8) : null;
+  const full = leafDoubles(LEAF, n, stride);
+  const leaves = Math.ceil(count / LEAF);
+  const buffer = new ArrayBuffer(((leaves - 1) * full + leafDoubles(count - (leaves - 1) * LEAF, n, stride)) * 8);
   let level: Node[] = [];
   for (let first = 0; first < count; first += LEAF) {
     const m = Math.min(LEAF, count - first);
-    const leaf = buffer ? new Float64Array(buffer, first * (stride + 1) * 8, m * (stride + 1)) : new Float64Array(size);
-    for (let i = 0; i < m; i++) fill(leaf, i * stride, first + i);
-    sumLeaf(leaf, m, stride, n);
+    const leaf = makeLeaf(buffer, (first / LEAF) * full * 8, m, n, stride);
+    for (let i = 0; i < m; i++) fill(leaf.data, i * stride, first + i);
+    finishLeaf(leaf, stride, n);
     level.push(leaf);
   }
   let depth = 0;
@@ -174,46 +221,48 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
   // Does [a, b) meet the changed range?
   const meets = first <= last ? (a: number, b: number) => a <= last && b > first : (a: number, b: number) => a <= last || b > first;
   const renew = (node: Node, level: number, start: number): Node => {
-    const size = spanOf(level + 1);
-    if (!meets(start, Math.min(count, start + size))) return node;
-    if (node instanceof Float64Array) {
-      const leaf = node.slice();
-      const m = leaf.length / (stride + 1);
-      for (let i = 0; i < m; i++) if (meets(start + i, start + i + 1)) fill(leaf, i * stride, start + i);
-      sumLeaf(leaf, m, stride, n);
+    if (!meets(start, Math.min(count, start + SPANS[level + 1]!))) return node;
+    if (node instanceof Leaf) {
+      const m = node.m;
+      const leaf = makeLeaf(new ArrayBuffer(leafDoubles(m, n, stride) * 8), 0, m, n, stride);
+      leaf.data.set(node.data);
+      for (let i = 0; i < m; i++) if (meets(start + i, start + i + 1)) fill(leaf.data, i * stride, start + i);
+      finishLeaf(leaf, stride, n);
       return leaf;
     }
-    const span = spanOf(level);
+    const span = SPANS[level]!;
     return branch(node.kids.map((kid, i) => renew(kid, level - 1, start + i * span)));
   };
   const root = renew(ix.root, ix.depth, 0);
   return { ...ix, curve, cubic, root, total: totalOf(root), lengths, owner: null };
 }
 
-/*
+/**
  * Where the last locate() landed: segment k, row j (0 … n − 1) of it, the arc length past the row's start
- * (target) and the row's own length (span), the leaf and the segment's offset in it. Module registers, not
- * an object, so that a query allocates nothing; tAt leaves its segment in hitSegment for its caller.
+ * (target) and the row's own length (span), the leaf's data and the segment's offset in it. One object of
+ * registers, not a result per call, so that a query allocates nothing; tAt leaves its segment in
+ * HIT.segment for its caller.
  */
-export let hitSegment = 0;
-let hitRow = 0;
-let hitTarget = 0;
-let hitSpan = 0;
-let hitLeaf: Float64Array = new Float64Array(0);
-let hitOffset = 0;
+export const HIT = { segment: 0, row: 0, target: 0, span: 0, data: new Float64Array(0) as Float64Array, offset: 0 };
 
-/** First i with prefix[i] > x; past the end, the last child with a length of its own (x is then its end). */
-function childAt(prefix: ArrayLike<number>, at: number, length: number, x: number): number {
-  let lo = 0, hi = length - 1;
-  if (!(prefix[at + hi]! > x)) {
-    while (hi > 0 && !(prefix[at + hi]! > prefix[at + hi - 1]!)) hi--;
-    return hi;
+/**
+ * First i with prefix[i] > x; past the end, the last child with a length of its own (x is then its end).
+ * Interpolation search: children of one node have lengths of one order, so the guess from the node's mean is
+ * usually right or one off.
+ */
+function childAt(prefix: readonly number[], x: number): number {
+  const length = prefix.length;
+  const total = prefix[length - 1]!;
+  let i = length - 1;
+  if (!(total > x)) {
+    while (i > 0 && !(prefix[i]! > prefix[i - 1]!)) i--;
+    return i;
   }
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (prefix[at + mid]! > x) hi = mid; else lo = mid + 1;
-  }
-  return lo;
+  i = ((x / total) * length) | 0;
+  if (i >= length) i = length - 1;
+  while (i > 0 && prefix[i - 1]! > x) i--;
+  while (!(prefix[i]! > x)) i++;
+  return i;
 }
 
 /**
@@ -226,67 +275,75 @@ function locate(ix: PathIndex, s: number): void {
   let first = 0;
   for (let level = ix.depth; level > 0; level--) {
     const b = node as Branch;
-    const i = childAt(b.prefix, 0, b.prefix.length, x);
+    const i = childAt(b.prefix, x);
     if (i > 0) x -= b.prefix[i - 1]!;
-    first += i * spanOf(level);
+    first += i * SPANS[level]!;
     node = b.kids[i]!;
   }
-  const leaf = node as Float64Array;
+  const { data, cells, m } = node as Leaf;
   const { stride, n } = ix;
-  const m = leaf.length / (stride + 1);
-  const i = childAt(leaf, m * stride, m, x);
-  if (i > 0) x -= leaf[m * stride + i - 1]!;
-  const o = i * stride;
-  // The row: a guess from the segment's mean speed, then a step or two either way.
-  const whole = leaf[o + n - 1]!;
-  let j = whole > 0 ? Math.floor((x / whole) * n) : 0;
-  if (!(j < n)) j = n - 1;
-  if (j < 0) j = 0;
-  while (j < n - 1 && !(leaf[o + j]! > x)) j++;
-  while (j > 0 && leaf[o + j - 1]! > x) j--;
-  // At or past the segment's end (by rounding): the last row with a length of its own, at its end.
-  if (!(leaf[o + j]! > x)) while (j > 0 && !(leaf[o + j]! > leaf[o + j - 1]!)) j--;
-  const a = j > 0 ? leaf[o + j - 1]! : 0;
-  hitSegment = first + i;
-  hitRow = j;
-  hitTarget = x - a;
-  hitSpan = leaf[o + j]! - a;
-  hitLeaf = leaf;
-  hitOffset = o;
-}
-
-/** The row's parameters t_j and t_(j+1): j / n, and exactly 1 at the segment's end. */
-function rowStart(j: number, n: number): number {
-  return j / n;
-}
-function rowEnd(j: number, n: number): number {
-  return j + 1 === n ? 1 : (j + 1) / n;
+  const at = m * stride;
+  const total = data[at + m - 1]!;
+  let seg: number, row: number, base: number;
+  if (x < total) {
+    const cell = cells[((x / total) * cells.length) | 0]!;
+    seg = cell >>> 16;
+    row = cell & 0xffff;
+    base = seg > 0 ? data[at + seg - 1]! : 0;
+    while (!(base + data[seg * stride + row]! > x)) {
+      if (++row === n) {
+        row = 0;
+        base = data[at + seg]!;
+        seg++;
+      }
+    }
+  } else {
+    // At or past the leaf's end (by rounding): the last row with a length of its own, at its end.
+    seg = m - 1;
+    while (seg > 0 && !(data[at + seg]! > data[at + seg - 1]!)) seg--;
+    base = seg > 0 ? data[at + seg - 1]! : 0;
+    row = n - 1;
+    while (row > 0 && !(data[seg * stride + row]! > data[seg * stride + row - 1]!)) row--;
+  }
+  const o = seg * stride;
+  const a = row > 0 ? data[o + row - 1]! : 0;
+  HIT.segment = first + seg;
+  HIT.row = row;
+  HIT.target = x - base - a;
+  HIT.span = data[o + row]! - a;
+  HIT.data = data;
+  HIT.offset = o;
 }
 
 /**
  * Segment and t at normalized arc length s ∈ [0, 1] (already checked and clamped): Method 2's t′ (the lerp of
- * the row's t) for 'lerp' and 'spline', Newton's for 'exact'. The segment is left in `hitSegment`.
+ * the row's t) for 'lerp' and 'spline', Newton's for 'exact'. The segment is left in HIT.segment.
  */
 export function tAt(ix: PathIndex, s: number): number {
   const n = ix.n;
   if (s <= 0) {
-    hitSegment = 0;
+    HIT.segment = 0;
     return 0;
   }
   if (s >= 1) {
-    hitSegment = ix.count - 1;
+    HIT.segment = ix.count - 1;
     return 1;
   }
   if (!(ix.total > 0)) {
     // No length to share out: s by parameter, (segment + t) / segments.
     const x = s * ix.count;
-    hitSegment = Math.min(ix.count - 1, Math.floor(x));
-    return x - hitSegment;
+    const segment = Math.min(ix.count - 1, x | 0);
+    HIT.segment = segment;
+    return x - segment;
   }
   locate(ix, s);
-  const ta = rowStart(hitRow, n), tb = rowEnd(hitRow, n);
-  if (ix.lengths) return solveRow(ix.lengths, hitSegment, ta, tb, hitSpan, hitTarget, rowIsSmooth(ix, hitLeaf, hitOffset, hitRow));
-  return ta + fraction(hitTarget, hitSpan) * (tb - ta);
+  const j = HIT.row;
+  const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
+  if (ix.lengths) {
+    const smooth = ((HIT.data[HIT.offset + n + ((j / FLAG_BITS) | 0)]! >>> (j % FLAG_BITS)) & 1) === 1;
+    return solveRow(ix.lengths, HIT.segment, ta, tb, HIT.span, HIT.target, smooth);
+  }
+  return ta + fraction(HIT.target, HIT.span) * (tb - ta);
 }
 
 /** (x − a) / span clamped to [0, 1]; 0 across a row of no length. */
@@ -296,50 +353,41 @@ function fraction(target: number, span: number): number {
   return f < 0 ? 0 : f > 1 ? 1 : f;
 }
 
-function rowIsSmooth(ix: PathIndex, leaf: Float64Array, o: number, j: number): boolean {
-  return ((leaf[o + ix.n + Math.floor(j / FLAG_BITS)]! >>> (j % FLAG_BITS)) & 1) === 1;
-}
-
 /** Method 1: the point at s, lerped between the two samples of its row (for a 'lerp' index). */
 export function lerpAt(ix: PathIndex, s: number, o: MutablePoint): MutablePoint {
   const { n, dim } = ix;
   if (s >= 1) {
-    lerpSamples(leafOf(ix, ix.count - 1), offsetOf(ix, ix.count - 1) + n + n * dim, dim, 0, o);
+    const leaf = leafOf(ix, ix.count - 1);
+    lerpSamples(leaf.data, ((ix.count - 1) % LEAF) * ix.stride + n + n * dim, dim, 0, o);
     return o;
   }
   if (s <= 0 || !(ix.total > 0)) {
     // The start; and every sample of a path of no length is that same point.
-    lerpSamples(ix.root instanceof Float64Array ? ix.root : leafOf(ix, 0), n, dim, 0, o);
+    lerpSamples(leafOf(ix, 0).data, n, dim, 0, o);
     return o;
   }
   locate(ix, s);
-  lerpSamples(hitLeaf, hitOffset + n + hitRow * dim, dim, fraction(hitTarget, hitSpan), o);
+  lerpSamples(HIT.data, HIT.offset + n + HIT.row * dim, dim, fraction(HIT.target, HIT.span), o);
   return o;
 }
 
 /** o = lerp(sample at offset a, the next sample, f); the samples themselves at f = 0 and f = 1. */
-function lerpSamples(leaf: Float64Array, a: number, dim: number, f: number, o: MutablePoint): void {
-  if (f === 0) for (let d = 0; d < dim; d++) o[d] = leaf[a + d]!;
-  else if (f === 1) for (let d = 0; d < dim; d++) o[d] = leaf[a + dim + d]!;
-  else for (let d = 0; d < dim; d++) o[d] = leaf[a + d]! + f * (leaf[a + dim + d]! - leaf[a + d]!);
+function lerpSamples(data: Float64Array, a: number, dim: number, f: number, o: MutablePoint): void {
+  if (f === 0) for (let d = 0; d < dim; d++) o[d] = data[a + d]!;
+  else if (f === 1) for (let d = 0; d < dim; d++) o[d] = data[a + dim + d]!;
+  else for (let d = 0; d < dim; d++) o[d] = data[a + d]! + f * (data[a + dim + d]! - data[a + d]!);
 }
 
 /** The leaf holding segment k, descending by index. */
-function leafOf(ix: PathIndex, k: number): Float64Array {
+function leafOf(ix: PathIndex, k: number): Leaf {
   let node = ix.root;
   let rest = k;
   for (let level = ix.depth; level > 0; level--) {
-    const span = spanOf(level);
-    const i = Math.floor(rest / span);
-    rest -= i * span;
+    const i = (rest / SPANS[level]!) | 0;
+    rest -= i * SPANS[level]!;
     node = (node as Branch).kids[i]!;
   }
-  return node as Float64Array;
-}
-
-/** Offset of segment k's data in its leaf. */
-function offsetOf(ix: PathIndex, k: number): number {
-  return (k % LEAF) * ix.stride;
+  return node as Leaf;
 }
 
 /** Arc length from the curve's start to the start of segment k: the prefixes to its left, top down. */
@@ -348,15 +396,14 @@ function baseOf(ix: PathIndex, k: number): number {
   let rest = k;
   let base = 0;
   for (let level = ix.depth; level > 0; level--) {
-    const span = spanOf(level);
-    const i = Math.floor(rest / span);
-    rest -= i * span;
+    const i = (rest / SPANS[level]!) | 0;
+    rest -= i * SPANS[level]!;
     const b = node as Branch;
     if (i > 0) base += b.prefix[i - 1]!;
     node = b.kids[i]!;
   }
-  const leaf = node as Float64Array;
-  if (rest > 0) base += leaf[(leaf.length / (ix.stride + 1)) * ix.stride + rest - 1]!;
+  const leaf = node as Leaf;
+  if (rest > 0) base += leaf.data[leaf.m * ix.stride + rest - 1]!;
   return base;
 }
 
@@ -367,12 +414,12 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
     const a = segment / ix.count, b = (segment + 1) / ix.count;
     return a + (b - a) * t;
   }
-  const j = Math.min(n - 1, Math.floor(t * n));
-  const leaf = leafOf(ix, segment);
-  const o = offsetOf(ix, segment);
-  const la = j > 0 ? leaf[o + j - 1]! : 0;
-  const span = leaf[o + j]! - la;
-  const ta = rowStart(j, n), tb = rowEnd(j, n);
+  const j = Math.min(n - 1, (t * n) | 0);
+  const data = leafOf(ix, segment).data;
+  const o = (segment % LEAF) * ix.stride;
+  const la = j > 0 ? data[o + j - 1]! : 0;
+  const span = data[o + j]! - la;
+  const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
   const within = ix.lengths ? ix.lengths.length(segment, ta, t, span * DEFAULTS.tolerance) : span * ((t - ta) / (tb - ta));
   return Math.min(1, (baseOf(ix, segment) + la + within) / ix.total);
 }
@@ -383,15 +430,15 @@ export function segmentStartsOf(ix: PathIndex): Float64Array {
   const total = ix.total;
   const { stride } = ix;
   const walk = (node: Node, level: number, start: number, base: number): void => {
-    if (node instanceof Float64Array) {
-      const m = node.length / (stride + 1);
-      for (let i = 0; i < m; i++) {
-        const b = i > 0 ? base + node[m * stride + i - 1]! : base;
+    if (node instanceof Leaf) {
+      const at = node.m * stride;
+      for (let i = 0; i < node.m; i++) {
+        const b = i > 0 ? base + node.data[at + i - 1]! : base;
         out[start + i] = total > 0 ? b / total : (start + i) / ix.count;
       }
       return;
     }
-    const span = spanOf(level);
+    const span = SPANS[level]!;
     node.kids.forEach((kid, i) => walk(kid, level - 1, start + i * span, i > 0 ? base + node.prefix[i - 1]! : base));
   };
   walk(ix.root, ix.depth, 0, 0);
@@ -412,20 +459,20 @@ export function tableOf(ix: PathIndex): SampleTable {
   let base = 0;
   let k = 0;
   const walk = (node: Node): void => {
-    if (!(node instanceof Float64Array)) {
+    if (!(node instanceof Leaf)) {
       for (const kid of node.kids) walk(kid);
       return;
     }
-    const m = node.length / (stride + 1);
-    for (let i = 0; i < m; i++, k++) {
+    const data = node.data;
+    for (let i = 0; i < node.m; i++, k++) {
       const o = i * stride;
       for (let j = 0; j <= n; j++) {
         const r = k * per + j;
         const t = j === n ? 1 : j / n;
         seg[r] = k;
         ts[r] = t;
-        arc[r] = (j > 0 ? node[o + j - 1]! : 0) + base;
-        if (ix.method === 'lerp') for (let d = 0; d < dim; d++) samples[r * dim + d] = node[o + n + j * dim + d]!;
+        arc[r] = (j > 0 ? data[o + j - 1]! : 0) + base;
+        if (ix.method === 'lerp') for (let d = 0; d < dim; d++) samples[r * dim + d] = data[o + n + j * dim + d]!;
         else {
           if (cubic) cubicPoint(cubic, k, t, point); else curve.point(k, t, point);
           for (let d = 0; d < dim; d++) samples[r * dim + d] = point[d]!;
@@ -438,63 +485,51 @@ export function tableOf(ix: PathIndex): SampleTable {
   return finishTable(table);
 }
 
-/** Payload bytes of the index (8 a number: leaves, and the branches' prefix sums), for the benchmark. */
+/** Payload bytes of the index (leaves' data and buckets, and the branches' prefix sums), for the benchmark. */
 export function indexBytes(ix: PathIndex): number {
-  const walk = (node: Node): number => (node instanceof Float64Array ? node.byteLength
+  const walk = (node: Node): number => (node instanceof Leaf ? node.data.byteLength + node.cells.byteLength
     : node.prefix.length * 8 + node.kids.reduce((sum, kid) => sum + walk(kid), 0));
   return walk(ix.root);
 }
 
 /**
  * The exact method's t in row [ta, tb] of segment k (length span) where the arc length past ta is target:
- * L(ta → t) − target = 0, whose derivative is the speed |C'(t)|.
+ * f(t) = L(ta → t) − target = 0, whose derivative is the speed v = |C'(t)|.
  *
- * The first guess is the monotone cubic Hermite inverse of the row (firstGuess), usually within 1e-7 of the
- * row. In a smooth row (its one Kronrod panel agreed with its own Gauss rule to SMOOTH at build time, and no
- * turning point of the speed lies inside) the 7-point Gauss rule from the nearer end of the row gives
- * f = L(guess) − target to well within the tolerance, and one Halley step δ (Newton bent by the speed's
- * slope) is accepted when the step is a small correction of Newton's (|f·v'| ≤ v²/10) and the Taylor
- * remainder it leaves, at most (v'²/(2v) + |v''|/3)·|δ|³, is a quarter of the tolerance: 10 square roots in
- * all. Otherwise Newton's method safeguarded by bisection inside the row (Eberly, "Moving Along a Curve with
- * Specified Speed", 2008), each step integrated only from the previous iterate.
+ * The first guess is the quintic Hermite inverse of the row: t(ℓ) with the row's ends, slopes 1/v and
+ * curvatures −v'/v³ at both ends (firstGuess), usually within 1e-9 of the row. f there comes from the 7-point
+ * Gauss rule from the nearer end of the row in a smooth row (its one Kronrod panel agreed with its own Gauss
+ * rule to SMOOTH at build time, and no turning point of the speed lies inside), else from the adaptive rule
+ * split at the turning points. Then Halley steps (Newton bent by the speed's slope), kept inside the row by
+ * bisection (Eberly, "Moving Along a Curve with Specified Speed", 2008). A Halley step δ is the answer when it
+ * is a small correction of Newton's (|f·v'| ≤ v²/10) and the Taylor remainder it leaves, at most
+ * (v'²/(2v) + |v''|/3)·|δ|³, is a quarter of the tolerance; typically the first one is: 10 square roots.
+ * Otherwise f at the new point is integrated from the last (five-point Gauss on short steps) and the next step
+ * taken, until |f| is within the tolerance.
  */
 function solveRow(lengths: Integrator, k: number, ta: number, tb: number, span: number, target: number, smooth: boolean): number {
   if (!(span > 0) || target <= 0) return ta;
   if (target >= span) return tb;
   const tol = span * DEFAULTS.tolerance;
-  const x = firstGuess(lengths, k, ta, tb, span, target);
-  if (smooth) {
-    const g = x - ta <= tb - x ? lengths.gauss7(k, ta, x) : span - lengths.gauss7(k, x, tb);
-    const f = g - target;
-    const v = lengths.speedBends(k, x);
-    const b1 = lengths.bend1, b2 = lengths.bend2;
-    // Halley: f' = v, f'' = v' = b1·v; the bent denominator v − f·v'/(2v).
-    const bend = 0.5 * f * b1;
-    if (v > 0 && Math.abs(bend) <= 0.1 * v) {
-      const step = -f / (v - bend);
-      const next = x + step;
-      const a = Math.abs(step);
-      if (next > ta && next < tb && v * (0.5 * b1 * b1 + Math.abs(b2) / 3) * a * a * a <= 0.25 * tol) return next;
-    }
-  }
-  return newton(lengths, k, ta, tb, target, tol, x);
-}
-
-/** Newton's method from x inside [ta, tb] for L(ta → t) = target, falling back to bisection. */
-function newton(lengths: Integrator, k: number, ta: number, tb: number, target: number, tol: number, start: number): number {
+  let x = firstGuess(lengths, k, ta, tb, span, target);
+  let g = !smooth ? lengths.length(k, ta, x, 0.1 * tol)
+    : x - ta <= tb - x ? lengths.gauss7(k, ta, x) : span - lengths.gauss7(k, x, tb);
   let lo = ta, hi = tb;
-  let x = start;
-  let g = lengths.length(k, ta, x, tol);
   for (let iter = 0; iter < 60; iter++) {
     const f = g - target;
     if (Math.abs(f) <= tol) break;
     if (f > 0) hi = x; else lo = x;
-    const v = lengths.speed(k, x);
+    const v = lengths.speedBends(k, x);
+    const b1 = lengths.bend1, b2 = lengths.bend2;
     let next = NaN;
     if (v > 0) {
-      const bend = lengths.bend(k, x);
-      const bent = bend === bend ? v - 0.5 * f * bend : v;
-      next = x - f / (bent > 0 ? bent : v);
+      // Halley: f' = v, f'' = v' = b1·v, so the bent denominator is v − f·v'/(2v) = v − f·b1/2.
+      const bend = 0.5 * f * b1;
+      const halley = Math.abs(bend) <= 0.1 * v;
+      const step = -f / (halley ? v - bend : v);
+      next = x + step;
+      const a = Math.abs(step);
+      if (halley && next > lo && next < hi && v * (0.5 * b1 * b1 + Math.abs(b2) / 3) * a * a * a <= 0.25 * tol) return next;
     }
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next === x || hi - lo <= 2e-16) break;
@@ -508,16 +543,28 @@ function newton(lengths: Integrator, k: number, ta: number, tb: number, target: 
 }
 
 /**
- * Where row [ta, tb] (arc length span) reaches arc length `target`, from the speeds at its two ends: the cubic
- * Hermite t(ℓ) with t(0) = ta, t(span) = tb, t'(0) = 1/|C'(ta)|, t'(span) = 1/|C'(tb)|. Its end slopes, scaled
- * to the unit square, lie in [0, 3] when it is monotone (Fritsch & Carlson 1980); otherwise (a speed near
- * zero at an end) the lerp, as the lecture's Method 2 would guess.
+ * Where row [ta, tb] (arc length span) reaches arc length `target`: the quintic Hermite t(ℓ) on [0, span]
+ * with t(0) = ta, t(span) = tb, t' = 1/v and t'' = −v'/v³ at both ends (the derivatives of the inverse of
+ * L(t), whose derivatives are v and v'). In the unit square its end slopes are m = span/(h·v) and its end
+ * curvatures q = −m²·h·(v'/v). Where a speed at an end is near zero (m > 3) or the quintic leaves the row,
+ * the cubic Hermite of the slopes alone or, failing that, the lerp, as the lecture's Method 2 would guess.
  */
 function firstGuess(lengths: Integrator, k: number, ta: number, tb: number, span: number, target: number): number {
   const h = tb - ta;
   const u = target / span;
-  const m0 = span / (lengths.speed(k, ta) * h);
-  const m1 = span / (lengths.speed(k, tb) * h);
+  const va = lengths.speedBends(k, ta), ba = lengths.bend1;
+  const vb = lengths.speedBends(k, tb), bb = lengths.bend1;
+  const m0 = span / (va * h);
+  const m1 = span / (vb * h);
   if (!(m0 <= 3 && m1 <= 3)) return ta + h * u;
+  const q0 = -m0 * m0 * h * ba, q1 = -m1 * m1 * h * bb;
+  const u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
+  // Quintic Hermite basis: values 0 and 1, slopes m0 and m1, second derivatives q0 and q1.
+  const tau = (10 * u3 - 15 * u4 + 6 * u5)
+    + m0 * (u - 6 * u3 + 8 * u4 - 3 * u5)
+    + q0 * 0.5 * (u2 - 3 * u3 + 3 * u4 - u5)
+    + m1 * (-4 * u3 + 7 * u4 - 3 * u5)
+    + q1 * 0.5 * (u3 - 2 * u4 + u5);
+  if (tau > 0 && tau < 1) return ta + h * tau;
   return ta + h * (u + u * (1 - u) * ((m0 - 1) * (1 - u) - (m1 - 1) * u));
 }
