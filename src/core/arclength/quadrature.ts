@@ -172,7 +172,10 @@ export const SMOOTH = 1e-14;
 export interface Integrator {
   /** The function named in an error about a custom curve's non-finite values. */
   name: string;
-  /** Whether the last rowLength was one smooth panel with no turning point inside (see SMOOTH). */
+  /**
+   * Whether the last rowLength's integrand is smooth on the whole row: one smooth panel (see SMOOTH) between
+   * turning points, and no turning point inside close to a kink.
+   */
   readonly smooth: boolean;
   /** |C'(t)| on `segment` (call it as a method). */
   speed(segment: number, t: number): number;
@@ -314,20 +317,42 @@ class CubicIntegrator implements Integrator, PanelRule {
   }
 
   rowLength(segment: number, a: number, b: number, tol: number): number {
-    this.smooth = false;
     this.select(segment);
     const c = this.countOf(segment);
+    const unit = this.unit;
+    const scaledTol = tol / unit;
+    const h = b - a;
+    // The row's pieces between turning points, each integrated as length() does; the row is smooth when each
+    // piece was one smooth panel and every turning point inside is benign: the speed's nearest complex
+    // singularity, at distance 1/√|v''/v| from a turning point (where v' = 0), lies 3 rows' widths away or more,
+    // so the 7-point rule converges on any part of the row as it does on a smooth one.
+    let smooth = true;
+    let sum = 0;
+    let from = a;
     for (let i = 0; i < c; i++) {
       const x = this.breaks[i]!;
-      if (x > a && x < b) return this.length(segment, a, b, tol);
+      if (x <= from) continue;
+      if (x >= b) break;
+      sum += this.piece(from, x, scaledTol);
+      smooth = smooth && this.smooth;
+      this.speedBends(segment, x);
+      smooth = smooth && 9 * h * h * Math.abs(this.bend2) <= 1;
+      from = x;
     }
+    sum += this.piece(from, b, scaledTol);
+    this.smooth = smooth && this.smooth;
+    return sum * unit;
+  }
+
+  /** plain(), leaving in `smooth` whether its first panel was smooth (SMOOTH). */
+  private piece(a: number, b: number, tol: number): number {
+    this.smooth = true;
     if (!(b > a)) return 0;
-    const unit = this.unit;
-    const whole = this.panel(segment, a, b);
+    const whole = this.panel(this.seg, a, b);
     const err = lastError;
     this.smooth = err <= SMOOTH * whole;
-    if (err <= tol / unit) return whole * unit;
-    return adaptive(this, segment, a, b, whole, err, tol / unit) * unit;
+    if (err <= tol) return whole;
+    return adaptive(this, this.seg, a, b, whole, err, tol);
   }
 
   step(segment: number, a: number, b: number, tol: number): number {
@@ -371,7 +396,9 @@ class CubicIntegrator implements Integrator, PanelRule {
     const dim = this.dim;
     const cf = this.src;
     const base = this.off;
-    let vv = 0, va = 0, aa = 0, vj = 0;
+    // v''/v = (|C''|²·|C'|² − (C'·C'')² + (C'·C''')·|C'|²) / |C'|⁴, the first two terms as |C' × C''|² (Lagrange's
+    // identity), a sum of squares: written as the difference it cancels to noise where the speed is near zero.
+    let vv = 0, va = 0, vj = 0, cross = 0;
     for (let k = 0; k < dim; k++) {
       const i = base + k;
       const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
@@ -379,12 +406,16 @@ class CubicIntegrator implements Integrator, PanelRule {
       const a = 2 * c + 6 * t * d;
       vv += v * v;
       va += v * a;
-      aa += a * a;
       vj += v * 6 * d;
+      for (let l = 0; l < k; l++) {
+        const j = base + l;
+        const cl = cf[j + 2 * dim]!, dl = cf[j + 3 * dim]!;
+        const w = v * (2 * cl + 6 * t * dl) - (cf[j + dim]! + t * (2 * cl + 3 * t * dl)) * a;
+        cross += w * w;
+      }
     }
-    const b1 = va / vv;
-    this.bend1 = b1;
-    this.bend2 = (aa + vj) / vv - b1 * b1;
+    this.bend1 = va / vv;
+    this.bend2 = (cross + vj * vv) / (vv * vv);
     return Math.sqrt(vv) * this.unit;
   }
 

@@ -94,6 +94,22 @@ describe('a path answers what the lecture\'s table methods answer', () => {
   });
 });
 
+describe('the exact method inverts its own arc length on degenerate curves', () => {
+  it('1-D curves, near-cusps and coincident keyframes (fast-check): |sAt(paramAt(s)) − s| ≤ 1e-12', () => {
+    // Coordinates from a few values, so that keyframes coincide, line up and turn back on themselves.
+    const value = fc.constantFrom(0, 0, 1, -1, 1e-7, -3e-9, 0.5);
+    const point = fc.tuple(value, value);
+    fc.assert(fc.property(fc.array(point, { minLength: 2, maxLength: 7 }), fc.integer({ min: 1, max: 5 }), fc.boolean(), (points, n, closed) => {
+      const path = arcLengthPath(catmullRom(points.map(([x, y]) => [x, y]), { closed }), { samplesPerSegment: n });
+      fc.pre(path.length > 0);
+      for (const s of grid(200)) {
+        const p = path.paramAt(s);
+        expect(Math.abs(path.sAt(p.segment, p.t) - s), `s = ${s}`).toBeLessThan(1e-12);
+      }
+    }), { numRuns: 300 });
+  });
+});
+
 describe('returned tables and segmentStarts cannot be changed from outside', () => {
   it('writing into path.table changes neither the path nor the next path.table', () => {
     for (const method of METHODS) {
