@@ -21,7 +21,7 @@ import type { Curve, MutablePoint } from '../types.js';
 import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { checkPoint } from './lookup.js';
-import { chord, emptyTable, finishTable, segmentTolerance, type SampleTable } from './sampleTable.js';
+import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
 
@@ -107,14 +107,15 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
   const dim = curve.dimension;
   if (lengths) {
     return (leaf, o, k) => {
-      const tolerance = segmentTolerance(lengths, k);
+      lengths.segmentRows(k, n, leaf, o);
+      const smooth = lengths.rowSmooth;
       let local = 0;
       let flags = 0;
       for (let j = 1; j <= n; j++) {
-        local += lengths.rowLength(k, (j - 1) / n, j === n ? 1 : j / n, tolerance / n);
+        local += leaf[o + j - 1]!;
         leaf[o + j - 1] = local;
         // Rows whose one Kronrod panel was smooth are the ones a query may integrate by 7-point Gauss.
-        if (lengths.smooth) flags |= 1 << ((j - 1) % FLAG_BITS);
+        if (smooth[j - 1]) flags |= 1 << ((j - 1) % FLAG_BITS);
         if (j % FLAG_BITS === 0 || j === n) {
           leaf[o + n + (((j - 1) / FLAG_BITS) | 0)] = flags >>> 0;
           flags = 0;

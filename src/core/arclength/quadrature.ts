@@ -12,6 +12,7 @@
  * over 1e135) is integrated in units of its own size, its coefficients multiplied by a power of two (exact),
  * so that squared speeds neither underflow nor overflow; lengths are scaled back at the end.
  */
+import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
 import { show } from '../validate.js';
 import { CubicCurve, speedTurningPoints } from '../curves/cubicCurve.js';
@@ -172,17 +173,21 @@ export const SMOOTH = 1e-14;
 export interface Integrator {
   /** The function named in an error about a custom curve's non-finite values. */
   name: string;
-  /**
-   * Whether the last rowLength's integrand is smooth on the whole row: one smooth panel (see SMOOTH) between
-   * turning points, and no turning point inside close to a kink.
-   */
-  readonly smooth: boolean;
   /** |C'(t)| on `segment` (call it as a method). */
   speed(segment: number, t: number): number;
   /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
   length(segment: number, a: number, b: number, tol: number): number;
-  /** length(), and whether it was one smooth panel (left in `smooth`): a row of a table being built. */
-  rowLength(segment: number, a: number, b: number, tol: number): number;
+  /**
+   * The lengths of segment k's n rows [(j − 1)/n, j/n] (the last ending at exactly 1) into out[o … o + n − 1],
+   * each to DEFAULTS.tolerance / n of the segment's length, and whether each row is smooth into `rowSmooth`
+   * [0 … n − 1]: one smooth panel (see SMOOTH) between the speed's turning points, and every turning point
+   * inside benign (the speed's nearest complex singularity, at distance 1/√|v''/v| from a turning point where
+   * v' = 0, lies three rows' widths away or more, so the 7-point rule converges on any part of the row as on
+   * a smooth one). The segment's length for the tolerance is the sum of the rows' first panels, which every
+   * row computes anyway.
+   */
+  segmentRows(segment: number, n: number, out: Float64Array, o: number): void;
+  readonly rowSmooth: boolean[];
   /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
   step(segment: number, a: number, b: number, tol: number): number;
   /** The 7-point Gauss rule on [a, b], trusted only inside a smooth row. */
@@ -209,7 +214,6 @@ export function integratorFor(curve: Curve, name: string): Integrator {
 
 /** Any curve, through its derivative; a non-finite derivative is an error naming segment and t. */
 class GenericIntegrator implements Integrator {
-  smooth = false;
   private readonly fn: SpeedFn;
 
   constructor(curve: Curve, public name: string) {
@@ -227,17 +231,27 @@ class GenericIntegrator implements Integrator {
   length(segment: number, a: number, b: number, tol: number): number {
     return integrateSpeed(this.fn, segment, a, b, tol);
   }
-  rowLength(segment: number, a: number, b: number, tol: number): number {
-    this.smooth = false;
-    if (!(b > a)) return 0;
-    const whole = kronrod(this.fn, segment, a, b);
-    const err = lastError;
-    this.smooth = err <= SMOOTH * whole;
-    if (err <= tol) return whole;
-    return adaptive(new SpeedPanels(this.fn), segment, a, b, whole, err, tol);
-  }
   step(segment: number, a: number, b: number, tol: number): number {
     return integrateSpeed(this.fn, segment, a, b, tol);
+  }
+  readonly rowSmooth: boolean[] = [];
+  private readonly errors: number[] = [];
+  segmentRows(segment: number, n: number, out: Float64Array, o: number): void {
+    const errors = this.errors;
+    let rough = 0;
+    for (let j = 1; j <= n; j++) {
+      const a = (j - 1) / n, b = j === n ? 1 : j / n;
+      const whole = kronrod(this.fn, segment, a, b);
+      out[o + j - 1] = whole;
+      errors[j - 1] = lastError;
+      rough += whole;
+    }
+    const tol = (Math.max(rough, 1e-300) * DEFAULTS.tolerance) / n;
+    for (let j = 1; j <= n; j++) {
+      const whole = out[o + j - 1]!, err = errors[j - 1]!;
+      this.rowSmooth[j - 1] = err <= SMOOTH * whole;
+      if (err > tol) out[o + j - 1] = adaptive(new SpeedPanels(this.fn), segment, (j - 1) / n, j === n ? 1 : j / n, whole, err, tol);
+    }
   }
   gauss7(segment: number, a: number, b: number): number {
     return gauss7(this.fn, segment, a, b);
@@ -265,7 +279,6 @@ export function nonFinite(fn: string, method: string, segment: number, t: number
  * segments the integrals are the same numbers.
  */
 class CubicIntegrator implements Integrator, PanelRule {
-  smooth = false;
   bend1 = NaN;
   bend2 = NaN;
   private readonly cf: Float64Array;
@@ -316,43 +329,61 @@ class CubicIntegrator implements Integrator, PanelRule {
     return (sum + this.plain(from, b, scaledTol)) * unit;
   }
 
-  rowLength(segment: number, a: number, b: number, tol: number): number {
+  readonly rowSmooth: boolean[] = [];
+  /** Pieces of the segment's rows between turning points: bounds, first panel and its error, and row. */
+  private pieces: number[] = [];
+
+  segmentRows(segment: number, n: number, out: Float64Array, o: number): void {
     this.select(segment);
     const c = this.countOf(segment);
-    const unit = this.unit;
-    const scaledTol = tol / unit;
-    const h = b - a;
-    // The row's pieces between turning points, each integrated as length() does; the row is smooth when each
-    // piece was one smooth panel and every turning point inside is benign: the speed's nearest complex
-    // singularity, at distance 1/√|v''/v| from a turning point (where v' = 0), lies 3 rows' widths away or more,
-    // so the 7-point rule converges on any part of the row as it does on a smooth one.
-    let smooth = true;
-    let sum = 0;
-    let from = a;
-    for (let i = 0; i < c; i++) {
-      const x = this.breaks[i]!;
-      if (x <= from) continue;
-      if (x >= b) break;
-      sum += this.piece(from, x, scaledTol);
-      smooth = smooth && this.smooth;
-      this.speedBends(segment, x);
-      smooth = smooth && 9 * h * h * Math.abs(this.bend2) <= 1;
-      from = x;
+    const breaks = this.breaks;
+    const pieces = this.pieces;
+    const smooth = this.rowSmooth;
+    let count = 0;
+    let rough = 0;
+    // First panels of every piece of every row (a row is split at the turning points inside it).
+    for (let j = 1; j <= n; j++) {
+      const a = (j - 1) / n, b = j === n ? 1 : j / n;
+      const h = b - a;
+      let ok = true;
+      let from = a;
+      for (let i = 0; i <= c; i++) {
+        const x = i < c ? breaks[i]! : b;
+        if (x <= from) continue;
+        const to = x < b ? x : b;
+        const whole = this.panel(segment, from, to);
+        pieces[count * 5] = from;
+        pieces[count * 5 + 1] = to;
+        pieces[count * 5 + 2] = whole;
+        pieces[count * 5 + 3] = lastError;
+        pieces[count * 5 + 4] = j - 1;
+        count++;
+        rough += whole;
+        ok = ok && lastError <= SMOOTH * whole;
+        if (to >= b) break;
+        // A turning point inside the row: benign or not (see segmentRows in Integrator).
+        this.speedBends(segment, to);
+        ok = ok && 9 * h * h * Math.abs(this.bend2) <= 1;
+        from = to;
+      }
+      smooth[j - 1] = ok;
     }
-    sum += this.piece(from, b, scaledTol);
-    this.smooth = smooth && this.smooth;
-    return sum * unit;
-  }
-
-  /** plain(), leaving in `smooth` whether its first panel was smooth (SMOOTH). */
-  private piece(a: number, b: number, tol: number): number {
-    this.smooth = true;
-    if (!(b > a)) return 0;
-    const whole = this.panel(this.seg, a, b);
-    const err = lastError;
-    this.smooth = err <= SMOOTH * whole;
-    if (err <= tol) return whole;
-    return adaptive(this, this.seg, a, b, whole, err, tol);
+    // Then each piece refined to the row's share of the tolerance, and the rows summed in order.
+    const unit = this.unit;
+    const tol = (Math.max(rough * unit, 1e-300) * DEFAULTS.tolerance) / n / unit;
+    for (let j = 0; j < n; j++) out[o + j] = 0;
+    let row = -1, sum = 0;
+    for (let p = 0; p < count; p++) {
+      const j = pieces[p * 5 + 4]!;
+      if (j !== row) {
+        if (row >= 0) out[o + row] = sum * unit;
+        row = j;
+        sum = 0;
+      }
+      const whole = pieces[p * 5 + 2]!, err = pieces[p * 5 + 3]!;
+      sum += err <= tol ? whole : adaptive(this, segment, pieces[p * 5]!, pieces[p * 5 + 1]!, whole, err, tol);
+    }
+    if (row >= 0) out[o + row] = sum * unit;
   }
 
   step(segment: number, a: number, b: number, tol: number): number {

@@ -284,11 +284,12 @@ function fill(fn: string, curve: Curve, table: Table, first: number, last: numbe
   const n = table.samplesPerSegment;
   const dim = table.dimension;
   const samples = table.samples;
+  const steps = lengths ? new Float64Array(n) : null;
   for (let k = first; ; k = (k + 1) % table.segmentCount) {
     // Segment k, its first row at arc length 0. Without segment ends, the length from the segment's last
     // stored row to its end goes to tails[k].
     const [start, end] = segmentRows(table, k);
-    const tolerance = lengths ? segmentTolerance(lengths, k) : 0;
+    if (lengths) lengths.segmentRows(k, n, steps!, 0);
     let local = 0;
     let step = 0;
     for (let j = 0; j <= n; j++) {
@@ -299,7 +300,7 @@ function fill(fn: string, curve: Curve, table: Table, first: number, last: numbe
         for (let d = 0; d < dim; d++) if (!(Math.abs(scratch[d]!) < Infinity)) nonFinite(fn, 'point', k, t, scratch, dim);
       }
       if (j > 0) {
-        step = lengths ? lengths.length(k, (j - 1) / n, t, tolerance / n) : chord(samples, (start + j - 1) * dim, scratch, 0, dim);
+        step = steps ? steps[j - 1]! : chord(samples, (start + j - 1) * dim, scratch, 0, dim);
         local += step;
       }
       const r = start + j;
