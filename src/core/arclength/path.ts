@@ -13,10 +13,10 @@
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
-import { cubicPoint } from '../curves/cubicCurve.js';
+import { cubicPoint, norm } from '../curves/cubicCurve.js';
 import { checkInteger, checkOptions, checkSegment, clampUnit, outFor, show, typeError } from '../validate.js';
 import { checkPoint } from './lookup.js';
-import { norm, nonFinite } from './quadrature.js';
+import { nonFinite } from './quadrature.js';
 import { checkCurve, type SampleTable } from './sampleTable.js';
 import {
   buildIndex, HIT, indexBytes, lerpAt, sOf, segmentStartsOf, tableOf, tAt, updateIndex, type Method, type PathIndex,

@@ -20,7 +20,7 @@ import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
 import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
-import { checkPoint } from './lookup.js';
+import { checkPoint, lerpRows } from './lookup.js';
 import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
@@ -125,7 +125,8 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
   }
   const lerp = method === 'lerp';
   let prev = new Array<number>(dim).fill(0);
-  let next = new Array<number>(dim).fill(0);
+  let next = prev.slice();
+  const diff = prev.slice();
   return (leaf, o, k) => {
     let local = 0;
     for (let j = 0; j <= n; j++) {
@@ -133,7 +134,7 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
       if (cubic) cubicPoint(cubic, k, t, next);
       else checkPoint(fn, curve.point(k, t, next), dim, k, t);
       if (j > 0) {
-        local += chord(prev, 0, next, 0, dim);
+        local += chord(prev, 0, next, 0, dim, diff);
         leaf[o + j - 1] = local;
       }
       if (lerp) for (let d = 0; d < dim; d++) leaf[o + n + j * dim + d] = next[d]!;
@@ -359,40 +360,25 @@ export function lerpAt(ix: PathIndex, s: number, o: MutablePoint): MutablePoint 
   const { n, dim } = ix;
   if (s >= 1) {
     const leaf = leafOf(ix, ix.count - 1);
-    lerpSamples(leaf.data, ((ix.count - 1) % LEAF) * ix.stride + n + n * dim, dim, 0, o);
+    lerpRows(leaf.data, ((ix.count - 1) % LEAF) * ix.stride + n + n * dim, dim, 0, o);
     return o;
   }
   if (s <= 0 || !(ix.total > 0)) {
     // The start; and every sample of a path of no length is that same point.
-    lerpSamples(leafOf(ix, 0).data, n, dim, 0, o);
+    lerpRows(leafOf(ix, 0).data, n, dim, 0, o);
     return o;
   }
   locate(ix, s);
-  lerpSamples(HIT.data, HIT.offset + n + HIT.row * dim, dim, fraction(HIT.target, HIT.span), o);
+  lerpRows(HIT.data, HIT.offset + n + HIT.row * dim, dim, fraction(HIT.target, HIT.span), o);
   return o;
 }
 
-/** o = lerp(sample at offset a, the next sample, f); the samples themselves at f = 0 and f = 1. */
-function lerpSamples(data: Float64Array, a: number, dim: number, f: number, o: MutablePoint): void {
-  if (f === 0) for (let d = 0; d < dim; d++) o[d] = data[a + d]!;
-  else if (f === 1) for (let d = 0; d < dim; d++) o[d] = data[a + dim + d]!;
-  else for (let d = 0; d < dim; d++) o[d] = data[a + d]! + f * (data[a + dim + d]! - data[a + d]!);
-}
-
-/** The leaf holding segment k, descending by index. */
+/**
+ * The leaf holding segment k, descending by index; the arc length from the curve's start to the start of
+ * segment k (the prefixes to its left, top down) is left in BASE[0].
+ */
+const BASE = [0];
 function leafOf(ix: PathIndex, k: number): Leaf {
-  let node = ix.root;
-  let rest = k;
-  for (let level = ix.depth; level > 0; level--) {
-    const i = (rest / SPANS[level]!) | 0;
-    rest -= i * SPANS[level]!;
-    node = (node as Branch).kids[i]!;
-  }
-  return node as Leaf;
-}
-
-/** Arc length from the curve's start to the start of segment k: the prefixes to its left, top down. */
-function baseOf(ix: PathIndex, k: number): number {
   let node = ix.root;
   let rest = k;
   let base = 0;
@@ -404,8 +390,8 @@ function baseOf(ix: PathIndex, k: number): number {
     node = b.kids[i]!;
   }
   const leaf = node as Leaf;
-  if (rest > 0) base += leaf.data[leaf.m * ix.stride + rest - 1]!;
-  return base;
+  BASE[0] = rest > 0 ? base + leaf.data[leaf.m * ix.stride + rest - 1]! : base;
+  return leaf;
 }
 
 /** Normalized arc length at (segment, t ∈ [0, 1]), the inverse of tAt. */
@@ -422,7 +408,7 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
   const span = data[o + j]! - la;
   const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
   const within = ix.lengths ? ix.lengths.length(segment, ta, t, span * DEFAULTS.tolerance) : span * ((t - ta) / (tb - ta));
-  return Math.min(1, (baseOf(ix, segment) + la + within) / ix.total);
+  return Math.min(1, (BASE[0]! + la + within) / ix.total);
 }
 
 /** segmentCount + 1 values: sOf at each segment's start (the same sums, in the same order), and 1. */

@@ -14,7 +14,7 @@ import type { Curve, SampleRow } from '../types.js';
 import {
   checkBetween, checkBoolean, checkChoice, checkFinite, checkInteger, checkList, checkOptions, rangeError, typeError,
 } from '../validate.js';
-import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
+import { CubicCurve, cubicPoint, norm } from '../curves/cubicCurve.js';
 import { integratorFor, nonFinite, type Integrator } from './quadrature.js';
 
 /**
@@ -248,26 +248,10 @@ function segmentRows(table: Table, k: number): [number, number] {
   return [start, table.segmentEnds || k < table.segmentCount - 1 ? start + per : table.rows];
 }
 
-/**
- * |p − q| of two points at offsets a and b of `xs` (dim coordinates each), in units of the largest coordinate
- * difference when the squares would underflow (coordinates under about 1e-145) or overflow.
- */
-export function chord(xs: ArrayLike<number>, a: number, ys: ArrayLike<number>, b: number, dim: number): number {
-  let sum = 0;
-  for (let d = 0; d < dim; d++) {
-    const diff = ys[b + d]! - xs[a + d]!;
-    sum += diff * diff;
-  }
-  if (sum >= 1e-290 && sum <= 1e290) return Math.sqrt(sum);
-  let big = 0;
-  for (let d = 0; d < dim; d++) big = Math.max(big, Math.abs(ys[b + d]! - xs[a + d]!));
-  if (!(big > 0)) return 0;
-  sum = 0;
-  for (let d = 0; d < dim; d++) {
-    const diff = (ys[b + d]! - xs[a + d]!) / big;
-    sum += diff * diff;
-  }
-  return Math.sqrt(sum) * big;
+/** |p − q| of the points at offsets a of xs and b of ys (dim coordinates each), via diff (scratch). */
+export function chord(xs: ArrayLike<number>, a: number, ys: ArrayLike<number>, b: number, dim: number, diff: number[]): number {
+  for (let d = 0; d < dim; d++) diff[d] = ys[b + d]! - xs[a + d]!;
+  return norm(diff, dim);
 }
 
 /**
@@ -277,6 +261,7 @@ export function chord(xs: ArrayLike<number>, a: number, ys: ArrayLike<number>, b
  */
 function fill(fn: string, curve: Curve, table: Table, first: number, last: number): void {
   const scratch = new Array<number>(curve.dimension).fill(0);
+  const diff = scratch.slice();
   // A cubic chain is sampled without re-checking each (segment, t): this loop makes them.
   const cubic = curve instanceof CubicCurve ? curve : null;
   const exact = table.lengths === 'exact';
@@ -300,7 +285,7 @@ function fill(fn: string, curve: Curve, table: Table, first: number, last: numbe
         for (let d = 0; d < dim; d++) if (!(Math.abs(scratch[d]!) < Infinity)) nonFinite(fn, 'point', k, t, scratch, dim);
       }
       if (j > 0) {
-        step = steps ? steps[j - 1]! : chord(samples, (start + j - 1) * dim, scratch, 0, dim);
+        step = steps ? steps[j - 1]! : chord(samples, (start + j - 1) * dim, scratch, 0, dim, diff);
         local += step;
       }
       const r = start + j;

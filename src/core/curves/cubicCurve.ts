@@ -16,6 +16,7 @@ export class CubicCurve implements Curve {
   readonly coefficients: Float64Array;
   /** segmentCount × dimension end points, C(1) of each segment exactly. */
   readonly ends: Float64Array;
+  private scratch: number[] | undefined;
 
   /**
    * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier.
@@ -51,25 +52,9 @@ export class CubicCurve implements Curve {
 
   /** |C'(t)| without allocating: the integrand of arc length. Trusts its arguments. */
   speed(segment: number, t: number): number {
-    let sum = 0;
-    for (let k = 0; k < this.dimension; k++) {
-      const v = this.velocity(segment, k, t);
-      sum += v * v;
-    }
-    // Below 1e-290 the squares have lost digits to underflow (coordinates under about 1e-145), above 1e290
-    // they are near overflow: measure those in units of the largest coordinate instead.
-    if (sum < 1e-290 || sum > 1e290) {
-      let big = 0;
-      for (let k = 0; k < this.dimension; k++) big = Math.max(big, Math.abs(this.velocity(segment, k, t)));
-      if (!(big > 0)) return 0;
-      sum = 0;
-      for (let k = 0; k < this.dimension; k++) {
-        const v = this.velocity(segment, k, t) / big;
-        sum += v * v;
-      }
-      return Math.sqrt(sum) * big;
-    }
-    return Math.sqrt(sum);
+    const v = this.scratch ??= new Array<number>(this.dimension).fill(0);
+    for (let k = 0; k < this.dimension; k++) v[k] = this.velocity(segment, k, t);
+    return norm(v, this.dimension);
   }
 
   segmentsAffectedBy(index: number): [number, number] {
@@ -85,6 +70,22 @@ export class CubicCurve implements Curve {
     const i = segment * 4 * dim + k;
     return c[i + dim]! + t * (2 * c[i + 2 * dim]! + 3 * t * c[i + 3 * dim]!);
   }
+}
+
+/**
+ * √(Σ v_k²) of the first dim entries of v, in units of the largest |v_k| when the squares would underflow
+ * (below 1e-290: entries under about 1e-145 have lost digits) or come near overflow (above 1e290).
+ */
+export function norm(v: ArrayLike<number>, dim: number): number {
+  let sum = 0;
+  for (let k = 0; k < dim; k++) sum += v[k]! * v[k]!;
+  if (sum >= 1e-290 && sum <= 1e290) return Math.sqrt(sum);
+  let big = 0;
+  for (let k = 0; k < dim; k++) big = Math.max(big, Math.abs(v[k]!));
+  if (!(big > 0 && big < Infinity)) return big === 0 ? 0 : big === Infinity ? Infinity : NaN;
+  sum = 0;
+  for (let k = 0; k < dim; k++) sum += (v[k]! / big) ** 2;
+  return Math.sqrt(sum) * big;
 }
 
 /**
