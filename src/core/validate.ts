@@ -97,16 +97,17 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
   if (!isArrayLike(points)) typeError(fn, `${name} must be an array of points`, points);
   const count = points.length;
   if (count < minCount) rangeError(fn, `${name} needs at least ${minCount} points`, count);
-  const point = (i: number): ArrayLike<unknown> => {
-    const p = points[i];
-    if (!isArrayLike(p)) typeError(fn, `${name}[${i}] must be an array of numbers`, p);
-    return p;
-  };
-  const dimension = point(0).length;
-  if (dimension < 1) throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
+  const first = points[0];
+  const dimension = isArrayLike(first) ? first.length : 0;
+  if (dimension < 1 && count > 0) {
+    if (!isArrayLike(first)) typeError(fn, `${name}[0] must be an array of numbers`, first);
+    throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
+  }
+  // No closure or other allocation but the result: this runs for every curve a drag builds.
   const flat = new Float64Array(count * dimension);
   for (let i = 0; i < count; i++) {
-    const p = point(i);
+    const p = points[i];
+    if (!isArrayLike(p)) typeError(fn, `${name}[${i}] must be an array of numbers`, p);
     if (p.length !== dimension) {
       throw new RangeError(`${fn}: ${name}[${i}] has ${p.length} coordinates, expected ${dimension} like ${name}[0]`);
     }

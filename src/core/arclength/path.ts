@@ -100,23 +100,6 @@ export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: nu
 
 function makePath(ix: PathIndex): ArcLengthPath {
   const { curve, dim, method } = ix;
-  const cubic = ix.cubic;
-  const lengths = ix.lengths;
-
-  /** The point at (segment, t) into o: the cubic's own, or a custom curve's, checked for being finite. */
-  const evaluate = (fn: string, segment: number, t: number, o: MutablePoint): MutablePoint => {
-    if (cubic) return cubicPoint(cubic, segment, t, o);
-    if (lengths) lengths.name = fn;
-    curve.point(segment, t, o);
-    checkPoint(fn, o, dim, segment, t);
-    return o;
-  };
-  /** t at s, with the segment in HIT.segment; a custom curve's errors name `fn`. */
-  const paramT = (fn: string, s: number): number => {
-    if (lengths) lengths.name = fn;
-    return tAt(ix, clampUnit(fn, 's', s));
-  };
-
   const path: ArcLengthPath & Indexed = {
     [INDEX]: ix,
     curve,
@@ -132,16 +115,16 @@ function makePath(ix: PathIndex): ArcLengthPath {
     pointAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
       const o = outFor('pointAt', out, dim);
       if (method === 'lerp') return lerpAt(ix, clampUnit('pointAt', 's', s), o) as O;
-      const t = paramT('pointAt', s);
-      return evaluate('pointAt', HIT.segment, t, o) as O;
+      const t = paramT(ix, 'pointAt', s);
+      return evaluate(ix, 'pointAt', HIT.segment, t, o) as O;
     },
     paramAt(s: number): SegmentParam {
-      const t = paramT('paramAt', s);
+      const t = paramT(ix, 'paramAt', s);
       return { segment: HIT.segment, t };
     },
     tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
       const o = outFor('tangentAt', out, dim);
-      const t = paramT('tangentAt', s);
+      const t = paramT(ix, 'tangentAt', s);
       const segment = HIT.segment;
       curve.derivative(segment, t, o);
       const len = norm(o, dim);
@@ -152,12 +135,26 @@ function makePath(ix: PathIndex): ArcLengthPath {
     sAt(segment: number, t: number): number {
       checkSegment('sAt', 'segment', segment, ix.count);
       const tt = clampUnit('sAt', 't', t);
-      if (lengths) lengths.name = 'sAt';
+      if (ix.lengths) ix.lengths.name = 'sAt';
       return sOf(ix, segment, tt);
     },
   };
   ix.owner = path;
   return Object.freeze(path);
+}
+
+/** t at s (checked for `fn`), with the segment in HIT.segment; a custom curve's errors name `fn`. */
+function paramT(ix: PathIndex, fn: string, s: number): number {
+  if (ix.lengths) ix.lengths.name = fn;
+  return tAt(ix, clampUnit(fn, 's', s));
+}
+
+/** The point at (segment, t) into o: the cubic's own, or a custom curve's, checked for being finite. */
+function evaluate(ix: PathIndex, fn: string, segment: number, t: number, o: MutablePoint): MutablePoint {
+  if (ix.cubic) return cubicPoint(ix.cubic, segment, t, o);
+  ix.curve.point(segment, t, o);
+  checkPoint(fn, o, ix.dim, segment, t);
+  return o;
 }
 
 /** Payload bytes of a path's index (internal: for the benchmark, not exported by the package). */

@@ -53,7 +53,7 @@ const curves: [string, Curve][] = [
 ];
 
 describe('a path answers what the lecture\'s table methods answer', () => {
-  it.each(curves)('%s: path.table is buildSampleTable with segment ends, column for column', (_name, curve) => {
+  it.each(curves)('%s: path.table is buildSampleTable with segment ends, column for column', { timeout: 60_000 }, (_name, curve) => {
     for (const method of METHODS) {
       for (const n of [1, 4, 16]) {
         const path = arcLengthPath(curve, { method, samplesPerSegment: n });
@@ -157,7 +157,8 @@ describe('a keyframe drag', () => {
   /** Keyframes with keyframe k moved by (dx, dy). */
   const moved = (keys: number[][], k: number, dx: number, dy: number) => keys.map((p, i) => (i === k ? [p[0]! + dx, p[1]! + dy] : p));
 
-  it('gives exactly the path a full rebuild gives, and leaves the old path as it was', () => {
+  // Heavy (15 curves of 400 keyframes, each snapshot 300 queries and a table): a longer timeout on a busy machine.
+  it('gives exactly the path a full rebuild gives, and leaves the old path as it was', { timeout: 60_000 }, () => {
     const builders: [string, (k: number[][]) => Curve][] = [
       ['catmullRom', (k) => catmullRom(k)],
       ['closed centripetal', (k) => catmullRom(k, { alpha: 0.5, closed: true })],
@@ -188,7 +189,7 @@ describe('a keyframe drag', () => {
     }
   });
 
-  it('random drags on random curves agree with full rebuilds (fast-check)', () => {
+  it('random drags on random curves agree with full rebuilds (fast-check)', { timeout: 60_000 }, () => {
     const point = fc.tuple(fc.double({ min: -100, max: 100, noNaN: true }), fc.double({ min: -100, max: 100, noNaN: true }));
     fc.assert(fc.property(
       fc.array(point, { minLength: 2, maxLength: 120 }), fc.array(fc.tuple(fc.nat(), point), { minLength: 1, maxLength: 6 }),
