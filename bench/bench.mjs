@@ -1,25 +1,19 @@
 #!/usr/bin/env node
 // npm run bench: bundles bench/run.ts with esbuild (Node 20 does not run TypeScript) into
 // node_modules/.cache/arcpace-bench/, with 'arcpace' resolved to src/core through tsconfig.json's paths and
-// three / curve-interpolator left as the published packages, then runs it in this same Node process.
+// three / curve-interpolator left as the published packages, then runs it BENCH_RUNS times (default 3), each
+// run in a fresh Node process, and writes one report from all of them (median of the runs, and their spread).
 //
-// On Linux it first re-executes itself once with glibc's malloc told to keep freed blocks
-// (MALLOC_MMAP_THRESHOLD_, MALLOC_TRIM_THRESHOLD_; glibc reads them only at start-up). A table of a
-// 10 000-keyframe curve is several MB of typed arrays; by default each such block is mapped fresh and
-// unmapped on free, and on a microVM every fresh page is a fault to the host, which made the same build
-// take 7 or 30 ms depending on what the previous library had freed. With the blocks kept, every library's
-// allocations are reused as a long-running app's would be. BENCH_MALLOC=system measures with the defaults.
+// Memory: the runs use the allocator as users get it, glibc malloc's defaults. A page that is mapped fresh for
+// a large typed array and unmapped when it is freed costs a page fault on the next build, and that is part of
+// what a build costs in an app. BENCH_MALLOC=tuned runs with MALLOC_MMAP_THRESHOLD_ / MALLOC_TRIM_THRESHOLD_
+// raised (freed blocks kept and reused) instead; its report says so in its title and on every page, and is
+// written to BENCHMARKS-tuned.md / .json, never over the default report.
 import { build } from 'esbuild';
 import { spawnSync } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-
-if (process.platform === 'linux' && process.env.BENCH_MALLOC !== 'system' && !process.env.MALLOC_MMAP_THRESHOLD_) {
-  const env = { ...process.env, MALLOC_MMAP_THRESHOLD_: String(256 * 2 ** 20), MALLOC_TRIM_THRESHOLD_: String(512 * 2 ** 20) };
-  const child = spawnSync(process.execPath, [fileURLToPath(import.meta.url)], { stdio: 'inherit', env });
-  process.exit(child.status ?? 1);
-}
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const outdir = path.join(root, 'node_modules', '.cache', 'arcpace-bench');
@@ -37,5 +31,32 @@ await build({
   tsconfig: path.join(root, 'tsconfig.json'),
   logLevel: 'warning',
 });
+
+const tuned = process.env.BENCH_MALLOC === 'tuned';
+const runs = Math.max(1, Number(process.env.BENCH_RUNS ?? 3));
+const env = { ...process.env };
+delete env.MALLOC_MMAP_THRESHOLD_;
+delete env.MALLOC_TRIM_THRESHOLD_;
+if (tuned) {
+  env.MALLOC_MMAP_THRESHOLD_ = String(256 * 2 ** 20);
+  env.MALLOC_TRIM_THRESHOLD_ = String(512 * 2 ** 20);
+}
+const runDir = path.join(outdir, 'runs');
+rmSync(runDir, { recursive: true, force: true });
+mkdirSync(runDir, { recursive: true });
+const files = [];
+for (let i = 0; i < runs; i++) {
+  const file = path.join(runDir, `run-${i + 1}.json`);
+  process.stderr.write(`[bench] run ${i + 1} of ${runs}${tuned ? ' (tuned allocator)' : ''}\n`);
+  const child = spawnSync(process.execPath, [outfile], {
+    cwd: root, stdio: 'inherit',
+    env: { ...env, BENCH_PART: 'measure', BENCH_RUN: String(i + 1), BENCH_JSON: file, BENCH_ACCURACY: i === 0 ? '1' : '0' },
+  });
+  if (child.status !== 0) process.exit(child.status ?? 1);
+  files.push(file);
+}
+process.env.BENCH_PART = 'report';
+process.env.BENCH_RUN_FILES = JSON.stringify(files);
+process.env.BENCH_TUNED = tuned ? '1' : '0';
 process.chdir(root);
 await import(pathToFileURL(outfile).href);

@@ -1,8 +1,14 @@
 /**
- * The cost of one keyframe drag: keyframe k moves, the curve is rebuilt with catmullRom, and the arc-length
- * table is either updated in the segments the keyframe shapes (curve.segmentsAffectedBy →
- * updateArcLengthPath) or rebuilt whole (arcLengthPath). Each timed call alternates between two positions
- * of the keyframe, so every update does real work. three.js and curve-interpolator have no partial update:
+ * The cost of one keyframe drag. Keyframe k moves; the new curve is updateArcLengthPath'd in the segments the
+ * keyframe shapes (curve.segmentsAffectedBy), against the full rebuild a library without partial updates
+ * does: catmullRom and arcLengthPath from the keyframes, a new curve every time (nothing cached from the last
+ * one). Each timed call alternates between two positions of the keyframe, so every call does real work.
+ *
+ *   partialUpdate      updateArcLengthPath(path, newCurve, first, last), the curve already built
+ *   partialWithCurve   the same with catmullRom(keyframes) first: the whole drag step, whose catmullRom is O(N)
+ *   fullWithCurve      arcLengthPath(catmullRom(keyframes)): the realistic full rebuild
+ *   fullRebuild        arcLengthPath(newCurve) on a prebuilt curve, for reference
+ * The target ratio is partialUpdate / fullWithCurve. three.js and curve-interpolator have no partial update:
  * their figure is the full rebuild after the move, for reference.
  */
 import { CatmullRomCurve3, Vector3 } from 'three';
@@ -10,29 +16,31 @@ import { CurveInterpolator } from 'curve-interpolator';
 import { arcLengthPath, catmullRom, updateArcLengthPath, type ArcLengthPath, type Method } from 'arcpace';
 import type { Point2 } from './curves.js';
 import type { Ends } from './reference.js';
-import { consume, interleaved, median, timePerCall } from './timing.js';
+import { collect, consume, interleaved, median, timePerCall } from './timing.js';
 
 export interface DragFigures {
   method: Method;
   ends: Ends;
+  keyframes: number;
   keyIndex: number;
   segments: [number, number];
-  /** Milliseconds, medians. */
-  fullRebuild: number;
+  /** Milliseconds, medians of the rounds. */
   partialUpdate: number;
-  /** Including the catmullRom call that both need. */
-  fullWithCurve: number;
   partialWithCurve: number;
-  /** partialUpdate / fullRebuild, and the same with the curve included. */
+  fullWithCurve: number;
+  fullRebuild: number;
+  /** partialUpdate / fullWithCurve: the target's figure. */
   ratio: number;
+  /** partialWithCurve / fullWithCurve: the whole drag step. */
   ratioWithCurve: number;
-  /** Largest |updated − rebuilt| over the arc-length column, relative to the length. */
+  /** Whether the updated path's table is the rebuilt one, bit for bit; else the largest difference / length. */
   agreement: number;
 }
 
 export interface PeerDrag {
   library: string;
   setting: string;
+  keyframes: number;
   fullRebuild: number;
 }
 
@@ -52,10 +60,6 @@ export function measureDrag(keyframes: readonly Point2[], k: number, method: Met
     flip ^= 1;
     path = updateArcLengthPath(path, curves[flip]!, first, last);
   };
-  const fullOnly = () => {
-    flip ^= 1;
-    consume(arcLengthPath(curves[flip]!, options).length);
-  };
   const partialCurve = () => {
     flip ^= 1;
     const curve = catmullRom(variants[flip]!, { ends });
@@ -66,27 +70,31 @@ export function measureDrag(keyframes: readonly Point2[], k: number, method: Met
     flip ^= 1;
     consume(arcLengthPath(catmullRom(variants[flip]!, { ends }), options).length);
   };
-  // Warm up, then interleave.
-  for (const f of [partialOnly, fullOnly, partialCurve, fullCurve]) timePerCall(f, 20);
-  const samples = interleaved([partialOnly, fullOnly, partialCurve, fullCurve].map((f) => () => timePerCall(f, minMs, 3, true)), rounds);
-  const [p, f, pc, fc] = samples.map(median) as [number, number, number, number];
+  const fullOnly = () => {
+    flip ^= 1;
+    consume(arcLengthPath(curves[flip]!, options).length);
+  };
+  const tasks = [partialOnly, partialCurve, fullCurve, fullOnly];
+  collect();
+  for (const f of tasks) timePerCall(f, 20);
+  const samples = interleaved(tasks.map((f) => () => timePerCall(f, minMs, 3, true)), rounds);
+  const [p, pc, fc, f] = samples.map(median) as [number, number, number, number];
 
-  // The updated table must be the rebuilt one.
-  path = updateArcLengthPath(arcLengthPath(curves[0]!, options), curves[1]!, first, last);
+  // The updated path's table must be the rebuilt one (each table made once: path.table is O(rows) per read).
+  const updated = updateArcLengthPath(arcLengthPath(curves[0]!, options), curves[1]!, first, last).table;
   const rebuilt = arcLengthPath(curves[1]!, options);
+  const fresh = rebuilt.table;
   let worst = 0;
-  for (let r = 0; r < rebuilt.table.rows; r++) {
-    worst = Math.max(worst, Math.abs(path.table.arcLength[r]! - rebuilt.table.arcLength[r]!));
-  }
+  for (let r = 0; r < fresh.rows; r++) worst = Math.max(worst, Math.abs(updated.arcLength[r]! - fresh.arcLength[r]!));
   return {
-    method, ends, keyIndex: k, segments: [first, last],
-    fullRebuild: f, partialUpdate: p, fullWithCurve: fc, partialWithCurve: pc,
-    ratio: p / f, ratioWithCurve: pc / fc,
+    method, ends, keyframes: keyframes.length, keyIndex: k, segments: [first, last],
+    partialUpdate: p, partialWithCurve: pc, fullWithCurve: fc, fullRebuild: f,
+    ratio: p / fc, ratioWithCurve: pc / fc,
     agreement: worst / rebuilt.length,
   };
 }
 
-/** three.js and curve-interpolator after the same move: a full rebuild is all they offer. */
+/** three.js (and, up to 10 000 keyframes, curve-interpolator) after the same move: a full rebuild is all they offer. */
 export function measurePeerDrag(keyframes: readonly Point2[], k: number, rounds: number, minMs: number): PeerDrag[] {
   const segments = keyframes.length - 1;
   const vectors = keyframes.map(([x, y]) => new Vector3(x, y, 0));
@@ -100,19 +108,23 @@ export function measurePeerDrag(keyframes: readonly Point2[], k: number, rounds:
     vectors[k]!.set(base.x + 37 * flip, base.y - 23 * flip, 0);
     three.updateArcLengths();
   };
-  const variants = [moved(keyframes, k, 0, 0), moved(keyframes, k, 37, -23)];
-  const interp = new CurveInterpolator(variants[0]!, { tension: 0, alpha: 0 });
-  const mapper = interp._curveMapper as unknown as { arcLengths: number[]; getSamples: (i: number) => unknown };
-  const interpDrag = () => {
-    flip ^= 1;
-    interp.points = variants[flip]!;
-    void mapper.arcLengths;
-    for (let i = 0; i < segments; i++) mapper.getSamples(i);
-  };
-  for (const f of [threeDrag, interpDrag]) timePerCall(f, 20);
-  const samples = interleaved([threeDrag, interpDrag].map((f) => () => timePerCall(f, minMs, 3, true)), rounds);
-  return [
-    { library: 'three.js', setting: '16 chords per segment, updateArcLengths()', fullRebuild: median(samples[0]!) },
-    { library: 'curve-interpolator', setting: 'defaults, points replaced, tables rebuilt', fullRebuild: median(samples[1]!) },
-  ];
+  const tasks = [threeDrag];
+  const withInterp = keyframes.length <= 10_000;
+  if (withInterp) {
+    const variants = [moved(keyframes, k, 0, 0), moved(keyframes, k, 37, -23)];
+    const interp = new CurveInterpolator(variants[0]!, { tension: 0, alpha: 0 });
+    const mapper = interp._curveMapper as unknown as { arcLengths: number[]; getSamples: (i: number) => unknown };
+    tasks.push(() => {
+      flip ^= 1;
+      interp.points = variants[flip]!;
+      void mapper.arcLengths;
+      for (let i = 0; i < segments; i++) mapper.getSamples(i);
+    });
+  }
+  collect();
+  for (const f of tasks) timePerCall(f, 20);
+  const samples = interleaved(tasks.map((f) => () => timePerCall(f, minMs, 3, true)), rounds);
+  const out: PeerDrag[] = [{ library: 'three.js', setting: '16 chords per segment, updateArcLengths()', keyframes: keyframes.length, fullRebuild: median(samples[0]!) }];
+  if (withInterp) out.push({ library: 'curve-interpolator', setting: 'defaults, points replaced, tables rebuilt', keyframes: keyframes.length, fullRebuild: median(samples[1]!) });
+  return out;
 }

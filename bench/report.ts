@@ -1,44 +1,68 @@
 /**
- * The benchmark's results as data (BENCHMARKS.json) and as a report (BENCHMARKS.md): the targets of the
- * issue evaluated on ratios taken in the same run, then one table per curve.
+ * The benchmark's results as data (BENCHMARKS.json) and as a report (BENCHMARKS.md). Every run is a separate
+ * Node process; every ratio is taken inside one run (both sides measured in the same process, in the same
+ * interleaved rounds), then summarized over the runs as its median and its range (min–max).
  */
 import type { Accuracy } from './accuracy.js';
 import type { DragFigures, PeerDrag } from './drag.js';
 import type { EdgeResult } from './edges.js';
 import type { Budget, Library } from './subjects.js';
 
-export interface SubjectResult {
+// ------------------------------------------------------------------------------------------ one run
+
+export interface SubjectRun {
   id: string;
   library: Library;
   setting: string;
   budget: Budget;
   method: string | null;
   ends: string;
-  /** Milliseconds per build from keyframes (curve and table), median; and the samples. */
+  /** Milliseconds per build from keyframes (curve and table), median of the rounds; and the samples. */
   buildMs: number;
   buildSamples: number[];
-  /** arcpace's table alone: its build minus catmullRom's (both medians of the same rounds); null for the peers, whose curve objects cost nothing. */
+  /** arcpace's table alone: its build minus catmullRom's (medians of the same rounds); null for the peers. */
   tableOnlyMs: number | null;
-  /** Millions of pointAt calls per second, median; and the samples (ms per pass of `queries`). */
+  /** Millions of pointAt calls per second over seeded random s, median of the rounds; and the samples (ms per pass). */
   queryMps: number;
   querySamples: number[];
+  /** The same s in ascending order (a playback's order). */
+  sortedMps: number;
+  sortedSamples: number[];
   memoryBytes: number;
-  accuracy: Accuracy;
+  /** Measured in the first run only (it is deterministic). */
+  accuracy: Accuracy | null;
 }
 
-export interface CurveResult {
+/** arcpace's path against the lecture's table methods on a table of the same settings (the algorithm it replaced). */
+export interface TableAgreement {
+  method: 'lerp' | 'spline';
+  ends: string;
+  /** Largest |path.pointAt(s) − pointAtLerp/pointAtSpline(table, s)| / length. */
+  worst: number;
+}
+
+export interface CurveRun {
   name: string;
   label: string;
   keyframes: number;
   segments: number;
   seed: number | null;
-  length: number;
-  /** catmullRom alone, per end convention, median ms. */
+  length: number | null;
   catmullRomMs: { reflect: number; duplicate: number };
-  subjects: SubjectResult[];
+  subjects: SubjectRun[];
+  agreement: TableAgreement[] | null;
+}
+
+export interface DragRun {
+  curve: string;
+  label: string;
+  keyframes: number;
+  arcpace: DragFigures[];
+  peers: PeerDrag[];
 }
 
 export interface Meta {
+  run: number;
   date: string;
   machine: string;
   cores: number;
@@ -63,22 +87,138 @@ export interface Config {
   buildCalls: number;
 }
 
-export interface Results {
+export interface RunResult {
   meta: Meta;
   config: Config;
-  curves: CurveResult[];
-  drag: { curve: string; arcpace: DragFigures[]; peers: PeerDrag[] };
-  edges: EdgeResult[];
-  targets: Target[];
+  curves: CurveRun[];
+  drags: DragRun[];
+  edges: EdgeResult[] | null;
+}
+
+// ------------------------------------------------------------------------------------------ all runs
+
+/** One figure over the runs. */
+export interface Stat {
+  median: number;
+  min: number;
+  max: number;
+  runs: number[];
+}
+
+export function stat(values: number[]): Stat {
+  const v = [...values].sort((a, b) => a - b);
+  const m = v.length >> 1;
+  return { median: v.length % 2 ? v[m]! : 0.5 * (v[m - 1]! + v[m]!), min: v[0]!, max: v[v.length - 1]!, runs: values };
+}
+
+export interface SubjectSummary {
+  id: string;
+  library: Library;
+  setting: string;
+  method: string | null;
+  ends: string;
+  budget: Budget;
+  build: Stat;
+  tableOnly: Stat | null;
+  query: Stat;
+  sorted: Stat;
+  memoryBytes: number;
+  accuracy: Accuracy | null;
+}
+
+export interface CurveSummary {
+  name: string;
+  label: string;
+  keyframes: number;
+  segments: number;
+  seed: number | null;
+  length: number | null;
+  catmullRom: { reflect: Stat; duplicate: Stat };
+  subjects: SubjectSummary[];
+  agreement: TableAgreement[] | null;
+}
+
+export interface DragSummary {
+  curve: string;
+  label: string;
+  keyframes: number;
+  arcpace: {
+    method: string; keyIndex: number; segments: [number, number];
+    partialUpdate: Stat; partialWithCurve: Stat; fullWithCurve: Stat; fullRebuild: Stat; ratio: Stat; ratioWithCurve: Stat;
+    /** The largest over the runs. */
+    agreement: number;
+  }[];
+  peers: { library: string; setting: string; fullRebuild: Stat }[];
 }
 
 export interface Target {
   name: string;
   goal: string;
-  /** Per curve (or one figure), as shown. */
   figures: { where: string; value: string; ok: boolean }[];
   reached: boolean;
-  note: string;
+}
+
+export interface Results {
+  tuned: boolean;
+  runs: Meta[];
+  config: Config;
+  curves: CurveSummary[];
+  drags: DragSummary[];
+  edges: EdgeResult[];
+  targets: Target[];
+}
+
+function find<T extends { id: string }>(list: T[], id: string): T {
+  const s = list.find((x) => x.id === id);
+  if (!s) throw new Error(`no ${id}`);
+  return s;
+}
+
+export function aggregate(runs: RunResult[], tuned: boolean): Results {
+  const first = runs[0]!;
+  const curves: CurveSummary[] = first.curves.map((c, ci) => {
+    const per = runs.map((r) => r.curves[ci]!);
+    return {
+      name: c.name, label: c.label, keyframes: c.keyframes, segments: c.segments, seed: c.seed, length: c.length,
+      catmullRom: { reflect: stat(per.map((x) => x.catmullRomMs.reflect)), duplicate: stat(per.map((x) => x.catmullRomMs.duplicate)) },
+      agreement: c.agreement,
+      subjects: c.subjects.map((s) => {
+        const all = per.map((x) => find(x.subjects, s.id));
+        return {
+          id: s.id, library: s.library, setting: s.setting, method: s.method, ends: s.ends, budget: s.budget,
+          build: stat(all.map((x) => x.buildMs)),
+          tableOnly: s.tableOnlyMs === null ? null : stat(all.map((x) => x.tableOnlyMs!)),
+          query: stat(all.map((x) => x.queryMps)),
+          sorted: stat(all.map((x) => x.sortedMps)),
+          memoryBytes: s.memoryBytes,
+          accuracy: s.accuracy,
+        };
+      }),
+    };
+  });
+  const drags: DragSummary[] = first.drags.map((d, di) => {
+    const per = runs.map((r) => r.drags[di]!);
+    return {
+      curve: d.curve, label: d.label, keyframes: d.keyframes,
+      arcpace: d.arcpace.map((a, ai) => {
+        const all = per.map((x) => x.arcpace[ai]!);
+        const pick = (f: (x: DragFigures) => number) => stat(all.map(f));
+        return {
+          method: a.method, keyIndex: a.keyIndex, segments: a.segments,
+          partialUpdate: pick((x) => x.partialUpdate), partialWithCurve: pick((x) => x.partialWithCurve),
+          fullWithCurve: pick((x) => x.fullWithCurve), fullRebuild: pick((x) => x.fullRebuild),
+          ratio: pick((x) => x.ratio), ratioWithCurve: pick((x) => x.ratioWithCurve),
+          agreement: Math.max(...all.map((x) => x.agreement)),
+        };
+      }),
+      peers: d.peers.map((p, pi) => ({ library: p.library, setting: p.setting, fullRebuild: stat(per.map((x) => x.peers[pi]!.fullRebuild)) })),
+    };
+  });
+  const results: Results = {
+    tuned, runs: runs.map((r) => r.meta), config: first.config, curves, drags, edges: first.edges ?? [], targets: [],
+  };
+  results.targets = evaluateTargets(runs, results);
+  return results;
 }
 
 // ------------------------------------------------------------------------------------------ formatting
@@ -96,229 +236,180 @@ function sig(x: number, digits = 3): string {
   return Number(x.toPrecision(digits)).toString();
 }
 
-function kb(bytes: number): string {
-  return sig(bytes / 1024, 3);
+function times(x: number): string {
+  return `${x >= 10 ? x.toFixed(0) : x >= 1 ? x.toFixed(2) : x.toFixed(3)}×`;
 }
 
-function ratio(x: number): string {
-  return x >= 10 ? x.toFixed(0) : x >= 1 ? x.toFixed(2) : x.toFixed(3);
+function fraction(x: number): string {
+  return x > 0 ? `1/${sig(1 / x, 3)}` : '0';
+}
+
+/** A figure over the runs: the median, and the range when there was more than one run. */
+function spread(s: Stat, show: (x: number) => string): string {
+  return s.runs.length > 1 ? `${show(s.median)} (${show(s.min)}–${show(s.max)})` : show(s.median);
 }
 
 // ------------------------------------------------------------------------------------------ targets
 
-function find(c: CurveResult, id: string): SubjectResult {
-  const s = c.subjects.find((x) => x.id === id);
-  if (!s) throw new Error(`no ${id} on ${c.name}`);
-  return s;
+/** Per-run ratio of two subjects' figures on one curve, summarized. */
+function ratioStat(runs: RunResult[], curve: string, f: (c: CurveRun) => number): Stat {
+  return stat(runs.map((r) => f(r.curves.find((c) => c.name === curve)!)));
 }
 
-export function evaluateTargets(curves: CurveResult[], drag: DragFigures[]): Target[] {
+export function evaluateTargets(runs: RunResult[], res: Results): Target[] {
   const targets: Target[] = [];
-  const per = (fn: (c: CurveResult) => { value: string; ok: boolean }) => curves.map((c) => ({ where: c.name, ...fn(c) }));
+  const names = res.curves.map((c) => c.name);
+  const sub = (c: CurveRun, id: string) => find(c.subjects, id);
+  const push = (name: string, goal: string, figures: Target['figures']) => targets.push({ name, goal, figures, reached: figures.every((f) => f.ok) });
 
-  const tableFigures = per((c) => {
-    const r = find(c, 'arcpace/spline/16/reflect').tableOnlyMs! / find(c, 'three.js/16').buildMs;
-    return { value: `${ratio(r)}×`, ok: r <= 0.3 };
-  });
-  targets.push({
-    name: 'Method 2, 16 per segment: table build (the build minus catmullRom) against three.js at 16 chords per segment',
-    goal: '≤ 0.3×',
-    figures: tableFigures,
-    reached: tableFigures.every((f) => f.ok),
-    note: "three.js's constructor only stores the points, so its build is its table",
-  });
-  const buildFigures = per((c) => {
-    const r = find(c, 'arcpace/spline/16/reflect').buildMs / find(c, 'three.js/16').buildMs;
-    return { value: `${ratio(r)}×`, ok: r <= 0.3 };
-  });
-  targets.push({
-    name: 'The same from keyframes (catmullRom + arcLengthPath against new CatmullRomCurve3 + getLengths)',
-    goal: '≤ 0.3×',
-    figures: buildFigures,
-    reached: buildFigures.every((f) => f.ok),
-    note: '',
-  });
-  const queryFigures = per((c) => {
-    const r = find(c, 'arcpace/spline/16/reflect').queryMps / find(c, 'three.js/16').queryMps;
-    return { value: `${ratio(r)}×`, ok: r >= 2 };
-  });
-  targets.push({
-    name: 'Method 2, 16 per segment: pointAt throughput against three.js at 16',
-    goal: '≥ 2×',
-    figures: queryFigures,
-    reached: queryFigures.every((f) => f.ok),
-    note: '',
-  });
+  for (const [curve, goal, limit] of [['C', '≤ 1/50', 1 / 50], ['E', '≤ 1/1000', 1 / 1000]] as const) {
+    const d = res.drags.find((x) => x.curve === curve);
+    if (!d) continue;
+    push(`Drag on ${d.keyframes.toLocaleString('en-US')} keyframes: updateArcLengthPath on the new curve against a full rebuild (catmullRom + arcLengthPath from the keyframes), every method`, goal,
+      d.arcpace.map((a) => ({ where: a.method, value: spread(a.ratio, fraction), ok: a.ratio.median <= limit })));
+  }
+  const splineBuild = (c: CurveRun) => sub(c, 'arcpace/spline/16/reflect').buildMs / sub(c, 'three.js/16').buildMs;
+  push('Method 2 (spline) build from keyframes against three.js at 16 chords per segment, the lecture curve', '≤ 1×',
+    [{ where: 'A', value: spread(ratioStat(runs, 'A', splineBuild), times), ok: ratioStat(runs, 'A', splineBuild).median <= 1 }]);
+  push('The same, 100 to 10 000 keyframes', '≤ 0.3×', names.filter((n) => n !== 'A').map((n) => {
+    const s = ratioStat(runs, n, splineBuild);
+    return { where: n, value: spread(s, times), ok: s.median <= 0.3 };
+  }));
+  push('Bytes per segment of the path, spline / exact, 16 per segment', '≤ 200', res.curves.map((c) => {
+    const sp = find(c.subjects, 'arcpace/spline/16/reflect').memoryBytes / c.segments;
+    const ex = find(c.subjects, 'arcpace/exact/16/reflect').memoryBytes / c.segments;
+    return { where: c.name, value: `${sig(sp)} / ${sig(ex)}`, ok: Math.max(sp, ex) <= 200 };
+  }));
+  for (const order of ['random', 'sorted'] as const) {
+    const q = (c: CurveRun, id: string) => (order === 'random' ? sub(c, id).queryMps : sub(c, id).sortedMps);
+    push(`Exact pointAt throughput against three.js at 16 chords per segment, ${order} s`, '≥ 1.5×', names.map((n) => {
+      const s = ratioStat(runs, n, (c) => q(c, 'arcpace/exact/16/reflect') / q(c, 'three.js/16'));
+      return { where: n, value: spread(s, times), ok: s.median >= 1.5 };
+    }));
+  }
+  push('Exact build from keyframes against three.js at 16 chords per segment', '≤ 1×', names.filter((n) => n !== 'A').map((n) => {
+    const s = ratioStat(runs, n, (c) => sub(c, 'arcpace/exact/16/reflect').buildMs / sub(c, 'three.js/16').buildMs);
+    return { where: n, value: spread(s, times), ok: s.median <= 1 };
+  }));
+  for (const order of ['random', 'sorted'] as const) {
+    const q = (c: CurveRun, id: string) => (order === 'random' ? sub(c, id).queryMps : sub(c, id).sortedMps);
+    push(`Spline and lerp pointAt throughput against three.js at 16 (the smaller of the two), ${order} s`, '≥ 2.5×', names.map((n) => {
+      const s = ratioStat(runs, n, (c) => Math.min(q(c, 'arcpace/spline/16/reflect'), q(c, 'arcpace/lerp/16/reflect')) / q(c, 'three.js/16'));
+      return { where: n, value: spread(s, times), ok: s.median >= 2.5 };
+    }));
+  }
   const exactIds = ['arcpace/exact/16/reflect', 'arcpace/exact/64/reflect', 'arcpace/exact/16/duplicate'];
-  const errFigures = per((c) => {
-    const worst = Math.max(...exactIds.map((id) => find(c, id).accuracy.maxRelLength));
-    return { value: sci(worst), ok: worst <= 1e-10 };
-  });
-  targets.push({
-    name: 'Exact method: maximum position error / length (worst of its three rows)',
-    goal: '≤ 1e-10',
-    figures: errFigures,
-    reached: errFigures.every((f) => f.ok),
-    note: '',
-  });
-  const backFigures = per((c) => {
-    const n = exactIds.reduce((sum, id) => sum + find(c, id).accuracy.backwardSteps + find(c, id).accuracy.denseBackward, 0);
-    return { value: String(n), ok: n === 0 };
-  });
-  targets.push({
-    name: 'Exact method: backward steps (1000-step playback and the dense sweep)',
-    goal: '0',
-    figures: backFigures,
-    reached: backFigures.every((f) => f.ok),
-    note: '',
-  });
-  const exactQuery = per((c) => {
-    const r = find(c, 'arcpace/exact/16/reflect').queryMps / find(c, 'three.js/16').queryMps;
-    return { value: `${ratio(r)}×`, ok: r >= 1 };
-  });
-  targets.push({
-    name: 'Exact method, 16 per segment: pointAt throughput against three.js at 16',
-    goal: '≥ 1×',
-    figures: exactQuery,
-    reached: exactQuery.every((f) => f.ok),
-    note: '',
-  });
-  const uniform = per((c) => {
-    const u = find(c, 'arcpace/exact/16/duplicate').accuracy.uniformity;
-    return { value: sci(u), ok: u <= 1e-3 };
-  });
-  targets.push({
-    name: "Speed uniformity at arcpace's defaults",
-    goal: '≤ 1e-3',
-    figures: uniform,
-    reached: uniform.every((f) => f.ok),
-    note: '',
-  });
-  const d = drag.find((x) => x.method === 'exact');
-  if (d) {
-    targets.push({
-      name: 'One keyframe drag on C, exact (the default): partial update against a full rebuild',
-      goal: '≤ 1/50 (0.02)',
-      figures: [
-        { where: 'table', value: `1/${(1 / d.ratio).toFixed(0)}`, ok: d.ratio <= 0.02 },
-        { where: 'with catmullRom', value: `1/${(1 / d.ratioWithCurve).toFixed(0)}`, ok: d.ratioWithCurve <= 0.02 },
-      ],
-      reached: d.ratio <= 0.02,
-      note: 'the target is read on the table figure; the curve-inclusive figure is shown for the whole drag',
-    });
+  const withAccuracy = res.curves.every((c) => c.subjects.every((s) => s.accuracy));
+  if (withAccuracy) {
+    push('Exact method: max position error and |length error|, relative to the length (worst of its three rows)', '≤ 1e-13', res.curves.map((c) => {
+      const worst = Math.max(...exactIds.map((id) => Math.max(find(c.subjects, id).accuracy!.maxRelLength, Math.abs(find(c.subjects, id).accuracy!.lengthError))));
+      return { where: c.name, value: sci(worst), ok: worst <= 1e-13 };
+    }));
+    push('Spline and lerp: largest distance from the table methods (pointAtSpline, pointAtLerp) on the same table, relative to the length', '≤ 1e-14', res.curves.map((c) => {
+      const worst = Math.max(...(c.agreement ?? []).map((a) => a.worst));
+      return { where: c.name, value: sci(worst), ok: worst <= 1e-14 };
+    }));
+    push('Exact method: backward steps (1000-step playback and the dense sweep)', '0', res.curves.map((c) => {
+      const n = exactIds.reduce((sum, id) => sum + find(c.subjects, id).accuracy!.backwardSteps + find(c.subjects, id).accuracy!.denseBackward, 0);
+      return { where: c.name, value: String(n), ok: n === 0 };
+    }));
   }
   return targets;
 }
 
-// ------------------------------------------------------------------------------------------ notes
-
-/** The reasons behind missed targets, with this run's figures. */
-function missNotes(r: Results): string[] {
-  const notes: string[] = [];
-  const byName = (prefix: string) => r.targets.find((t) => t.name.startsWith(prefix));
-  const table = byName('Method 2, 16 per segment: table build');
-  if (table && !table.reached) {
-    const missed = table.figures.filter((f) => !f.ok).map((f) => f.where).join(', ');
-    const rows = r.curves.map((c) => `${c.name} ${(c.segments * 17).toLocaleString('en-US')}`).join(', ');
-    notes.push(`Method 2 build (${missed}): per row, arcpace's chord table is cheaper than three.js's chords, but every table has a fixed cost (allocating its six typed-array columns and the curve's coefficient arrays, validating the options) that three.js does not pay, and on small curves that cost is most of the build (rows: ${rows}). The fill loop already evaluates cubic segments without re-checking each (segment, t); one ArrayBuffer for all columns is the likely next fix (src/core/arclength/sampleTable.ts).`);
-  }
-  const exactQuery = byName('Exact method, 16 per segment: pointAt');
-  if (exactQuery && !exactQuery.reached) {
-    const missed = exactQuery.figures.filter((f) => !f.ok).map((f) => f.where).join(', ');
-    notes.push(`Exact-method queries (${missed}): a certified answer costs about 23 square roots per query (one 15-point Gauss–Kronrod panel that integrates the row to 1e-13 with its error estimate, one Halley step checked by 5-point Gauss, three speeds), against one polynomial evaluation after a binary search for three.js. The exact method's cost does not grow with the curve (the bucket index finds the row in O(1)), three.js's binary search does, so the exact method overtakes three.js at 16 chords per segment as curves grow.`);
-  }
-  const drag = byName('One keyframe drag');
-  const exactDrag = r.drag.arcpace.find((d) => d.method === 'exact');
-  const splineDrag = r.drag.arcpace.find((d) => d.method === 'spline');
-  if (drag && !drag.reached && exactDrag && splineDrag) {
-    notes.push(`Keyframe drag: the partial update rebuilds only segments ${exactDrag.segments[0]}–${exactDrag.segments[1]}, but then copies, renormalizes and re-indexes the whole table (rebuildSegments in src/core/arclength/sampleTable.ts), work proportional to all ${r.curves.find((c) => c.name === r.drag.curve)?.segments.toLocaleString('en-US')} segments. The Method 2 table's update, which does no quadrature at all, costs ${sig(splineDrag.partialUpdate)} ms against the exact table's ${sig(exactDrag.partialUpdate)} ms: the update's time is that bookkeeping, not the four segments. Keeping arc lengths local to each segment with a per-segment prefix (and the bucket index per segment) would make an update proportional to the segments it touches.`);
-  }
-  const build = byName('The same from keyframes');
-  if (build && !build.reached && table?.reached) {
-    notes.push('Built from keyframes, the comparison includes catmullRom, which computes every segment\'s coefficients once (three.js computes them again at every getPoint).');
-  }
-  return notes;
-}
-
 // ------------------------------------------------------------------------------------------ markdown
 
-function curveTable(c: CurveResult): string {
-  const head = '| Library | Setting | Build (ms) | Table only (ms) | pointAt (M/s) | Table (KB) | Length error | Max error / L | RMS error / L | Max error / segment | RMS error / segment | Uniformity | Backward steps (1000 / dense) |';
-  const rule = '|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|';
+function curveTable(c: CurveSummary): string {
+  const head = '| Library | Setting | Build (ms) | Table only (ms) | pointAt, random s (M/s) | pointAt, sorted s (M/s) | Memory (KB) | Bytes / segment | Length error | Max error / L | RMS error / L | Max error / segment | Uniformity | Backward steps (1000 / dense) |';
+  const rule = '|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|';
   const rows = c.subjects.map((s) => {
     const a = s.accuracy;
-    const lerpNote = s.method === 'lerp' ? '¹' : '';
-    return `| ${s.library} | ${s.setting} | ${sig(s.buildMs)} | ${s.tableOnlyMs === null ? '—' : sig(s.tableOnlyMs)} | ${sig(s.queryMps)} | ${kb(s.memoryBytes)} | ${sci(a.lengthError)} | ${sci(a.maxRelLength)} | ${sci(a.rmsRelLength)} | ${sci(a.maxRelSegment)} | ${sci(a.rmsRelSegment)} | ${sci(a.uniformity)}${lerpNote} | ${a.backwardSteps} / ${a.denseBackward} |`;
+    const acc = a ? `${sci(a.lengthError)} | ${sci(a.maxRelLength)} | ${sci(a.rmsRelLength)} | ${sci(a.maxRelSegment)} | ${sci(a.uniformity)}${s.method === 'lerp' ? '¹' : ''} | ${a.backwardSteps} / ${a.denseBackward}` : '— | — | — | — | — | —';
+    return `| ${s.library} | ${s.setting} | ${spread(s.build, sig)} | ${s.tableOnly ? spread(s.tableOnly, sig) : '—'} | ${spread(s.query, sig)} | ${spread(s.sorted, sig)} | ${sig(s.memoryBytes / 1024)} | ${sig(s.memoryBytes / c.segments)} | ${acc} |`;
   });
   return [head, rule, ...rows].join('\n');
 }
 
-export function renderMarkdown(r: Results): string {
-  const m = r.meta;
+export function renderMarkdown(r: Results, notes: string[] = missNotes(r)): string {
+  const m = r.runs[0]!;
   const out: string[] = [];
-  out.push('# Benchmarks: arcpace, three.js and curve-interpolator');
+  out.push(r.tuned ? '# Benchmarks with a TUNED allocator (not the defaults users get): arcpace, three.js and curve-interpolator' : '# Benchmarks: arcpace, three.js and curve-interpolator');
   out.push('');
-  out.push(`Output of \`npm run bench\` (bench/run.ts), ${m.date}, in ${m.seconds.toFixed(0)} s.`);
+  out.push(`Output of \`${r.tuned ? 'BENCH_MALLOC=tuned ' : ''}npm run bench\` (bench/bench.mjs, bench/run.ts): ${r.runs.length} runs, each a fresh Node process, ${r.runs.map((x) => x.date).join(', ')}; ${r.runs.map((x) => `${x.seconds.toFixed(0)} s`).join(', ')}.`);
   out.push('');
-  out.push(`- Machine: ${m.machine}, ${m.cores} cores, ${m.memoryGB} GB, ${m.os}; load average ${m.loadAverage.start.map((x) => x.toFixed(2)).join(' ')} at the start, ${m.loadAverage.end.map((x) => x.toFixed(2)).join(' ')} at the end.`);
+  out.push(`- Machine: ${m.machine}, ${m.cores} cores, ${m.memoryGB} GB, ${m.os}; shared with other jobs. Load average (1, 5, 15 min) at the start and end of each run: ${r.runs.map((x) => `run ${x.run} ${x.loadAverage.start.map((v) => v.toFixed(2)).join(' ')} → ${x.loadAverage.end.map((v) => v.toFixed(2)).join(' ')}`).join('; ')}.`);
   out.push(`- Node ${m.node} (V8 ${m.v8}); ${Object.entries(m.versions).map(([k, v]) => `${k} ${v}`).join(', ')}; commit ${m.commit}.`);
-  out.push(`- Memory: ${m.malloc === 'system' ? "glibc malloc's defaults" : `glibc malloc keeps freed blocks (${m.malloc}), so that the several-MB typed arrays of large tables are reused instead of mapped fresh from the host at every build (on this microVM a fresh page is a fault to the host; with the defaults the same build took 7 or 30 ms depending on what the previous library had freed). \`BENCH_MALLOC=system npm run bench\` measures with the defaults`}.`);
-  out.push(`- One Node process; every library warmed up, then ${r.config.rounds} interleaved rounds (each round in a rotated order); every figure is the median of the rounds. Build: from keyframes to a queryable table (table only: arcpace's build minus catmullRom's, timed in the same rounds), at least ${r.config.buildCalls} builds over at least ${r.config.minBuildMs} ms per sample (a full garbage collection before each phase, none between samples). pointAt: ${r.config.queries.toLocaleString('en-US')} seeded random s per sample, one reused output point.`);
-  out.push(`- Accuracy against an independent reference (bench/reference.ts: the uniform Catmull-Rom polynomial from its blending functions, adaptive 10-point Gauss–Legendre split at the speed's turning points to 1e-14 of each segment, compensated sums, Newton inverse), over ${r.config.accuracyRandomPositions.toLocaleString('en-US')} seeded random s plus the ${r.config.playbackSteps + 1} playback positions. Uniformity: over ${r.config.playbackSteps} equal time steps, max |ΔS − mean| / mean of the true arc length travelled per step; backward steps counted there and over a dense sweep (100 steps per segment, at least 100 000).`);
-  out.push("- Like with like: uniform Catmull-Rom everywhere (three.js `'catmullrom'`, tension 0.5; curve-interpolator tension 0, alpha 0). Both peers reflect their ends (2·p0 − p1), so arcpace runs with `ends: 'reflect'` next to them; its last row is its own defaults (exact, 16 per segment, the lecture's duplicated ends), measured against a reference with duplicated ends.");
-  out.push('- Table memory is the payload: typed arrays by byteLength (arcpace: segment, t, arcLength, normalized, samples, buckets), plain arrays at 8 bytes a number (three.js: its cached lengths; curve-interpolator: segment lengths and its per-segment inverse samples, slopes and coefficients).');
+  out.push(r.tuned
+    ? `- Memory: **tuned**, not what users get: glibc malloc keeps freed blocks (${m.malloc}), so large typed arrays are reused instead of mapped fresh (and faulted in) at every build. The default report, BENCHMARKS.md, uses the allocator's defaults.`
+    : "- Memory: glibc malloc's defaults, as users get them: a large typed array is mapped fresh and its pages faulted in at each build, and that is part of the build's cost. (`BENCH_MALLOC=tuned npm run bench` writes BENCHMARKS-tuned.md with freed blocks kept, for comparison.)");
+  out.push(`- Figures: inside a run, every library warmed up, then ${r.config.rounds} interleaved rounds (each round in a rotated order), the median of the rounds; over the runs, the median of the runs and their range (min–max). Every ratio is taken inside one run, between figures of the same process and rounds. Build: from keyframes to a queryable path (table only: arcpace's build minus catmullRom's, timed in the same rounds), at least ${r.config.buildCalls} builds over at least ${r.config.minBuildMs} ms per sample. pointAt: ${r.config.queries.toLocaleString('en-US')} seeded random s per sample, and the same s sorted, one reused output point.`);
+  out.push(`- Accuracy (first run; it is deterministic) against an independent reference (bench/reference.ts: the uniform Catmull-Rom polynomial from its blending functions, adaptive 10-point Gauss–Legendre split at the speed's turning points to 1e-14 of each segment, compensated sums, Newton inverse), over ${r.config.accuracyRandomPositions.toLocaleString('en-US')} seeded random s plus the ${r.config.playbackSteps + 1} playback positions. Uniformity: over ${r.config.playbackSteps} equal time steps, max |ΔS − mean| / mean of the true arc length travelled per step; backward steps counted there and over a dense sweep (100 steps per segment, at least 100 000).`);
+  out.push("- Like with like: uniform Catmull-Rom everywhere (three.js `'catmullrom'`, tension 0.5; curve-interpolator tension 0, alpha 0). Both peers reflect their ends (2·p0 − p1), so arcpace runs with `ends: 'reflect'` next to them; its last row is its own defaults (exact, 16 per segment, the lecture's duplicated ends).");
+  out.push("- Memory is the payload of what each library keeps to answer queries: arcpace's path index (segment-local lengths, prefix sums, and samples for 'lerp'; `path.table` is made only when read), three.js's cached lengths, curve-interpolator's segment lengths and per-segment inverse samples, slopes and coefficients; typed arrays by byteLength, plain arrays at 8 bytes a number.");
   out.push('');
-  out.push('## Targets');
+  out.push('## Targets (issue 13)');
   out.push('');
-  out.push(`| Target | Goal | ${r.curves.map((c) => c.name).join(' | ')} | Status |`);
-  out.push(`|---|---|${r.curves.map(() => '--:').join('|')}|---|`);
+  out.push('| Target | Goal | Figures (median of the runs, range) | Status |');
+  out.push('|---|---|---|---|');
   for (const t of r.targets) {
-    if (t.figures.length === r.curves.length) {
-      out.push(`| ${t.name} | ${t.goal} | ${t.figures.map((f) => (f.ok ? f.value : `**${f.value}**`)).join(' | ')} | ${t.reached ? 'reached' : '**not reached**'} |`);
-    } else {
-      const cells = r.curves.map((c) => (c.name === r.drag.curve ? t.figures.map((f) => `${f.where}: ${f.ok ? f.value : `**${f.value}**`}`).join('; ') : ''));
-      out.push(`| ${t.name} | ${t.goal} | ${cells.join(' | ')} | ${t.reached ? 'reached' : '**not reached**'} |`);
-    }
+    out.push(`| ${t.name} | ${t.goal} | ${t.figures.map((f) => `${f.where}: ${f.ok ? f.value : `**${f.value}**`}`).join('; ')} | ${t.reached ? 'reached' : '**not reached**'} |`);
   }
   out.push('');
-  out.push('Figures in bold miss their goal. Ratios compare figures of the same run.');
+  out.push('Figures in bold miss their goal.');
   out.push('');
-  const notes = missNotes(r);
   if (notes.length > 0) {
     out.push('Where a target is missed, why:');
     out.push('');
     for (const n of notes) out.push(`- ${n}`);
     out.push('');
   }
+  for (const d of r.drags) {
+    out.push(`## One keyframe drag on ${d.label}`);
+    out.push('');
+    out.push('Milliseconds per drag step. The target ratio is the update against the realistic full rebuild (catmullRom + arcLengthPath from the keyframes); with catmullRom, the whole step a drag costs (its catmullRom is O(N)).');
+    out.push('');
+    out.push('| Library | Setting | updateArcLengthPath | catmullRom + update | Full rebuild: catmullRom + arcLengthPath | arcLengthPath on a built curve | Ratio | Ratio with catmullRom | Updated = rebuilt |');
+    out.push('|---|---|--:|--:|--:|--:|--:|--:|--:|');
+    for (const a of d.arcpace) {
+      out.push(`| arcpace | ${a.method}, 16 per segment; keyframe ${a.keyIndex} → segments ${a.segments[0]}–${a.segments[1]} | ${spread(a.partialUpdate, sig)} | ${spread(a.partialWithCurve, sig)} | ${spread(a.fullWithCurve, sig)} | ${spread(a.fullRebuild, sig)} | ${spread(a.ratio, fraction)} | ${spread(a.ratioWithCurve, fraction)} | ${a.agreement === 0 ? 'bit for bit' : `to ${sci(a.agreement)} of L`} |`);
+    }
+    for (const p of d.peers) out.push(`| ${p.library} | ${p.setting} | — | — | ${spread(p.fullRebuild, sig)} | — | — | — | — |`);
+    out.push('');
+  }
   for (const c of r.curves) {
     out.push(`## Curve ${c.label}`);
     out.push('');
-    out.push(`${c.segments.toLocaleString('en-US')} segments, true length ${sig(c.length, 10)}${c.seed === null ? '' : `, seed 0x${c.seed.toString(16)}`}; catmullRom alone ${sig(c.catmullRomMs.reflect)} ms (reflected ends), ${sig(c.catmullRomMs.duplicate)} ms (duplicated).`);
+    out.push(`${c.segments.toLocaleString('en-US')} segments${c.length === null ? '' : `, true length ${sig(c.length, 10)}`}${c.seed === null ? '' : `, seed 0x${c.seed.toString(16)}`}; catmullRom alone ${spread(c.catmullRom.reflect, sig)} ms (reflected ends), ${spread(c.catmullRom.duplicate, sig)} ms (duplicated).`);
     out.push('');
     out.push(curveTable(c));
     out.push('');
   }
   out.push('¹ lerp draws the chords between samples; its uniformity is that of the curve parameter its chords stand for (the same t′ as spline).');
   out.push('');
-  out.push(`## One keyframe drag on curve ${r.drag.curve}`);
-  out.push('');
-  out.push('| Library | Setting | Partial update (ms) | Full rebuild (ms) | Ratio | With catmullRom: partial / full (ms) | Ratio | Updated = rebuilt |');
-  out.push('|---|---|--:|--:|--:|--:|--:|--:|');
-  for (const d of r.drag.arcpace) {
-    out.push(`| arcpace | ${d.method}, 16 per segment, ends '${d.ends}'; keyframe ${d.keyIndex} → segments ${d.segments[0]}–${d.segments[1]} | ${sig(d.partialUpdate)} | ${sig(d.fullRebuild)} | 1/${(1 / d.ratio).toFixed(0)} | ${sig(d.partialWithCurve)} / ${sig(d.fullWithCurve)} | 1/${(1 / d.ratioWithCurve).toFixed(0)} | ${d.agreement === 0 ? 'exactly' : `to ${sci(d.agreement)} of L`} |`);
+  if (r.edges.length > 0) {
+    out.push('## Inputs at and just past the ends (curve A, each library at its defaults)');
+    out.push('');
+    const inputs = r.edges[0]?.results.map((x) => x.input) ?? [];
+    out.push(`| Library | ${inputs.map((i) => `u = ${i}`).join(' | ')} |`);
+    out.push(`|---|${inputs.map(() => '---').join('|')}|`);
+    for (const e of r.edges) out.push(`| ${e.subject} | ${e.results.map((x) => x.outcome).join(' | ')} |`);
+    out.push('');
   }
-  for (const p of r.drag.peers) {
-    out.push(`| ${p.library} | ${p.setting} | — | ${sig(p.fullRebuild)} | — | — | — | — |`);
-  }
-  out.push('');
-  out.push('## Inputs at and just past the ends (curve A, each library at its defaults)');
-  out.push('');
-  const inputs = r.edges[0]?.results.map((x) => x.input) ?? [];
-  out.push(`| Library | ${inputs.map((i) => `u = ${i}`).join(' | ')} |`);
-  out.push(`|---|${inputs.map(() => '---').join('|')}|`);
-  for (const e of r.edges) out.push(`| ${e.subject} | ${e.results.map((x) => x.outcome).join(' | ')} |`);
-  out.push('');
-  out.push('Raw figures, with every sample: BENCHMARKS.json.');
+  out.push('Raw figures, with every sample of every run: BENCHMARKS.json.');
   out.push('');
   return out.join('\n');
 }
+
+/** The reasons behind missed targets, from this report's own figures; filled in as they are understood. */
+function missNotes(r: Results): string[] {
+  const notes: string[] = [];
+  for (const t of r.targets) {
+    if (t.reached) continue;
+    const note = NOTES.find(([prefix]) => t.name.startsWith(prefix));
+    if (note) notes.push(note[1](r, t));
+  }
+  return notes;
+}
+
+/** Explanations of misses, by the start of the target's name. */
+const NOTES: [string, (r: Results, t: Target) => string][] = [];

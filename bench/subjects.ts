@@ -11,6 +11,8 @@
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { CurveInterpolator } from 'curve-interpolator';
 import { arcLengthPath, catmullRom, type ArcLengthPath, type Method } from 'arcpace';
+// Internal, not in the package's API: the payload bytes of a path's own index.
+import { pathBytes } from '../src/core/arclength/path.js';
 import type { Point2 } from './curves.js';
 import type { Ends } from './reference.js';
 
@@ -32,7 +34,7 @@ export interface Built {
   param(u: number): Param;
   /** The library's own curve at (segment, t), to check that the reference is the curve it draws. */
   curveAt(segment: number, t: number, out: number[]): number[];
-  /** Bytes of the arc-length table (payload: 8 bytes a number for plain arrays, byteLength for typed arrays). */
+  /** Bytes of what the library keeps to answer queries (payload: 8 bytes a number, byteLength for typed arrays). */
   memoryBytes(): number;
   /** pointAt over every u, into one reused output; returns a checksum so the work cannot be optimized away. */
   queryLoop(us: Float64Array): number;
@@ -208,14 +210,14 @@ function arcpaceSubject(method: Method, budget: 16 | 64, ends: Ends): Subject {
 
 export function arcpaceBuilt(path: ArcLengthPath): Built {
   const curve = path.curve;
-  const t = path.table;
   return {
     length: path.length,
     pointAt: (u, out) => path.pointAt(u, out),
     param: (u) => path.paramAt(u),
     curveAt: (segment, tt, out) => curve.point(segment, tt, out),
-    memoryBytes: () => t.segment.byteLength + t.t.byteLength + t.arcLength.byteLength + t.normalized.byteLength
-      + t.samples.byteLength + t.buckets.byteLength,
+    // The path's own index (segment-local lengths, prefix sums, and the samples for 'lerp'), not path.table,
+    // which is made only when read.
+    memoryBytes: () => pathBytes(path),
     queryLoop(us) {
       const out = [0, 0];
       let acc = 0;
