@@ -38,6 +38,8 @@ const ROWS_PER_BUCKET = 2;
  * sums; `cells` the bucket index, each entry a row packed as segment·2^16 + row.
  */
 class Leaf {
+  /** Buckets per unit of arc length (cells.length / total, set by finishLeaf): a multiply, not a divide, per query. */
+  scale = 0;
   constructor(readonly data: Float64Array, readonly cells: Int32Array, readonly m: number) {}
 }
 interface Branch {
@@ -157,6 +159,7 @@ function finishLeaf(leaf: Leaf, stride: number, n: number): void {
   // Bucket b: the row holding arc length b/nb·total, i.e. the first whose end lies past it (rows of no length
   // stepped over). Rows are walked once, in order.
   const nb = cells.length;
+  leaf.scale = sum > 0 ? nb / sum : 0;
   let seg = 0, row = 0, base = 0;
   for (let b = 0; b < nb; b++) {
     const x = (b / nb) * sum;
@@ -282,13 +285,14 @@ function locate(ix: PathIndex, s: number): void {
     first += i * SPANS[level]!;
     node = b.kids[i]!;
   }
-  const { data, cells, m } = node as Leaf;
+  const { data, cells, m, scale } = node as Leaf;
   const { stride, n } = ix;
   const at = m * stride;
-  const total = data[at + m - 1]!;
   let seg: number, row: number, base: number;
-  if (x < total) {
-    const cell = cells[((x / total) * cells.length) | 0]!;
+  if (x < data[at + m - 1]!) {
+    let b = (x * scale) | 0;
+    if (b >= cells.length) b = cells.length - 1;
+    const cell = cells[b]!;
     seg = cell >>> 16;
     row = cell & 0xffff;
     base = seg > 0 ? data[at + seg - 1]! : 0;
@@ -539,8 +543,8 @@ function solveRow(lengths: Integrator, k: number, ta: number, tb: number, span: 
 function firstGuess(lengths: Integrator, k: number, ta: number, tb: number, span: number, target: number): number {
   const h = tb - ta;
   const u = target / span;
-  const va = lengths.speedBends(k, ta), ba = lengths.bend1;
-  const vb = lengths.speedBends(k, tb), bb = lengths.bend1;
+  const va = lengths.speedBend(k, ta), ba = lengths.bend1;
+  const vb = lengths.speedBend(k, tb), bb = lengths.bend1;
   const m0 = span / (va * h);
   const m1 = span / (vb * h);
   if (!(m0 <= 3 && m1 <= 3)) return ta + h * u;

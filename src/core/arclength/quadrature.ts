@@ -112,6 +112,8 @@ export interface Integrator {
    * v' = C'·C''/v and v'' = (|C''|² + C'·C''' − v'²)/v.
    */
   speedBends(segment: number, t: number): number;
+  /** The same, with only bend1 (v'/v): what the first guess needs at a row's ends. */
+  speedBend(segment: number, t: number): number;
   readonly bend1: number;
   readonly bend2: number;
   /**
@@ -153,7 +155,9 @@ abstract class Lengths implements Integrator {
   protected seg = -1;
   protected unit = 1;
   protected readonly breaks = new Float64Array(3);
-  protected nb = 0;
+  /** The segment whose turning points `breaks` holds (found only when an integral needs them), and how many. */
+  private breakSeg = -1;
+  private nb = 0;
   /** Pieces of a segment's rows between turning points: bounds, first panel and its error, and row. */
   private readonly pieces: number[] = [];
   protected readonly speedIn = (t: number): number => this.scaledSpeed(t);
@@ -161,9 +165,14 @@ abstract class Lengths implements Integrator {
   constructor(public name: string) {}
 
   protected abstract select(segment: number): void;
+  /** The turning points of the speed on `segment` into breaks; how many. */
+  protected abstract turningPoints(segment: number): number;
   protected abstract scaledSpeed(t: number): number;
   abstract panel(a: number, b: number): number;
   abstract speedBends(segment: number, t: number): number;
+  speedBend(segment: number, t: number): number {
+    return this.speedBends(segment, t);
+  }
 
   speed(segment: number, t: number): number {
     this.select(segment);
@@ -172,10 +181,11 @@ abstract class Lengths implements Integrator {
 
   length(segment: number, a: number, b: number, tol: number): number {
     this.select(segment);
+    const nb = this.turns(segment);
     const scaledTol = tol / this.unit;
     let sum = 0;
     let from = a;
-    for (let i = 0; i < this.nb; i++) {
+    for (let i = 0; i < nb; i++) {
       const x = this.breaks[i]!;
       if (x <= from) continue;
       if (x >= b) break;
@@ -187,7 +197,8 @@ abstract class Lengths implements Integrator {
 
   step(segment: number, a: number, b: number, tol: number): number {
     this.select(segment);
-    for (let i = 0; i < this.nb; i++) {
+    const nb = this.turns(segment);
+    for (let i = 0; i < nb; i++) {
       const x = this.breaks[i]!;
       if (x > a && x < b) return this.length(segment, a, b, tol);
     }
@@ -201,7 +212,7 @@ abstract class Lengths implements Integrator {
 
   segmentRows(segment: number, n: number, out: Float64Array, o: number): void {
     this.select(segment);
-    const c = this.nb;
+    const c = this.turns(segment);
     const breaks = this.breaks;
     const pieces = this.pieces;
     let count = 0;
@@ -250,6 +261,14 @@ abstract class Lengths implements Integrator {
     out[o + row] = sum * unit;
   }
 
+  private turns(segment: number): number {
+    if (segment !== this.breakSeg) {
+      this.breakSeg = segment;
+      this.nb = this.turningPoints(segment);
+    }
+    return this.nb;
+  }
+
   /** The 7-point Gauss rule on [a, b], in the selected segment's units. */
   protected g7(a: number, b: number): number {
     const c = 0.5 * (a + b);
@@ -281,6 +300,9 @@ class GenericLengths extends Lengths {
   }
   protected select(segment: number): void {
     this.seg = segment;
+  }
+  protected turningPoints(): number {
+    return 0;
   }
   protected scaledSpeed(t: number): number {
     const { curve, scratch, seg } = this;
@@ -351,6 +373,25 @@ class CubicLengths extends Lengths {
     return Math.sqrt(vv) * this.unit;
   }
 
+  override speedBend(segment: number, t: number): number {
+    this.select(segment);
+    const dim = this.dim, cf = this.src, base = this.off;
+    let vv = 0, va = 0;
+    for (let k = 0; k < dim; k++) {
+      const i = base + k;
+      const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
+      const v = cf[i + dim]! + t * (2 * c + 3 * t * d);
+      vv += v * v;
+      va += v * (2 * c + 6 * t * d);
+    }
+    this.bend1 = va / vv;
+    return Math.sqrt(vv) * this.unit;
+  }
+
+  protected override g7(a: number, b: number): number {
+    return this.dim === 2 ? gauss7of2(this.src, this.off, a, b) : super.g7(a, b);
+  }
+
   /** |C'(t)| of the selected segment, in its scaled units (CubicCurve.speed's operations). */
   protected scaledSpeed(t: number): number {
     const dim = this.dim, cf = this.src, o = this.off;
@@ -364,11 +405,14 @@ class CubicLengths extends Lengths {
     return Math.sqrt(sum);
   }
 
+  protected turningPoints(segment: number): number {
+    return speedTurningPoints(this.curve, segment, this.breaks);
+  }
+
   /** Makes `segment` the selected one: its coefficients as they are, or scaled when they are extreme. */
   protected select(segment: number): void {
     if (segment === this.seg) return;
     this.seg = segment;
-    this.nb = speedTurningPoints(this.curve, segment, this.breaks);
     const dim = this.dim;
     const cf = this.cf;
     const base = segment * 4 * dim;
@@ -403,6 +447,18 @@ function speed2(cf: Float64Array, o: number, t: number): number {
   const vx = cf[o + 2]! + t * (2 * cf[o + 4]! + 3 * t * cf[o + 6]!);
   const vy = cf[o + 3]! + t * (2 * cf[o + 5]! + 3 * t * cf[o + 7]!);
   return Math.sqrt(vx * vx + vy * vy);
+}
+
+/** The 7-point Gauss rule for a planar cubic segment: the exact method's query step. */
+function gauss7of2(cf: Float64Array, o: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let g = WG0 * speed2(cf, o, c);
+  for (let j = 0; j < 3; j++) {
+    const dx = h * XK[2 * j + 1]!;
+    g += WG[j]! * (speed2(cf, o, c - dx) + speed2(cf, o, c + dx));
+  }
+  return g * h;
 }
 
 /** kronrod() for a planar cubic segment. */
