@@ -58,9 +58,6 @@ export interface ArcLengthPath {
   sAt(segment: number, t: number): number;
 }
 
-/** Where a path keeps its index: a symbol-keyed field. */
-const INDEX = Symbol('arcpace.index');
-interface Indexed { readonly [INDEX]: PathIndex }
 
 export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): ArcLengthPath {
   const fn = 'arcLengthPath';
@@ -86,9 +83,9 @@ export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): Arc
  */
 export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: number, last: number): ArcLengthPath {
   const fn = 'updateArcLengthPath';
-  // The index names the path it belongs to, so a copy of a path's fields ({ ...path }) is refused.
-  const ix = path && typeof path === 'object' ? (path as unknown as Partial<Indexed>)[INDEX] : undefined;
-  if (!ix || ix.owner !== path) typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  // Only a path made here (a copy of its fields, { ...path }, is not one).
+  if (!(path instanceof Path)) typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  const ix = indexOf(path);
   checkCurve(fn, curve);
   if (curve.segmentCount !== ix.count || curve.dimension !== ix.dim) {
     throw new RangeError(`${fn}: the curve has ${curve.segmentCount} segments of dimension ${curve.dimension}, the path ${ix.count} of dimension ${ix.dim}`);
@@ -98,31 +95,47 @@ export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: nu
   return makePath(updateIndex(fn, ix, curve, first, last));
 }
 
+/** Reads a path's private index: set by Path's static block, the only reader outside the class. */
+let indexOf: (path: Path) => PathIndex;
+
 function makePath(ix: PathIndex): ArcLengthPath {
-  const { curve, dim, method } = ix;
-  const path: ArcLengthPath & Indexed = {
-    [INDEX]: ix,
-    curve,
-    method,
-    length: ix.total,
-    samplesPerSegment: ix.n,
-    get table() {
-      return tableOf(ix);
-    },
-    get segmentStarts() {
-      return segmentStartsOf(ix);
-    },
-    pointAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
+  return Object.freeze(new Path(ix));
+}
+
+/**
+ * A class, not an object literal: a literal with getters costs about 3 µs per path in V8 (its accessors
+ * are made per object), a class's getters live on its prototype. The methods are the instance's own
+ * closures, so they can be passed around unbound as before.
+ */
+class Path implements ArcLengthPath {
+  readonly curve: Curve;
+  readonly method: Method;
+  readonly length: number;
+  readonly samplesPerSegment: number;
+  readonly pointAt: ArcLengthPath['pointAt'];
+  readonly paramAt: ArcLengthPath['paramAt'];
+  readonly tangentAt: ArcLengthPath['tangentAt'];
+  readonly sAt: ArcLengthPath['sAt'];
+  readonly #ix: PathIndex;
+
+  constructor(ix: PathIndex) {
+    const { curve, dim, method } = ix;
+    this.#ix = ix;
+    this.curve = curve;
+    this.method = method;
+    this.length = ix.total;
+    this.samplesPerSegment = ix.n;
+    this.pointAt = <O extends MutablePoint = number[]>(s: number, out?: O): O => {
       const o = outFor('pointAt', out, dim);
       if (method === 'lerp') return lerpAt(ix, clampUnit('pointAt', 's', s), o) as O;
       const t = paramT(ix, 'pointAt', s);
       return evaluate(ix, 'pointAt', HIT.segment, t, o) as O;
-    },
-    paramAt(s: number): SegmentParam {
+    };
+    this.paramAt = (s: number): SegmentParam => {
       const t = paramT(ix, 'paramAt', s);
       return { segment: HIT.segment, t };
-    },
-    tangentAt<O extends MutablePoint = number[]>(s: number, out?: O): O {
+    };
+    this.tangentAt = <O extends MutablePoint = number[]>(s: number, out?: O): O => {
       const o = outFor('tangentAt', out, dim);
       const t = paramT(ix, 'tangentAt', s);
       const segment = HIT.segment;
@@ -131,16 +144,27 @@ function makePath(ix: PathIndex): ArcLengthPath {
       if (!(len < Infinity)) nonFinite('tangentAt', 'derivative', segment, t, o, dim);
       for (let d = 0; d < dim; d++) o[d] = len > 0 ? o[d]! / len : 0;
       return o;
-    },
-    sAt(segment: number, t: number): number {
+    };
+    this.sAt = (segment: number, t: number): number => {
       checkSegment('sAt', 'segment', segment, ix.count);
       const tt = clampUnit('sAt', 't', t);
       if (ix.lengths) ix.lengths.name = 'sAt';
       return sOf(ix, segment, tt);
-    },
-  };
-  ix.owner = path;
-  return Object.freeze(path);
+    };
+  }
+
+  get table(): SampleTable {
+    return tableOf(this.#ix);
+  }
+
+  get segmentStarts(): Float64Array {
+    return segmentStartsOf(this.#ix);
+  }
+
+  static {
+    // The only reader of a path's index from outside the class; not reachable from a path itself.
+    indexOf = (path) => path.#ix;
+  }
 }
 
 /** t at s (checked for `fn`), with the segment in HIT.segment; a custom curve's errors name `fn`. */
@@ -159,5 +183,5 @@ function evaluate(ix: PathIndex, fn: string, segment: number, t: number, o: Muta
 
 /** Payload bytes of a path's index (internal: for the benchmark, not exported by the package). */
 export function pathBytes(path: ArcLengthPath): number {
-  return indexBytes((path as unknown as Indexed)[INDEX]);
+  return indexBytes(indexOf(path as Path));
 }

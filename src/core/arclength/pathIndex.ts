@@ -67,8 +67,6 @@ export interface PathIndex {
   readonly total: number;
   /** The exact method's quadrature (null for the table methods). */
   readonly lengths: Integrator | null;
-  /** The path this index belongs to, set once by the path when it is made. */
-  owner: object | null;
 }
 
 function strideOf(method: Method, n: number, dim: number): number {
@@ -211,7 +209,7 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
     depth++;
   }
   const root = level[0]!;
-  return { method, curve, cubic, n, count, dim, stride, depth, root, total: totalOf(root), lengths, owner: null };
+  return { method, curve, cubic, n, count, dim, stride, depth, root, total: totalOf(root), lengths };
 }
 
 /**
@@ -239,7 +237,7 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
     return branch(node.kids.map((kid, i) => renew(kid, level - 1, start + i * span)));
   };
   const root = renew(ix.root, ix.depth, 0);
-  return { ...ix, curve, cubic, root, total: totalOf(root), lengths, owner: null };
+  return { ...ix, curve, cubic, root, total: totalOf(root), lengths };
 }
 
 /**
