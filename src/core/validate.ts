@@ -3,6 +3,7 @@
  * turned into a RangeError or TypeError that names the function, the argument, the index and the value.
  */
 import type { PointLike } from './types.js';
+import { float64s } from './arclength/slab.js';
 
 /** Short, safe rendering of a value for an error message. */
 export function show(value: unknown): string {
@@ -103,8 +104,8 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
     if (!isArrayLike(first)) typeError(fn, `${name}[0] must be an array of numbers`, first);
     throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
   }
-  // No closure or other allocation but the result: this runs for every curve a drag builds.
-  const flat = new Float64Array(count * dimension);
+  // No closure or other allocation but the result (from the slab: callers only read it while they build).
+  const flat = float64s(count * dimension);
   for (let i = 0; i < count; i++) {
     const p = points[i];
     if (!isArrayLike(p)) typeError(fn, `${name}[${i}] must be an array of numbers`, p);

@@ -22,6 +22,7 @@ import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { checkPoint, lerpRows } from './lookup.js';
 import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
+import { region, slabOffset } from './slab.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
 
@@ -189,14 +190,15 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
   const lengths = method === 'exact' ? integratorFor(curve, fn) : null;
   const stride = strideOf(method, n, dim);
   const fill = fillerOf(fn, method, curve, cubic, n, lengths);
-  // Every leaf in one ArrayBuffer: one allocation for the whole index.
+  // Every leaf in one ArrayBuffer (a region of the shared slab for a small index): one allocation at most.
   const full = leafDoubles(LEAF, n, stride);
   const leaves = Math.ceil(count / LEAF);
-  const buffer = new ArrayBuffer(((leaves - 1) * full + leafDoubles(count - (leaves - 1) * LEAF, n, stride)) * 8);
+  const buffer = region(((leaves - 1) * full + leafDoubles(count - (leaves - 1) * LEAF, n, stride)) * 8);
+  const at = slabOffset;
   let level: Node[] = [];
   for (let first = 0; first < count; first += LEAF) {
     const m = Math.min(LEAF, count - first);
-    const leaf = makeLeaf(buffer, (first / LEAF) * full * 8, m, n, stride);
+    const leaf = makeLeaf(buffer, at + (first / LEAF) * full * 8, m, n, stride);
     for (let i = 0; i < m; i++) fill(leaf.data, i * stride, first + i);
     finishLeaf(leaf, stride, n);
     level.push(leaf);
@@ -227,7 +229,8 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
     if (!meets(start, Math.min(count, start + SPANS[level + 1]!))) return node;
     if (node instanceof Leaf) {
       const m = node.m;
-      const leaf = makeLeaf(new ArrayBuffer(leafDoubles(m, n, stride) * 8), 0, m, n, stride);
+      const buffer = region(leafDoubles(m, n, stride) * 8);
+      const leaf = makeLeaf(buffer, slabOffset, m, n, stride);
       leaf.data.set(node.data);
       for (let i = 0; i < m; i++) if (meets(start + i, start + i + 1)) fill(leaf.data, i * stride, start + i);
       finishLeaf(leaf, stride, n);
