@@ -18,7 +18,7 @@
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
-import { CubicCurve, cubicPoint, norm } from '../curves/cubicCurve.js';
+import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { checkPoint, lerpRows } from './lookup.js';
 import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
@@ -125,7 +125,6 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
     };
   }
   const lerp = method === 'lerp';
-  if (cubic && dim === 2 && !lerp) return planarChords(cubic, n);
   let prev = new Array<number>(dim).fill(0);
   let next = prev.slice();
   const diff = prev.slice();
@@ -143,42 +142,6 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
       const swap = prev;
       prev = next;
       next = swap;
-    }
-  };
-}
-
-/**
- * The chord lengths of a planar cubic chain, written out: the same operations as cubicPoint and chord
- * (so the same numbers, and path.table stays buildSampleTable's), without a call or an array per sample.
- */
-function planarChords(curve: CubicCurve, n: number): Filler {
-  const cf = curve.coefficients, ends = curve.ends;
-  const diff = [0, 0];
-  return (leaf, o, k) => {
-    const i = k * 8;
-    const ax = cf[i]!, ay = cf[i + 1]!, bx = cf[i + 2]!, by = cf[i + 3]!, cx = cf[i + 4]!, cy = cf[i + 5]!, dx = cf[i + 6]!, dy = cf[i + 7]!;
-    let px = ax, py = ay, local = 0;
-    for (let j = 1; j <= n; j++) {
-      let x: number, y: number;
-      if (j === n) {
-        x = ends[k * 2]!;
-        y = ends[k * 2 + 1]!;
-      } else {
-        const t = j / n;
-        x = ax + t * (bx + t * (cx + t * dx));
-        y = ay + t * (by + t * (cy + t * dy));
-      }
-      const ex = x - px, ey = y - py;
-      const sum = ex * ex + ey * ey;
-      if (sum >= 1e-290 && sum <= 1e290) local += Math.sqrt(sum);
-      else {
-        diff[0] = ex;
-        diff[1] = ey;
-        local += norm(diff, 2);
-      }
-      leaf[o + j - 1] = local;
-      px = x;
-      py = y;
     }
   };
 }
