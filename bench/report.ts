@@ -411,5 +411,36 @@ function missNotes(r: Results): string[] {
   return notes;
 }
 
-/** Explanations of misses, by the start of the target's name. */
-const NOTES: [string, (r: Results, t: Target) => string][] = [];
+/** Explanations of misses, by the start of the target's name (the profiles were taken on this machine). */
+const NOTES: [string, (r: Results, t: Target) => string][] = [
+  ['Exact pointAt', () => 'Exact queries: a certified answer costs 10 square roots in the common case (the speeds at the '
+    + "row's two ends for the quintic first guess, 7 for the Gauss rule that measures the guess's arc length, 1 for the "
+    + 'Halley step, accepted on its Taylor remainder bound), and about 4% of queries need more (a row near a kink of the '
+    + "speed, or a step that did not certify); three.js does one polynomial evaluation after a binary search of its "
+    + 'chord lengths. Profile (node --prof, curve A, exact queries, commit 30dd074): solveRow 19%, the 7-point rule 18%, '
+    + 'speedBends 15%, firstGuess 12%, pointAt 11%, locate 9%. Storing the row ends\' speeds would save 2 of the 10 square '
+    + "roots but costs 136 bytes a segment, over the 200-byte target. The exact method's figure is about what it was "
+    + 'before the index (the old table answered in 10-23 square roots), with the index now in 176 bytes a segment '
+    + 'instead of 832.'],
+  ['Exact build', () => 'Exact build: every row is one 15-point Kronrod panel (15 square roots, for the error estimate '
+    + 'that certifies 1e-13) where three.js takes one chord (1 square root, but with an allocation per point). Profile '
+    + '(node --prof, curve C): the Kronrod kernel 35%, the row bookkeeping (segmentRows) 22%, the index fill 8%, the '
+    + 'speed\'s turning points 7%, libc (memset, page faults of the fresh index buffer) 13%. A trial with an a-priori '
+    + "error bound for the 7-point rule alone (Trefethen 2008, Thm 4.5, from the roots of C'(t) read as a complex "
+    + 'quadratic) certified 72% of the rows with 8 square roots instead of 15, but measured no faster (4.7 against 3.6 ms '
+    + 'on curve C) and was dropped.'],
+  ['The same, 100 to 10', () => 'Method 2 build at 100 keyframes: most of the time is memory from the system '
+    + "allocator, not arithmetic: perf (cpu-clock) shows 16% of the build in the kernel's page-fault handler, 5% in memset "
+    + 'and 4% in malloc, for the fresh ArrayBuffers of the curve (7.9 kB), of catmullRom\'s extended keyframes '
+    + '(1.6 kB, src/core/curves/catmullRom.ts) and of the index (17 kB); three.js keeps its chord lengths in a JS array '
+    + "on V8's heap, whose pages are reused. Small curves' arrays come from a shared slab (the lecture curve meets its "
+    + 'target); larger ones are their own buffers so as not to pin a slab.'],
+  ['Drag on', (r, t) => `Drag (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): the update itself `
+    + 'touches 4 segments and about 3 leaves and branches (a few µs; see the table below); where a run missed, its '
+    + "update samples include the collector's pauses, which copy-on-write garbage triggers on a large heap, and the "
+    + 'load of this shared machine (see the load averages above and the range of the runs).'],
+  ['Spline and lerp', (r, t) => `Spline and lerp queries (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): `
+    + "the index's lookup costs about 1.5 times the old table's (two levels of prefix sums and a per-leaf bucket instead of "
+    + "one bucket over the whole table, the price of O(log N) drags); in isolation 24-29 ns against 17 ns per lookup on "
+    + 'curve A.'],
+];
