@@ -5,10 +5,10 @@
  * (summed chords for 'lerp' and 'spline', adaptive Gauss–Kronrod for 'exact'), plus the samples for 'lerp';
  * t and the segment number follow from the position, the normalized column from the total.
  *
- * Segments are grouped LEAF to a leaf: their data, the inclusive prefix sums of their lengths, and a bucket
- * index over the leaf's rows (bucket b of nb holds the row where the leaf's arc length b/nb·total falls, as
- * the lecture table's bucket index does for a whole table). Leaves are grouped FAN to a branch, which holds
- * the inclusive prefix sums of its children's totals. So
+ * Segments are grouped 32 to a leaf (fewer when a segment's data is large, as for 'lerp'): their data, the
+ * inclusive prefix sums of their lengths, and a bucket index over the leaf's rows (bucket b of nb holds the
+ * row where the leaf's arc length b/nb·total falls, as the lecture table's bucket index does for a whole
+ * table). Leaves are grouped FAN to a branch, which holds the inclusive prefix sums of its children's totals:
  *   s → segment, row:  descend from the root to the first child whose prefix exceeds s·length (interpolation
  *                      search), then the leaf's bucket and a step or two: O(depth) = O(log N);
  *   segment → s:       the sum of the prefixes to its left on the way down, O(log N).
@@ -26,8 +26,7 @@ import { region, slabOffset } from './slab.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
 
-/** Segments per leaf and children per branch. */
-const LEAF = 32;
+/** Children per branch; segments per leaf are leafOf's. */
 const FAN = 32;
 /** Row flags per word of a segment's flag words (bits of a double that stay exact through >>>). */
 const FLAG_BITS = 32;
@@ -61,6 +60,9 @@ export interface PathIndex {
   readonly dim: number;
   /** Doubles per segment in a leaf: n lengths, then flag words ('exact') or (n + 1) samples ('lerp'). */
   readonly stride: number;
+  /** Segments per leaf, and the segments under a child at each level (spansOf). */
+  readonly leaf: number;
+  readonly spans: readonly number[];
   /** Branch levels above the leaves (0: the root is the only leaf). */
   readonly depth: number;
   readonly root: Node;
@@ -75,11 +77,25 @@ function strideOf(method: Method, n: number, dim: number): number {
 }
 
 /**
- * Segments under one child of a node at `level` (0: a leaf's segments are its children): 1, LEAF, LEAF·FAN, …
- * Small integers from a table, as are all index computations here (`| 0`): an index that V8 holds as a
- * double makes every typed-array access it reaches a slow one.
+ * Segments per leaf: 32, fewer where a segment's data is large (8 for 'lerp' at 16 per segment), so that a
+ * leaf stays near 5 kB and a drag copies little. A power of two from 4 to 32.
  */
-const SPANS = [1, LEAF, LEAF * FAN, LEAF * FAN * FAN, LEAF * FAN * FAN * FAN, LEAF * FAN * FAN * FAN * FAN];
+function leafSize(stride: number): number {
+  let size = 32;
+  while (size > 4 && size * (stride + 1) > 700) size >>= 1;
+  return size;
+}
+
+/**
+ * Segments under one child of a node at each level (0: a leaf's segments are its children): 1, leaf,
+ * leaf·FAN, … Small integers from a table, as are all index computations here (`| 0`): an index that V8
+ * holds as a double makes every typed-array access it reaches a slow one.
+ */
+function spansOf(leaf: number): number[] {
+  const spans = [1, leaf];
+  while (spans.length < 8) spans.push(spans[spans.length - 1]! * FAN);
+  return spans;
+}
 
 function totalOf(node: Node): number {
   if (node instanceof Leaf) return node.data[node.data.length - 1]!;
@@ -191,6 +207,7 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
   const stride = strideOf(method, n, dim);
   const fill = fillerOf(fn, method, curve, cubic, n, lengths);
   // Every leaf in one ArrayBuffer (a region of the shared slab for a small index): one allocation at most.
+  const LEAF = leafSize(stride);
   const full = leafDoubles(LEAF, n, stride);
   const leaves = Math.ceil(count / LEAF);
   const buffer = region(((leaves - 1) * full + leafDoubles(count - (leaves - 1) * LEAF, n, stride)) * 8);
@@ -211,7 +228,7 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
     depth++;
   }
   const root = level[0]!;
-  return { method, curve, cubic, n, count, dim, stride, depth, root, total: totalOf(root), lengths };
+  return { method, curve, cubic, n, count, dim, stride, leaf: LEAF, spans: spansOf(LEAF), depth, root, total: totalOf(root), lengths };
 }
 
 /**
@@ -222,11 +239,11 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
   const cubic = curve instanceof CubicCurve ? curve : null;
   const lengths = ix.method === 'exact' ? integratorFor(curve, fn) : null;
   const fill = fillerOf(fn, ix.method, curve, cubic, ix.n, lengths);
-  const { count, stride, n } = ix;
+  const { count, stride, n, spans } = ix;
   // Does [a, b) meet the changed range?
   const meets = first <= last ? (a: number, b: number) => a <= last && b > first : (a: number, b: number) => a <= last || b > first;
   const renew = (node: Node, level: number, start: number): Node => {
-    if (!meets(start, Math.min(count, start + SPANS[level + 1]!))) return node;
+    if (!meets(start, Math.min(count, start + spans[level + 1]!))) return node;
     if (node instanceof Leaf) {
       const m = node.m;
       const buffer = region(leafDoubles(m, n, stride) * 8);
@@ -236,7 +253,7 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
       finishLeaf(leaf, stride, n);
       return leaf;
     }
-    const span = SPANS[level]!;
+    const span = spans[level]!;
     return branch(node.kids.map((kid, i) => renew(kid, level - 1, start + i * span)));
   };
   const root = renew(ix.root, ix.depth, 0);
@@ -283,7 +300,7 @@ function locate(ix: PathIndex, s: number): void {
     const b = node as Branch;
     const i = childAt(b.prefix, x);
     if (i > 0) x -= b.prefix[i - 1]!;
-    first += i * SPANS[level]!;
+    first += i * ix.spans[level]!;
     node = b.kids[i]!;
   }
   const { data, cells, m, scale } = node as Leaf;
@@ -365,7 +382,7 @@ export function lerpAt(ix: PathIndex, s: number, o: MutablePoint): MutablePoint 
   const { n, dim } = ix;
   if (s >= 1) {
     const leaf = leafOf(ix, ix.count - 1);
-    lerpRows(leaf.data, ((ix.count - 1) % LEAF) * ix.stride + n + n * dim, dim, 0, o);
+    lerpRows(leaf.data, ((ix.count - 1) % ix.leaf) * ix.stride + n + n * dim, dim, 0, o);
     return o;
   }
   if (s <= 0 || !(ix.total > 0)) {
@@ -388,8 +405,8 @@ function leafOf(ix: PathIndex, k: number): Leaf {
   let rest = k;
   let base = 0;
   for (let level = ix.depth; level > 0; level--) {
-    const i = (rest / SPANS[level]!) | 0;
-    rest -= i * SPANS[level]!;
+    const i = (rest / ix.spans[level]!) | 0;
+    rest -= i * ix.spans[level]!;
     const b = node as Branch;
     if (i > 0) base += b.prefix[i - 1]!;
     node = b.kids[i]!;
@@ -408,7 +425,7 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
   }
   const j = Math.min(n - 1, (t * n) | 0);
   const data = leafOf(ix, segment).data;
-  const o = (segment % LEAF) * ix.stride;
+  const o = (segment % ix.leaf) * ix.stride;
   const la = j > 0 ? data[o + j - 1]! : 0;
   const span = data[o + j]! - la;
   const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
@@ -430,7 +447,7 @@ export function segmentStartsOf(ix: PathIndex): Float64Array {
       }
       return;
     }
-    const span = SPANS[level]!;
+    const span = ix.spans[level]!;
     node.kids.forEach((kid, i) => walk(kid, level - 1, start + i * span, i > 0 ? base + node.prefix[i - 1]! : base));
   };
   walk(ix.root, ix.depth, 0, 0);
