@@ -74,11 +74,16 @@ export function measureDrag(keyframes: readonly Point2[], k: number, method: Met
     flip ^= 1;
     consume(arcLengthPath(curves[flip]!, options).length);
   };
-  const tasks = [partialOnly, partialCurve, fullCurve, fullOnly];
-  collect();
-  for (const f of tasks) timePerCall(f, 20);
-  const samples = interleaved(tasks.map((f) => () => timePerCall(f, minMs, 3, true)), rounds);
-  const [p, pc, fc, f] = samples.map(median) as [number, number, number, number];
+  // The partial updates and the full rebuilds in rounds of their own, each after a full collection: a
+  // 100 000-keyframe rebuild leaves tens of MB of garbage, and the collections it calls for would otherwise
+  // land on the updates timed next to it, which a drag in an app (no rebuilds) does not pay.
+  const timeAll = (tasks: (() => void)[]) => {
+    collect();
+    for (const f of tasks) timePerCall(f, 20);
+    return interleaved(tasks.map((f) => () => timePerCall(f, minMs, 3, true)), rounds).map(median);
+  };
+  const [p, pc] = timeAll([partialOnly, partialCurve]) as [number, number];
+  const [fc, f] = timeAll([fullCurve, fullOnly]) as [number, number];
 
   // The updated path's table must be the rebuilt one (each table made once: path.table is O(rows) per read).
   const updated = updateArcLengthPath(arcLengthPath(curves[0]!, options), curves[1]!, first, last).table;
