@@ -403,16 +403,11 @@ export function renderMarkdown(r: Results, notes: string[] = missNotes(r)): stri
 /** The reasons behind missed targets, from this report's own figures; filled in as they are understood. */
 function missNotes(r: Results): string[] {
   const notes: string[] = [];
-  const used = new Set<string>();
   for (const t of r.targets) {
-    if (t.reached) continue;
-    const note = NOTES.find(([prefix]) => t.name.startsWith(prefix));
-    if (!note) continue;
-    const text = note[1](r, t);
-    // One note for the targets that share it (random and sorted queries), unless it names the misses.
-    if (!used.has(note[0]) || !text.startsWith(note[0].split(' ')[0]!)) notes.push(text);
-    used.add(note[0]);
+    const note = t.reached ? undefined : NOTES.find(([prefix]) => t.name.startsWith(prefix));
+    if (note) notes.push(note[1](r, t));
   }
+  // Targets that share a note (random and sorted queries) give it once.
   return [...new Set(notes)];
 }
 
