@@ -8,9 +8,11 @@
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
 //   4. sizes: `parabolicEase` alone ≤ 1 kB min+gz (tree-shaking works), and the whole core against two
-//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet (about 11.5 kB; even with
-//      every string literal emptied it is about 9.5 kB, also printed) and which is printed as a target, not
-//      failed on; and a regression budget of 12 kB that fails the check, so the core cannot grow unnoticed.
+//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet (about 15.4 kB; even with
+//      every string literal emptied it is about 13.2 kB, also printed) and which is printed as a target, not
+//      failed on; and a regression budget of 15.5 kB that fails the check, so the core cannot grow unnoticed.
+//      (It was 12 kB; the path's own index, the scale-safe and faster exact method and the boundary checks of
+//      issues 11 and 13 added about 3.9 kB.)
 // Prints one line per check and the figures; `--report <file>` also writes them as JSON (npm test uses
 // reports/package-check.json). Exits non-zero if any check fails. The scratch project is always removed.
 import { spawnSync } from 'node:child_process';
@@ -27,7 +29,7 @@ const reportArg = process.argv.indexOf('--report');
 const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'reports/package-check.json') : null;
 
 const TARGET_CORE = 8000; // bytes, min+gz (kB = 1000 bytes here): the target of the package issue, not yet met
-const BUDGET_CORE = 12000; // bytes, min+gz: the regression budget that fails the check
+const BUDGET_CORE = 15500; // bytes, min+gz: the regression budget that fails the check (12000 before issue 13's index)
 const BUDGET_EASE = 1000;
 
 const checks = [];
