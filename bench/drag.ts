@@ -79,7 +79,8 @@ export function measureDrag(keyframes: readonly Point2[], k: number, method: Met
   // land on the updates timed next to it, which a drag in an app (no rebuilds) does not pay.
   const timeAll = (tasks: (() => void)[]) => {
     collect();
-    for (const f of tasks) timePerCall(f, 20);
+    // Warm-up long enough for the optimizing compiler to have compiled an update's whole path.
+    for (const f of tasks) timePerCall(f, 150);
     return interleaved(tasks.map((f) => () => timePerCall(f, minMs, 3, true)), rounds).map(median);
   };
   const [p, pc] = timeAll([partialOnly, partialCurve]) as [number, number];
