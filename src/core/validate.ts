@@ -3,6 +3,7 @@
  * turned into a RangeError or TypeError that names the function, the argument, the index and the value.
  */
 import type { PointLike } from './types.js';
+import { float64s } from './arclength/slab.js';
 
 /** Short, safe rendering of a value for an error message. */
 export function show(value: unknown): string {
@@ -45,11 +46,24 @@ export function checkInteger(fn: string, name: string, value: unknown, min: numb
   return value;
 }
 
-/** A segment index of a curve of `count` segments (RangeError for anything else, whatever its type). */
+/** A segment index of a curve of `count` segments: a TypeError for a non-number, a RangeError for a wrong one. */
 export function checkSegment(fn: string, name: string, segment: number, count: number): void {
   if (!Number.isInteger(segment) || segment < 0 || segment >= count) {
+    if (typeof segment !== 'number') typeError(fn, `${name} must be an integer`, segment);
     rangeError(fn, `${name} must be an integer from 0 to ${count - 1}`, segment);
   }
+}
+
+/**
+ * The `out` argument of a function that writes a point of `dimension` coordinates: a new array when
+ * undefined, else an array-like with at least `dimension` entries (the rest are left as they are).
+ */
+export function outFor<O>(fn: string, out: O | undefined, dimension: number): O {
+  if (out === undefined) return new Array<number>(dimension) as O;
+  const length = out !== null && typeof out === 'object' ? (out as { length?: unknown }).length : undefined;
+  if (typeof length !== 'number') typeError(fn, 'out must be an array or typed array to write the point into', out);
+  if (length < dimension) throw new RangeError(`${fn}: out must have at least ${dimension} entries (one per coordinate), got ${length}`);
+  return out;
 }
 
 /** A query parameter such as s or time: NaN is an error, anything else is clamped to [0, 1]. */
@@ -84,16 +98,17 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
   if (!isArrayLike(points)) typeError(fn, `${name} must be an array of points`, points);
   const count = points.length;
   if (count < minCount) rangeError(fn, `${name} needs at least ${minCount} points`, count);
-  const point = (i: number): ArrayLike<unknown> => {
+  const first = points[0];
+  const dimension = isArrayLike(first) ? first.length : 0;
+  if (dimension < 1 && count > 0) {
+    if (!isArrayLike(first)) typeError(fn, `${name}[0] must be an array of numbers`, first);
+    throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
+  }
+  // No closure or other allocation but the result (from the slab: callers only read it while they build).
+  const flat = float64s(count * dimension);
+  for (let i = 0; i < count; i++) {
     const p = points[i];
     if (!isArrayLike(p)) typeError(fn, `${name}[${i}] must be an array of numbers`, p);
-    return p;
-  };
-  const dimension = point(0).length;
-  if (dimension < 1) throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
-  const flat = new Float64Array(count * dimension);
-  for (let i = 0; i < count; i++) {
-    const p = point(i);
     if (p.length !== dimension) {
       throw new RangeError(`${fn}: ${name}[${i}] has ${p.length} coordinates, expected ${dimension} like ${name}[0]`);
     }

@@ -6,10 +6,16 @@
  * A single fixed rule is not enough: where the speed nearly vanishes (a tight turn of a Catmull-Rom segment
  * on random keyframes), |C'| has a kink-like minimum that a 24-point rule integrates to only ~1e-3 of the
  * segment. The adaptive rule splits such panels until the embedded 7-point estimate agrees with the
- * 15-point one to the tolerance.
+ * 15-point one to the tolerance, and panels never straddle a turning point of the speed.
+ *
+ * Scale: a cubic segment whose velocity coefficients are beyond 2^±450 (coordinates under about 1e-135 or
+ * over 1e135) is integrated in units of its own size, its coefficients multiplied by a power of two (exact),
+ * so that squared speeds neither underflow nor overflow; lengths are scaled back at the end.
  */
-import type { Curve } from '../types.js';
-import { CubicCurve, speedTurningPoints } from '../curves/cubicCurve.js';
+import { DEFAULTS } from '../defaults.js';
+import type { Curve, MutablePoint } from '../types.js';
+import { show } from '../validate.js';
+import { CubicCurve, norm, speedTurningPoints } from '../curves/cubicCurve.js';
 
 /** |C'(t)| of one segment. */
 export type SpeedFn = (segment: number, t: number) => number;
@@ -18,12 +24,7 @@ export type SpeedFn = (segment: number, t: number) => number;
 export function speedOf(curve: Curve): SpeedFn {
   if (curve instanceof CubicCurve) return (segment, t) => curve.speed(segment, t);
   const scratch = new Array<number>(curve.dimension).fill(0);
-  return (segment, t) => {
-    curve.derivative(segment, t, scratch);
-    let sum = 0;
-    for (let k = 0; k < scratch.length; k++) sum += scratch[k]! * scratch[k]!;
-    return Math.sqrt(sum);
-  };
+  return (segment, t) => norm(curve.derivative(segment, t, scratch), curve.dimension);
 }
 
 const XK = [
@@ -43,51 +44,30 @@ const WK0 = 0.209482141084727828012999174891714;
 const WG = [0.129484966168869693270611432679082, 0.279705391489276667901467771423780, 0.381830050505118944950369775488975];
 const WG0 = 0.417959183673469387755102040816327;
 
+/**
+ * A panel whose 15-point Kronrod value differs from its own 7-point Gauss value by at most this fraction of
+ * the value is "smooth": the 7-point rule alone is then accurate to well within the exact method's 1e-13 on
+ * every part of it, which is what lets a query integrate a part of a row with 7 nodes instead of 15+.
+ */
+export const SMOOTH = 1e-14;
+
 let lastError = 0;
 
-/** One 15-point Kronrod panel on [a, b]; the difference from the embedded Gauss rule is left in lastError. */
-function kronrod(speed: SpeedFn, segment: number, a: number, b: number): number {
+/** One 15-point Kronrod panel on [a, b] of f(t); the difference from the embedded Gauss rule is left in lastError. */
+function kronrod(f: (t: number) => number, a: number, b: number): number {
   const c = 0.5 * (a + b);
   const h = 0.5 * (b - a);
-  const f0 = speed(segment, c);
+  const f0 = f(c);
   let k = WK0 * f0;
   let g = WG0 * f0;
   for (let j = 0; j < 7; j++) {
     const dx = h * XK[j]!;
-    const fsum = speed(segment, c - dx) + speed(segment, c + dx);
+    const fsum = f(c - dx) + f(c + dx);
     k += WK[j]! * fsum;
     if (j & 1) g += WG[j >> 1]! * fsum;
   }
   lastError = Math.abs((k - g) * h);
   return k * h;
-}
-
-/**
- * ∫ from a to b of |C'(t)| dt on one segment, to an absolute tolerance `tol` (a ≤ b).
- * Panels narrower than 1e-15, or whose error estimate is down to rounding, are accepted as they are, so the
- * recursion always ends.
- */
-export function integrateSpeed(speed: SpeedFn, segment: number, a: number, b: number, tol: number): number {
-  if (!(b > a)) return 0;
-  const whole = kronrod(speed, segment, a, b);
-  if (lastError <= tol) return whole;
-  return adaptive(new SpeedPanels(speed), segment, a, b, whole, lastError, tol);
-}
-
-/**
- * A panel rule: one Kronrod panel on [a, b] of some speed, leaving |K15 − G7|·h in lastError. An object with
- * a method, not a closure, so that the driver's call site sees one target per kind of rule, whatever the curve.
- */
-interface PanelRule {
-  panel(segment: number, a: number, b: number): number;
-}
-
-/** kronrod() of a speed function. */
-class SpeedPanels implements PanelRule {
-  constructor(private readonly speed: SpeedFn) {}
-  panel(segment: number, a: number, b: number): number {
-    return kronrod(this.speed, segment, a, b);
-  }
 }
 
 /**
@@ -97,196 +77,369 @@ class SpeedPanels implements PanelRule {
 const PANEL_BUDGET = 4096;
 let budget = 0;
 
-function adaptive(rule: PanelRule, segment: number, a: number, b: number, whole: number, err: number, tol: number): number {
+function adaptive(rule: Lengths, a: number, b: number, whole: number, err: number, tol: number): number {
   budget = PANEL_BUDGET;
-  return refine(rule, segment, a, b, whole, err, tol, 0);
+  return refine(rule, a, b, whole, err, tol, 0);
 }
 
-function refine(rule: PanelRule, segment: number, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
+function refine(rule: Lengths, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
   // Stop where the estimate is down to rounding (a tolerance below it can never be met) or the panel is tiny.
   if (err <= tol || err <= 1e-15 * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
   budget -= 2;
   const m = 0.5 * (a + b);
-  const left = rule.panel(segment, a, m);
+  const left = rule.panel(a, m);
   const errLeft = lastError;
-  const right = rule.panel(segment, m, b);
+  const right = rule.panel(m, b);
   const errRight = lastError;
   if (errLeft + errRight <= tol) return left + right;
-  return refine(rule, segment, a, m, left, errLeft, tol / 2, depth + 1) + refine(rule, segment, m, b, right, errRight, tol / 2, depth + 1);
-}
-
-/**
- * ∫ from a to b of |C'(t)| dt with panels split at the given breakpoints (ascending t, `count` of them),
- * the speed's turning points, so no panel straddles a kink.
- */
-export function integrateSpeedSplit(speed: SpeedFn, segment: number, a: number, b: number, tol: number, breaks: Float64Array, offset: number, count: number): number {
-  let sum = 0;
-  let from = a;
-  for (let i = 0; i < count; i++) {
-    const x = breaks[offset + i]!;
-    if (x <= from) continue;
-    if (x >= b) break;
-    sum += integrateSpeed(speed, segment, from, x, tol);
-    from = x;
-  }
-  return sum + integrateSpeed(speed, segment, from, b, tol);
-}
-
-const G5X = [0.906179845938663992797626878299392, 0.538469310105683091036314420700208];
-const G5W = [0.236926885056189087514264040719917, 0.478628670499366468041981970449161];
-const G5W0 = 0.568888888888888888888888888888889;
-
-/** Five-point Gauss–Legendre on [a, b]: exact to ~((b − a)/h)^10 on the short steps of a Newton iteration. */
-export function gauss5(speed: SpeedFn, segment: number, a: number, b: number): number {
-  const c = 0.5 * (a + b);
-  const h = 0.5 * (b - a);
-  let sum = G5W0 * speed(segment, c);
-  for (let j = 0; j < 2; j++) {
-    const dx = h * G5X[j]!;
-    sum += G5W[j]! * (speed(segment, c - dx) + speed(segment, c + dx));
-  }
-  return sum * h;
+  return refine(rule, a, m, left, errLeft, tol / 2, depth + 1) + refine(rule, m, b, right, errRight, tol / 2, depth + 1);
 }
 
 /** Arc length of a curve's segments between parameters: the speed, and ∫|C'| split at its turning points. */
 export interface Integrator {
+  /** The function named in an error about a custom curve's non-finite values. */
+  name: string;
   /** |C'(t)| on `segment` (call it as a method). */
   speed(segment: number, t: number): number;
   /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
   length(segment: number, a: number, b: number, tol: number): number;
-  /** The same over a short step (a Newton correction): five-point Gauss unless a turning point lies inside. */
+  /** The same over a short step (a Newton correction): the 7-point rule unless a turning point lies inside. */
   step(segment: number, a: number, b: number, tol: number): number;
-  /** C'·C'' at t, which is |C'|·d|C'|/dt, for Halley's correction; NaN where unknown. */
-  speedDot(segment: number, t: number): number;
-}
-
-const integrators = new WeakMap<Curve, Integrator>();
-
-/**
- * The integrator of a curve, made once per curve. Integrators are class instances, so every curve's calls
- * go to the same few methods and optimized code does not have to be thrown away when another curve comes
- * along (per-curve closures made V8 deoptimize at every switch).
- */
-export function integratorFor(curve: Curve): Integrator {
-  const known = integrators.get(curve);
-  if (known) return known;
-  const made: Integrator = curve instanceof CubicCurve ? new CubicIntegrator(curve) : new GenericIntegrator(speedOf(curve));
-  integrators.set(curve, made);
-  return made;
-}
-
-/** Any curve, through its derivative. */
-class GenericIntegrator implements Integrator {
-  constructor(private readonly fn: SpeedFn) {}
-  speed(segment: number, t: number): number {
-    return this.fn(segment, t);
-  }
-  length(segment: number, a: number, b: number, tol: number): number {
-    return integrateSpeed(this.fn, segment, a, b, tol);
-  }
-  step(segment: number, a: number, b: number, tol: number): number {
-    return integrateSpeed(this.fn, segment, a, b, tol);
-  }
-  speedDot(): number {
-    return NaN;
-  }
+  /** The 7-point Gauss rule on [a, b], trusted only inside a smooth row. */
+  gauss7(segment: number, a: number, b: number): number;
+  /**
+   * |C'(t)|, leaving v'/v in `bend1` and v''/v in `bend2` (v = |C'|; both scale-free, NaN where unknown):
+   * v' = C'·C''/v and v'' = (|C''|² + C'·C''' − v'²)/v.
+   */
+  speedBends(segment: number, t: number): number;
+  /** The same, with only bend1 (v'/v): what the first guess needs at a row's ends. */
+  speedBend(segment: number, t: number): number;
+  readonly bend1: number;
+  readonly bend2: number;
+  /**
+   * The lengths of segment k's n rows [(j − 1)/n, j/n] (the last ending at exactly 1) into out[o … o + n − 1],
+   * each to DEFAULTS.tolerance / n of the segment's length, and whether each row is smooth into `rowSmooth`
+   * [0 … n − 1]: one smooth panel (see SMOOTH) between the speed's turning points, and every turning point
+   * inside benign (the speed's nearest complex singularity, at distance 1/√|v''/v| from a turning point where
+   * v' = 0, lies three rows' widths away or more, so the 7-point rule converges on any part of the row as on
+   * a smooth one). The segment's length for the tolerance is the sum of the rows' first panels, which every
+   * row computes anyway.
+   */
+  segmentRows(segment: number, n: number, out: Float64Array, o: number): void;
+  readonly rowSmooth: boolean[];
 }
 
 /**
- * A cubic chain: turning points found per segment on first use (their store allocated then, so a table of
- * chords never pays for it), and for planar and spatial cubics the kernels below, which read a segment's
- * coefficients once per panel instead of once per node; they compute every node's speed with the same
- * operations as CubicCurve.speed, so the integrals are the same numbers.
+ * The integrator of a curve: cubic chains get kernels that read a segment's coefficients once per panel,
+ * other curves go through their derivative. Made per path or per call (cheap: no per-segment storage), and
+ * class instances, so every curve's calls go to the same few methods and optimized code serves them all.
  */
-class CubicIntegrator implements Integrator, PanelRule {
-  private readonly cf: Float64Array;
-  private readonly dim: number;
-  private readonly fn: SpeedFn;
-  private breaks: Float64Array | undefined;
-  private counts: Int8Array | undefined;
+export function integratorFor(curve: Curve, name: string): Integrator {
+  return curve instanceof CubicCurve ? new CubicLengths(curve, name) : new GenericLengths(curve, name);
+}
 
-  constructor(private readonly curve: CubicCurve) {
-    this.cf = curve.coefficients;
-    this.dim = curve.dimension;
-    this.fn = speedOf(curve);
+/** The RangeError for a custom curve's non-finite point or derivative: which method, segment and t. */
+export function nonFinite(fn: string, method: string, segment: number, t: number, value: MutablePoint, dim: number): never {
+  const shown = Array.from({ length: dim }, (_, k) => show(value[k]));
+  throw new RangeError(`${fn}: curve.${method}(${segment}, ${t}) returned [${shown.join(', ')}], which is not a finite point`);
+}
+
+/**
+ * What both kinds of curve share: a selected segment (select), its speed in its own units (speedIn; one unit
+ * is `unit` long), its Kronrod panel and its turning points (breaks, nb).
+ */
+abstract class Lengths implements Integrator {
+  bend1 = NaN;
+  bend2 = NaN;
+  readonly rowSmooth: boolean[] = [];
+  protected seg = -1;
+  protected unit = 1;
+  protected readonly breaks = new Float64Array(3);
+  /** The segment whose turning points `breaks` holds (found only when an integral needs them), and how many. */
+  private breakSeg = -1;
+  private nb = 0;
+  /** Pieces of a segment's rows between turning points: bounds, first panel and its error, and row. */
+  private readonly pieces: number[] = [];
+  protected readonly speedIn = (t: number): number => this.scaledSpeed(t);
+
+  constructor(public name: string) {}
+
+  protected abstract select(segment: number): void;
+  /** The turning points of the speed on `segment` into breaks; how many. */
+  protected abstract turningPoints(segment: number): number;
+  protected abstract scaledSpeed(t: number): number;
+  abstract panel(a: number, b: number): number;
+  abstract speedBends(segment: number, t: number): number;
+  speedBend(segment: number, t: number): number {
+    return this.speedBends(segment, t);
   }
 
   speed(segment: number, t: number): number {
-    const dim = this.dim;
-    return dim === 2 ? speed2(this.cf, segment * 8, t) : dim === 3 ? speed3(this.cf, segment * 12, t) : this.fn(segment, t);
-  }
-
-  panel(segment: number, a: number, b: number): number {
-    const dim = this.dim;
-    return dim === 2 ? kronrod2(this.cf, segment * 8, a, b) : dim === 3 ? kronrod3(this.cf, segment * 12, a, b) : kronrod(this.fn, segment, a, b);
+    this.select(segment);
+    return this.scaledSpeed(t) * this.unit;
   }
 
   length(segment: number, a: number, b: number, tol: number): number {
-    const c = this.countOf(segment);
-    if (c === 0) return this.plain(segment, a, b, tol);
-    const breaks = this.breaks!;
+    this.select(segment);
+    const nb = this.turns(segment);
+    const scaledTol = tol / this.unit;
     let sum = 0;
     let from = a;
-    for (let i = 0; i < c; i++) {
-      const x = breaks[segment * 3 + i]!;
+    for (let i = 0; i < nb; i++) {
+      const x = this.breaks[i]!;
       if (x <= from) continue;
       if (x >= b) break;
-      sum += this.plain(segment, from, x, tol);
+      sum += this.plain(from, x, scaledTol);
       from = x;
     }
-    return sum + this.plain(segment, from, b, tol);
+    return (sum + this.plain(from, b, scaledTol)) * this.unit;
   }
 
   step(segment: number, a: number, b: number, tol: number): number {
-    const c = this.countOf(segment);
-    const breaks = this.breaks!;
-    for (let i = 0; i < c; i++) {
-      const x = breaks[segment * 3 + i]!;
+    this.select(segment);
+    const nb = this.turns(segment);
+    for (let i = 0; i < nb; i++) {
+      const x = this.breaks[i]!;
       if (x > a && x < b) return this.length(segment, a, b, tol);
     }
-    const dim = this.dim;
-    return dim === 2 ? gauss5of2(this.cf, segment * 8, a, b) : dim === 3 ? gauss5of3(this.cf, segment * 12, a, b) : gauss5(this.fn, segment, a, b);
+    return this.g7(a, b) * this.unit;
   }
 
-  speedDot(segment: number, t: number): number {
+  gauss7(segment: number, a: number, b: number): number {
+    this.select(segment);
+    return this.g7(a, b) * this.unit;
+  }
+
+  segmentRows(segment: number, n: number, out: Float64Array, o: number): void {
+    this.select(segment);
+    const c = this.turns(segment);
+    const breaks = this.breaks;
+    const pieces = this.pieces;
+    let count = 0;
+    let rough = 0;
+    // First panels of every piece of every row (a row is split at the turning points inside it).
+    for (let j = 1; j <= n; j++) {
+      const a = (j - 1) / n, b = j === n ? 1 : j / n;
+      const h = b - a;
+      let ok = true;
+      let from = a;
+      for (let i = 0; i <= c; i++) {
+        const x = i < c ? breaks[i]! : b;
+        if (x <= from) continue;
+        const to = x < b ? x : b;
+        const whole = this.panel(from, to);
+        pieces[count * 5] = from;
+        pieces[count * 5 + 1] = to;
+        pieces[count * 5 + 2] = whole;
+        pieces[count * 5 + 3] = lastError;
+        pieces[count * 5 + 4] = j - 1;
+        count++;
+        rough += whole;
+        ok = ok && lastError <= SMOOTH * whole;
+        if (to >= b) break;
+        // A turning point inside the row: benign or not.
+        this.speedBends(segment, to);
+        ok = ok && 9 * h * h * Math.abs(this.bend2) <= 1;
+        from = to;
+      }
+      this.rowSmooth[j - 1] = ok;
+    }
+    // Then each piece refined to the row's share of the tolerance, and the rows summed in order.
+    const unit = this.unit;
+    const tol = (Math.max(rough * unit, 1e-300) * DEFAULTS.tolerance) / n / unit;
+    let row = -1, sum = 0;
+    for (let p = 0; p < count; p++) {
+      const j = pieces[p * 5 + 4]!;
+      if (j !== row) {
+        if (row >= 0) out[o + row] = sum * unit;
+        row = j;
+        sum = 0;
+      }
+      const whole = pieces[p * 5 + 2]!, err = pieces[p * 5 + 3]!;
+      sum += err <= tol ? whole : adaptive(this, pieces[p * 5]!, pieces[p * 5 + 1]!, whole, err, tol);
+    }
+    out[o + row] = sum * unit;
+  }
+
+  private turns(segment: number): number {
+    if (segment !== this.breakSeg) {
+      this.breakSeg = segment;
+      this.nb = this.turningPoints(segment);
+    }
+    return this.nb;
+  }
+
+  /** The 7-point Gauss rule on [a, b], in the selected segment's units. */
+  protected g7(a: number, b: number): number {
+    const c = 0.5 * (a + b);
+    const h = 0.5 * (b - a);
+    let g = WG0 * this.scaledSpeed(c);
+    for (let j = 0; j < 3; j++) {
+      const dx = h * XK[2 * j + 1]!;
+      g += WG[j]! * (this.scaledSpeed(c - dx) + this.scaledSpeed(c + dx));
+    }
+    return g * h;
+  }
+
+  /** One panel, refined until its estimate meets tol (a ≤ b), in the selected segment's units. */
+  private plain(a: number, b: number, tol: number): number {
+    if (!(b > a)) return 0;
+    const whole = this.panel(a, b);
+    if (lastError <= tol) return whole;
+    return adaptive(this, a, b, whole, lastError, tol);
+  }
+}
+
+/** Any curve, through its derivative; a non-finite derivative is an error naming segment and t. */
+class GenericLengths extends Lengths {
+  private readonly scratch: number[];
+
+  constructor(private readonly curve: Curve, name: string) {
+    super(name);
+    this.scratch = new Array<number>(curve.dimension).fill(0);
+  }
+  protected select(segment: number): void {
+    this.seg = segment;
+  }
+  protected turningPoints(): number {
+    return 0;
+  }
+  protected scaledSpeed(t: number): number {
+    const { curve, scratch, seg } = this;
+    const v = norm(curve.derivative(seg, t, scratch), curve.dimension);
+    if (!(v < Infinity)) nonFinite(this.name, 'derivative', seg, t, scratch, curve.dimension);
+    return v;
+  }
+  panel(a: number, b: number): number {
+    return kronrod(this.speedIn, a, b);
+  }
+  speedBends(segment: number, t: number): number {
+    this.bend1 = this.bend2 = NaN;
+    return this.speed(segment, t);
+  }
+}
+
+/**
+ * A cubic chain. The frame of one segment (its coefficients, or a copy scaled by a power of two when they are
+ * extreme) is selected on first use and kept while the calls stay on that segment; so are its turning points.
+ * The kernels compute every node's speed with the same operations as CubicCurve.speed, so on ordinary
+ * segments the integrals are the same numbers.
+ */
+class CubicLengths extends Lengths {
+  private readonly cf: Float64Array;
+  private readonly dim: number;
+  /** The selected segment's coefficients' array and offset. */
+  private src: Float64Array;
+  private off = 0;
+  private scratch: Float64Array | null = null;
+
+  constructor(private readonly curve: CubicCurve, name: string) {
+    super(name);
+    this.cf = curve.coefficients;
+    this.src = this.cf;
+    this.dim = curve.dimension;
+  }
+
+  panel(a: number, b: number): number {
     const dim = this.dim;
-    const cf = this.cf;
-    const base = segment * 4 * dim;
-    let dot = 0;
+    return dim === 2 ? kronrod2(this.src, this.off, a, b) : dim === 3 ? kronrod3(this.src, this.off, a, b) : kronrod(this.speedIn, a, b);
+  }
+
+  speedBends(segment: number, t: number): number {
+    this.select(segment);
+    const dim = this.dim;
+    const cf = this.src;
+    const base = this.off;
+    // v''/v = (|C''|²·|C'|² − (C'·C'')² + (C'·C''')·|C'|²) / |C'|⁴, the first two terms as |C' × C''|² (Lagrange's
+    // identity), a sum of squares: written as the difference it cancels to noise where the speed is near zero.
+    let vv = 0, va = 0, vj = 0, cross = 0;
     for (let k = 0; k < dim; k++) {
       const i = base + k;
       const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
-      dot += (cf[i + dim]! + t * (2 * c + 3 * t * d)) * (2 * c + 6 * t * d);
+      const v = cf[i + dim]! + t * (2 * c + 3 * t * d);
+      const a = 2 * c + 6 * t * d;
+      vv += v * v;
+      va += v * a;
+      vj += v * 6 * d;
+      for (let l = 0; l < k; l++) {
+        const j = base + l;
+        const cl = cf[j + 2 * dim]!, dl = cf[j + 3 * dim]!;
+        const w = v * (2 * cl + 6 * t * dl) - (cf[j + dim]! + t * (2 * cl + 3 * t * dl)) * a;
+        cross += w * w;
+      }
     }
-    return dot;
+    this.bend1 = va / vv;
+    this.bend2 = (cross + vj * vv) / (vv * vv);
+    return Math.sqrt(vv) * this.unit;
   }
 
-  /** One panel, refined until its estimate meets tol (a ≤ b). */
-  private plain(segment: number, a: number, b: number, tol: number): number {
-    if (!(b > a)) return 0;
-    const whole = this.panel(segment, a, b);
-    if (lastError <= tol) return whole;
-    return adaptive(this, segment, a, b, whole, lastError, tol);
+  override speedBend(segment: number, t: number): number {
+    this.select(segment);
+    const dim = this.dim, cf = this.src, base = this.off;
+    let vv = 0, va = 0;
+    for (let k = 0; k < dim; k++) {
+      const i = base + k;
+      const c = cf[i + 2 * dim]!, d = cf[i + 3 * dim]!;
+      const v = cf[i + dim]! + t * (2 * c + 3 * t * d);
+      vv += v * v;
+      va += v * (2 * c + 6 * t * d);
+    }
+    this.bend1 = va / vv;
+    return Math.sqrt(vv) * this.unit;
   }
 
-  private countOf(segment: number): number {
-    if (!this.counts || !this.breaks) {
-      this.breaks = new Float64Array(this.curve.segmentCount * 3);
-      this.counts = new Int8Array(this.curve.segmentCount).fill(-1);
+  protected override g7(a: number, b: number): number {
+    return this.dim === 2 ? gauss7of2(this.src, this.off, a, b) : super.g7(a, b);
+  }
+
+  /** |C'(t)| of the selected segment, in its scaled units (CubicCurve.speed's operations). */
+  protected scaledSpeed(t: number): number {
+    const dim = this.dim, cf = this.src, o = this.off;
+    if (dim === 2) return speed2(cf, o, t);
+    let sum = 0;
+    for (let k = 0; k < dim; k++) {
+      const i = o + k;
+      const v = cf[i + dim]! + t * (2 * cf[i + 2 * dim]! + 3 * t * cf[i + 3 * dim]!);
+      sum += v * v;
     }
-    let c = this.counts[segment]!;
-    if (c < 0) {
-      c = speedTurningPoints(this.curve, segment, this.breaks.subarray(segment * 3, segment * 3 + 3));
-      this.counts[segment] = c;
+    return Math.sqrt(sum);
+  }
+
+  protected turningPoints(segment: number): number {
+    return speedTurningPoints(this.curve, segment, this.breaks);
+  }
+
+  /** Makes `segment` the selected one: its coefficients as they are, or scaled when they are extreme. */
+  protected select(segment: number): void {
+    if (segment === this.seg) return;
+    this.seg = segment;
+    const dim = this.dim;
+    const cf = this.cf;
+    const base = segment * 4 * dim;
+    let big = 0;
+    for (let i = base + dim; i < base + 4 * dim; i++) big = Math.max(big, Math.abs(cf[i]!));
+    if (big === 0 || (big > 2 ** -450 && big < 2 ** 450)) {
+      this.src = cf;
+      this.off = base;
+      this.unit = 1;
+      return;
     }
-    return c;
+    // Coefficients times 2^−e (in two halves, each a representable power of two) are about 1; a length
+    // measured in those units is a length times 2^−e.
+    const e = Math.floor(Math.log2(big));
+    const s1 = 2 ** -Math.trunc(e / 2), s2 = 2 ** (Math.trunc(e / 2) - e);
+    const scratch = this.scratch ??= new Float64Array(4 * dim);
+    for (let i = 0; i < 4 * dim; i++) scratch[i] = cf[base + i]! * s1 * s2;
+    this.src = scratch;
+    this.off = 0;
+    this.unit = 2 ** e;
   }
 }
 
 /*
- * Kernels for cubic segments in power basis, coefficients [a, b, c, d] × dimension from offset o. The speed
- * at a node is CubicCurve.speed's: v = b + t·(2c + 3t·d) per coordinate, sqrt of the sum of squares in
- * coordinate order.
+ * Kernels for cubic segments in power basis, coefficients [a, b, c, d] × dimension from offset o, written out
+ * for planar and spatial curves (the build's hot loop): the speed at a node is CubicCurve.speed's,
+ * v = b + t·(2c + 3t·d) per coordinate, sqrt of the sum of squares in coordinate order.
  */
 
 /** CubicCurve.speed of a planar segment. */
@@ -296,12 +449,16 @@ function speed2(cf: Float64Array, o: number, t: number): number {
   return Math.sqrt(vx * vx + vy * vy);
 }
 
-/** CubicCurve.speed of a spatial segment. */
-function speed3(cf: Float64Array, o: number, t: number): number {
-  const vx = cf[o + 3]! + t * (2 * cf[o + 6]! + 3 * t * cf[o + 9]!);
-  const vy = cf[o + 4]! + t * (2 * cf[o + 7]! + 3 * t * cf[o + 10]!);
-  const vz = cf[o + 5]! + t * (2 * cf[o + 8]! + 3 * t * cf[o + 11]!);
-  return Math.sqrt(vx * vx + vy * vy + vz * vz);
+/** The 7-point Gauss rule for a planar cubic segment: the exact method's query step. */
+function gauss7of2(cf: Float64Array, o: number, a: number, b: number): number {
+  const c = 0.5 * (a + b);
+  const h = 0.5 * (b - a);
+  let g = WG0 * speed2(cf, o, c);
+  for (let j = 0; j < 3; j++) {
+    const dx = h * XK[2 * j + 1]!;
+    g += WG[j]! * (speed2(cf, o, c - dx) + speed2(cf, o, c + dx));
+  }
+  return g * h;
 }
 
 /** kronrod() for a planar cubic segment. */
@@ -353,45 +510,4 @@ function kronrod3(cf: Float64Array, o: number, a: number, b: number): number {
   }
   lastError = Math.abs((k - g) * h);
   return k * h;
-}
-
-/** gauss5() for a planar cubic segment. */
-function gauss5of2(cf: Float64Array, o: number, a: number, b: number): number {
-  const bx = cf[o + 2]!, by = cf[o + 3]!;
-  const cx = 2 * cf[o + 4]!, cy = 2 * cf[o + 5]!;
-  const dx = cf[o + 6]!, dy = cf[o + 7]!;
-  const c = 0.5 * (a + b);
-  const h = 0.5 * (b - a);
-  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy);
-  let sum = G5W0 * Math.sqrt(vx * vx + vy * vy);
-  for (let j = 0; j < 2; j++) {
-    const step = h * G5X[j]!;
-    const t1 = c - step, t2 = c + step;
-    vx = bx + t1 * (cx + 3 * t1 * dx);
-    vy = by + t1 * (cy + 3 * t1 * dy);
-    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy);
-    sum += G5W[j]! * (Math.sqrt(vx * vx + vy * vy) + Math.sqrt(wx * wx + wy * wy));
-  }
-  return sum * h;
-}
-
-/** gauss5() for a spatial cubic segment. */
-function gauss5of3(cf: Float64Array, o: number, a: number, b: number): number {
-  const bx = cf[o + 3]!, by = cf[o + 4]!, bz = cf[o + 5]!;
-  const cx = 2 * cf[o + 6]!, cy = 2 * cf[o + 7]!, cz = 2 * cf[o + 8]!;
-  const dx = cf[o + 9]!, dy = cf[o + 10]!, dz = cf[o + 11]!;
-  const c = 0.5 * (a + b);
-  const h = 0.5 * (b - a);
-  let vx = bx + c * (cx + 3 * c * dx), vy = by + c * (cy + 3 * c * dy), vz = bz + c * (cz + 3 * c * dz);
-  let sum = G5W0 * Math.sqrt(vx * vx + vy * vy + vz * vz);
-  for (let j = 0; j < 2; j++) {
-    const step = h * G5X[j]!;
-    const t1 = c - step, t2 = c + step;
-    vx = bx + t1 * (cx + 3 * t1 * dx);
-    vy = by + t1 * (cy + 3 * t1 * dy);
-    vz = bz + t1 * (cz + 3 * t1 * dz);
-    const wx = bx + t2 * (cx + 3 * t2 * dx), wy = by + t2 * (cy + 3 * t2 * dy), wz = bz + t2 * (cz + 3 * t2 * dz);
-    sum += G5W[j]! * (Math.sqrt(vx * vx + vy * vy + vz * vz) + Math.sqrt(wx * wx + wy * wy + wz * wz));
-  }
-  return sum * h;
 }
