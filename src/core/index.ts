@@ -17,6 +17,7 @@ export { buildSampleTable, rebuildSegments, sampleTableFromRows, tableRow, type 
 export { locate, pointAtLerp, paramAt, pointAtSpline, type Location } from './arclength/lookup.js';
 export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthPathOptions, type Method } from './arclength/path.js';
 export { arcLengthBetween } from './arclength/measure.js';
+export { closestPoint, type ClosestPoint } from './geometry/closestPoint.js';
 
 export { uniform, type UniformProfile } from './profiles/uniform.js';
 export { parabolicEase, type ParabolicEase } from './profiles/parabolicEase.js';
