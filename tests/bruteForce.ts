@@ -8,11 +8,10 @@ export interface Nearest { segment: number; t: number; distance: number }
 
 /** The nearest point of `curve` to q from `samples` samples per segment, each local minimum refined. */
 export function bruteNearest(curve: Curve, q: readonly number[], samples: number): Nearest {
+  // Math.hypot: squares of subnormal differences would underflow to 0.
   const dist = (segment: number, t: number) => {
     const p = curve.point(segment, t);
-    let sum = 0;
-    for (let k = 0; k < q.length; k++) sum += (p[k]! - q[k]!) ** 2;
-    return Math.sqrt(sum);
+    return Math.hypot(...p.map((v, k) => v - q[k]!));
   };
   let best: Nearest = { segment: 0, t: 0, distance: Infinity };
   const d = new Float64Array(samples + 1);

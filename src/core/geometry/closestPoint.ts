@@ -124,79 +124,79 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   index.scratch = null;
   let qReach = 0;
   for (let k = 0; k < dim; k++) {
-    sc.q[k] = (list[k] as number) * index.inv;
-    qReach = Math.max(qReach, Math.abs(sc.q[k]!));
+    const v = (list[k] as number) * index.inv;
+    qReach = Math.max(qReach, Math.abs(v));
+    // So far from a curve this small that every point of it ties (the tie is 16 ulps of |q|): clamped so
+    // that squares stay finite, which changes no answer.
+    sc.q[k] = Math.min(2 ** 500, Math.max(-(2 ** 500), v));
   }
   search(index, sc, qReach);
   const segment = sc.segment, t = sc.t;
   index.scratch = sc;
+  // Only a custom curve whose points are not finite numbers leaves no candidate.
+  if (segment < 0) throw new RangeError(`${fn}: the curve gave no finite point to measure (its point() returned NaN or ±Infinity)`);
   const at = curve.point(segment, t);
-  let sum = 0;
-  for (let k = 0; k < dim; k++) {
-    const e = (at[k]! - (list[k] as number)) * index.inv;
+  // |at − q|, scaled by its largest coordinate so that no square under- or overflows.
+  let largest = 0, sum = 0;
+  for (let k = 0; k < dim; k++) largest = Math.max(largest, Math.abs(at[k]! - (list[k] as number)));
+  for (let k = 0; k < dim && largest > 0; k++) {
+    const e = (at[k]! - (list[k] as number)) / largest;
     sum += e * e;
   }
-  return { s: path.sAt(segment, t), segment, t, point: at, distance: Math.sqrt(sum) * index.scale };
+  return { s: path.sAt(segment, t), segment, t, point: at, distance: largest * Math.sqrt(sum) };
 }
 
 // ——— pieces ———
 
-/** Growable columns of pieces while they are cut. */
-interface Cut {
-  count: number;
-  segmentOf: Int32Array;
-  t0: Float64Array;
-  t1: Float64Array;
-  coef: Float64Array;
-  slack: Float64Array;
-}
-
 function buildIndex(curve: Curve): Index {
   const dim = curve.dimension;
   const cubic = curve instanceof CubicCurve ? curve : null;
-  const cut: Cut = {
-    count: 0, segmentOf: new Int32Array(16), t0: new Float64Array(16), t1: new Float64Array(16),
-    coef: new Float64Array(16 * 4 * dim), slack: new Float64Array(16),
-  };
-  const trial = new Float64Array(4 * dim);
   const scratch = { p: new Array<number>(dim).fill(0), m0: new Array<number>(dim).fill(0), m1: new Array<number>(dim).fill(0) };
+  // A straight segment (its one piece's capsule has no width) is one piece; any other, PIECES.
+  const whole = new Float64Array(4 * dim), measure = new Float64Array(2);
+  const count = new Int32Array(curve.segmentCount);
+  let pieces = 0;
   for (let segment = 0; segment < curve.segmentCount; segment++) {
-    // A straight segment is one piece; any other, PIECES.
-    piece(curve, cubic, segment, 0, 1, trial, 0, scratch);
-    const [chord2, r] = capsuleOf(trial, 0, dim);
-    const m = cubic && r <= 1e-12 * Math.sqrt(chord2) ? 1 : PIECES;
-    for (let j = 0; j < m; j++) {
-      if (cut.count === cut.t0.length) growCut(cut, dim);
-      const i = cut.count++;
-      const t0 = j / m, t1 = j === m - 1 ? 1 : (j + 1) / m;
-      cut.segmentOf[i] = segment;
-      cut.t0[i] = t0;
-      cut.t1[i] = t1;
-      cut.slack[i] = piece(curve, cubic, segment, t0, t1, cut.coef, i * 4 * dim, scratch);
+    let m = PIECES;
+    if (cubic) {
+      piece(curve, cubic, segment, 0, 1, whole, 0, scratch);
+      capsuleOf(whole, 0, dim, measure);
+      if (measure[1]! <= 1e-12 * Math.sqrt(measure[0]!)) m = 1;
     }
+    count[segment] = m;
+    pieces += m;
   }
-  const pieces = cut.count;
-  const coef = cut.coef.slice(0, pieces * 4 * dim);
+  const segmentOf = new Int32Array(pieces), t0s = new Float64Array(pieces), t1s = new Float64Array(pieces);
+  const coef = new Float64Array(pieces * 4 * dim);
   const boxes = new Float64Array(pieces * 2 * dim);
   const chords = new Float64Array(pieces * (dim + 2));
   let largest = 0;
-  for (let i = 0; i < pieces; i++) {
-    const c = i * 4 * dim, o = i * 2 * dim, h = i * (dim + 2), slack = cut.slack[i]!;
-    for (let k = 0; k < dim; k++) {
-      const A = coef[c + k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
-      const b1 = A + B / 3, b2 = A + (2 * B + C) / 3, b3 = A + B + C + D;
-      const lo = Math.min(A, b1, b2, b3) - slack, hi = Math.max(A, b1, b2, b3) + slack;
-      boxes[o + k] = lo;
-      boxes[o + dim + k] = hi;
-      largest = Math.max(largest, Math.abs(lo), Math.abs(hi));
-      chords[h + k] = b3 - A;
+  for (let segment = 0, i = 0; segment < curve.segmentCount; segment++) {
+    const m = count[segment]!;
+    for (let j = 0; j < m; j++, i++) {
+      const t0 = j / m, t1 = j === m - 1 ? 1 : (j + 1) / m;
+      segmentOf[i] = segment;
+      t0s[i] = t0;
+      t1s[i] = t1;
+      const c = i * 4 * dim, o = i * 2 * dim, h = i * (dim + 2);
+      const slack = piece(curve, cubic, segment, t0, t1, coef, c, scratch);
+      for (let k = 0; k < dim; k++) {
+        const A = coef[c + k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
+        const b1 = A + B / 3, b2 = A + (2 * B + C) / 3, b3 = A + B + C + D;
+        const lo = Math.min(Math.min(A, b1), Math.min(b2, b3)) - slack, hi = Math.max(Math.max(A, b1), Math.max(b2, b3)) + slack;
+        boxes[o + k] = lo;
+        boxes[o + dim + k] = hi;
+        largest = Math.max(largest, Math.abs(lo), Math.abs(hi));
+        chords[h + k] = b3 - A;
+      }
+      capsuleOf(coef, c, dim, measure);
+      chords[h + dim] = measure[0]! > 0 ? 1 / measure[0]! : 0;
+      chords[h + dim + 1] = measure[1]! + slack;
     }
-    const [chord2, r] = capsuleOf(coef, c, dim);
-    chords[h + dim] = chord2 > 0 ? 1 / chord2 : 0;
-    chords[h + dim + 1] = r + slack;
   }
-  // Divided by a power of two at or above the largest coordinate: exact, and every square stays in range.
-  const scale = largest > 0 ? 2 ** Math.ceil(Math.log2(largest)) : 1;
+  // Divided by a power of two at or above the largest coordinate: exact, and every square stays in range
+  // (no further down than 2⁻¹⁰⁰⁰, whose inverse is still finite).
+  const scale = largest > 0 ? 2 ** Math.max(-1000, Math.ceil(Math.log2(largest))) : 1;
   const inv = 1 / scale;
   for (let j = 0; j < boxes.length; j++) boxes[j] = boxes[j]! * inv;
   for (let j = 0; j < coef.length; j++) coef[j] = coef[j]! * inv;
@@ -207,25 +207,10 @@ function buildIndex(curve: Curve): Index {
     chords[h + dim + 1] = chords[h + dim + 1]! * inv;
   }
   return {
-    curve, dim, standIns: !cubic, scale, inv, reach: largest * inv, pieces,
-    segmentOf: cut.segmentOf.slice(0, pieces), t0: cut.t0.slice(0, pieces), t1: cut.t1.slice(0, pieces),
+    curve, dim, standIns: !cubic, scale, inv, reach: largest * inv, pieces, segmentOf, t0: t0s, t1: t1s,
     coef, boxes, chords, ...buildTree(boxes, coef, chords, pieces, dim),
     seen: new Int32Array(pieces), query: 0, scratch: null,
   };
-}
-
-function growCut(cut: Cut, dim: number): void {
-  const n = 2 * cut.t0.length;
-  const grow = <T extends Float64Array | Int32Array>(a: T, size: number): T => {
-    const b = new (a.constructor as new (size: number) => T)(size);
-    b.set(a);
-    return b;
-  };
-  cut.segmentOf = grow(cut.segmentOf, n);
-  cut.t0 = grow(cut.t0, n);
-  cut.t1 = grow(cut.t1, n);
-  cut.slack = grow(cut.slack, n);
-  cut.coef = grow(cut.coef, n * 4 * dim);
 }
 
 /**
@@ -276,10 +261,10 @@ function piece(
 }
 
 /**
- * |b3 − b0|² of the piece at c, and the radius of the capsule round its chord b0 b3 that holds b1 and b2:
- * the farther of the two from the chord (as a segment).
+ * Into out: |b3 − b0|² of the piece at c, and the radius of the capsule round its chord b0 b3 that holds b1
+ * and b2 (the farther of the two from the chord, as a segment).
  */
-function capsuleOf(coef: Float64Array, c: number, dim: number): [chord2: number, radius: number] {
+function capsuleOf(coef: Float64Array, c: number, dim: number, out: Float64Array): void {
   let chord2 = 0;
   for (let k = 0; k < dim; k++) {
     const e = coef[c + dim + k]! + coef[c + 2 * dim + k]! + coef[c + 3 * dim + k]!;
@@ -302,7 +287,8 @@ function capsuleOf(coef: Float64Array, c: number, dim: number): [chord2: number,
     }
     r2 = Math.max(r2, d2);
   }
-  return [chord2, Math.sqrt(r2)];
+  out[0] = chord2;
+  out[1] = Math.sqrt(r2);
 }
 
 // ——— the tree ———
@@ -311,29 +297,32 @@ function capsuleOf(coef: Float64Array, c: number, dim: number): [chord2: number,
  * A k-d tree of space. A region listing more than LEAF pieces is halved across its longest axis that
  * separates them, and each half lists the pieces that reach it: those whose box lies on its side, and of
  * those whose box straddles the cut, the ones whose capsule reaches it (the chord, clipped to the half
- * widened by the capsule's radius). Each half is then shrunk to the boxes it lists. Built breadth first.
+ * widened by the capsule's radius). Each half is shrunk to the boxes it lists. Built level by level, each
+ * level's lists end to end in one array.
  */
 function buildTree(boxes: Float64Array, coef: Float64Array, chords: Float64Array, pieces: number, dim: number) {
   const box = 2 * dim;
-  let capacity = 64;
-  let nodeBox = new Float64Array(capacity * box), axis = new Int32Array(capacity), split = new Float64Array(capacity);
-  let left = new Int32Array(capacity), right = new Int32Array(capacity), start = new Int32Array(capacity), end = new Int32Array(capacity);
-  let refs = new Int32Array(2 * pieces + 64);
-  let nodes = 0, listed = 0, refCount = 0;
-  // A safety net: past this many listings waiting in the queue (a piece is listed in every region it
-  // reaches), regions stop splitting.
-  const budget = 32 * pieces + 64;
-  const reaches = (p: number, region: Float64Array): boolean => {
+  // Plain arrays while the tree grows (push is cheap), typed at the end.
+  const nodeBox: number[] = [], axis: number[] = [], split: number[] = [];
+  const left: number[] = [], right: number[] = [], start: number[] = [], end: number[] = [], refs: number[] = [];
+  let nodes = 0;
+  const grow = (a: Int32Array, n: number): Int32Array<ArrayBuffer> => {
+    const b = new Int32Array(n);
+    b.set(a);
+    return b;
+  };
+  /** Does piece p's capsule reach the box lo…hi (lo[k] at lo + k, hi[k] at hi + k of `at`)? */
+  const reaches = (p: number, at: Float64Array, lo: number, hi: number): boolean => {
     const c = p * 4 * dim, h = p * (dim + 2), radius = chords[h + dim + 1]!;
     let t0 = 0, t1 = 1;
     for (let k = 0; k < dim; k++) {
-      const lo = region[k]! - radius, hi = region[dim + k]! + radius;
+      const min = at[lo + k]! - radius, max = at[hi + k]! + radius;
       const from = coef[c + k]!, d = chords[h + k]!;
       if (d === 0) {
-        if (from < lo || from > hi) return false;
+        if (from < min || from > max) return false;
         continue;
       }
-      let ta = (lo - from) / d, tb = (hi - from) / d;
+      let ta = (min - from) / d, tb = (max - from) / d;
       if (ta > tb) { const x = ta; ta = tb; tb = x; }
       if (ta > t0) t0 = ta;
       if (tb < t1) t1 = tb;
@@ -341,95 +330,104 @@ function buildTree(boxes: Float64Array, coef: Float64Array, chords: Float64Array
     }
     return true;
   };
-  const grow = <T extends Float64Array | Int32Array>(a: T, n: number): T => {
-    const b = new (a.constructor as new (n: number) => T)(n);
-    b.set(a);
-    return b;
-  };
-  const lists: Int32Array[] = [], regions: Float64Array[] = [], depths: number[] = [];
-  const open = (list: Int32Array, region: Float64Array, depth: number): number => {
-    if (nodes === capacity) {
-      capacity *= 2;
-      nodeBox = grow(nodeBox, capacity * box); axis = grow(axis, capacity); split = grow(split, capacity);
-      left = grow(left, capacity); right = grow(right, capacity); start = grow(start, capacity); end = grow(end, capacity);
-    }
+  /** A new node listing pool[from, to), its region the boxes it lists (shrunk within `within` when given). */
+  const region = new Float64Array(box);
+  const add = (pool: Int32Array, from: number, to: number, within: Float64Array | null): number => {
     const node = nodes++;
-    for (let k = 0; k < dim; k++) {
-      let lo = Infinity, hi = -Infinity;
-      for (let j = 0; j < list.length; j++) {
-        const b = list[j]! * box;
-        if (boxes[b + k]! < lo) lo = boxes[b + k]!;
-        if (boxes[b + dim + k]! > hi) hi = boxes[b + dim + k]!;
+    for (let k = 0; k < dim; k++) { region[k] = Infinity; region[dim + k] = -Infinity; }
+    for (let j = from; j < to; j++) {
+      const b = pool[j]! * box;
+      for (let k = 0; k < dim; k++) {
+        if (boxes[b + k]! < region[k]!) region[k] = boxes[b + k]!;
+        if (boxes[b + dim + k]! > region[dim + k]!) region[dim + k] = boxes[b + dim + k]!;
       }
-      nodeBox[node * box + k] = region[k] = Math.max(region[k]!, lo);
-      nodeBox[node * box + dim + k] = region[dim + k] = Math.min(region[dim + k]!, hi);
     }
-    left[node] = right[node] = -1;
-    lists.push(list);
-    regions.push(region);
-    depths.push(depth);
-    listed += list.length;
+    if (within) {
+      for (let k = 0; k < dim; k++) {
+        region[k] = Math.max(region[k]!, within[k]!);
+        region[dim + k] = Math.min(region[dim + k]!, within[dim + k]!);
+      }
+    }
+    for (let k = 0; k < box; k++) nodeBox.push(region[k]!);
+    axis.push(0); split.push(0); left.push(-1); right.push(-1);
+    start.push(from); // where its list is in this level's pool, until it is split or becomes a leaf
+    end.push(to);
     return node;
   };
-  const all = new Int32Array(pieces);
-  for (let i = 0; i < pieces; i++) all[i] = i;
-  const everywhere = new Float64Array(box);
-  for (let k = 0; k < dim; k++) { everywhere[k] = -Infinity; everywhere[dim + k] = Infinity; }
-  open(all, everywhere, 0);
-  const below = new Int32Array(pieces), above = new Int32Array(pieces);
-  const lower = new Float64Array(box), upper = new Float64Array(box);
-  const axes = Array.from({ length: dim }, (_, k) => k);
-  // Nodes are numbered in the order they are opened, which is the queue's order.
-  for (let node = 0; node < lists.length; node++) {
-    const list = lists[node]!, region = regions[node]!, depth = depths[node]!;
-    lists[node] = all; // let the list go
-    let done = false;
-    if (list.length > LEAF && depth < TREE_DEPTH && listed <= budget) {
-      axes.sort((x, y) => (region[dim + y]! - region[y]!) - (region[dim + x]! - region[x]!));
-      for (const a of axes) {
-        const at = 0.5 * (region[a]! + region[dim + a]!);
-        if (!(at > region[a]! && at < region[dim + a]!)) continue;
-        lower.set(region);
-        upper.set(region);
-        lower[dim + a] = at;
-        upper[a] = at;
-        let nb = 0, na = 0;
-        for (let j = 0; j < list.length; j++) {
-          const p = list[j]!;
-          if (boxes[p * box + dim + a]! < at) below[nb++] = p;
-          else if (boxes[p * box + a]! > at) above[na++] = p;
-          else {
-            if (reaches(p, lower)) below[nb++] = p;
-            if (reaches(p, upper)) above[na++] = p;
+  let pool = new Int32Array(pieces), poolUsed = pieces;
+  for (let i = 0; i < pieces; i++) pool[i] = i;
+  add(pool, 0, pieces, null);
+  let level = [0];
+  const half = new Float64Array(2 * box); // the lower half's region, then the upper's
+  let above = new Int32Array(pieces);
+  // A safety net: a level may list at most this many pieces in all (each piece is listed in every region
+  // it reaches); past it, every region becomes a leaf.
+  const budget = 32 * pieces + 64;
+  for (let depth = 0; level.length > 0; depth++) {
+    let next = new Int32Array(2 * poolUsed + 16);
+    let used = 0;
+    const nextLevel: number[] = [];
+    for (const node of level) {
+      const from = start[node]!, to = end[node]!, count = to - from;
+      let done = false;
+      if (count > LEAF && depth < TREE_DEPTH && used <= budget) {
+        const o = node * box;
+        // Axes from the longest; the first whose halving separates the pieces is cut.
+        let tried = 0;
+        for (let attempt = 0; attempt < dim && !done; attempt++) {
+          let a = -1;
+          for (let k = 0; k < dim; k++) {
+            if (tried & (1 << k)) continue;
+            if (a < 0 || nodeBox[o + dim + k]! - nodeBox[o + k]! > nodeBox[o + dim + a]! - nodeBox[o + a]!) a = k;
           }
+          tried |= 1 << a;
+          const lo = nodeBox[o + a]!, hi = nodeBox[o + dim + a]!;
+          const at = 0.5 * (lo + hi);
+          if (!(at > lo && at < hi)) continue;
+          for (let k = 0; k < box; k++) half[k] = half[box + k] = nodeBox[o + k]!;
+          half[dim + a] = at;
+          half[box + a] = at;
+          if (used + 2 * count > next.length) next = grow(next, 2 * (used + 2 * count));
+          if (above.length < count) above = new Int32Array(count);
+          let nb = 0, na = 0;
+          for (let j = from; j < to; j++) {
+            const p = pool[j]!;
+            if (boxes[p * box + dim + a]! < at) next[used + nb++] = p;
+            else if (boxes[p * box + a]! > at) above[na++] = p;
+            else {
+              if (reaches(p, half, 0, dim)) next[used + nb++] = p;
+              if (reaches(p, half, box, box + dim)) above[na++] = p;
+            }
+          }
+          // A split must separate: line-like pieces crossing a region drop to about 3/4 per halving, while
+          // capsules that cover the whole region do not drop at all, and copying them on would be waste.
+          if (Math.max(nb, na) > SEPARATES * count) continue;
+          next.set(above.subarray(0, na), used + nb);
+          axis[node] = a;
+          split[node] = at;
+          const l = add(next, used, used + nb, half.subarray(0, box));
+          const r = add(next, used + nb, used + nb + na, half.subarray(box));
+          left[node] = l;
+          right[node] = r;
+          nextLevel.push(l, r);
+          used += nb + na;
+          done = true;
         }
-        // A split must separate: line-like pieces crossing a region drop to about 3/4 per halving, while
-        // capsules that cover the whole region do not drop at all, and copying them on would be waste.
-        if (Math.max(nb, na) > SEPARATES * list.length) continue;
-        listed -= list.length;
-        axis[node] = a;
-        split[node] = at;
-        // (open may reallocate the columns: call it before indexing them)
-        const l = open(below.slice(0, nb), lower.slice(), depth + 1);
-        const r = open(above.slice(0, na), upper.slice(), depth + 1);
-        left[node] = l;
-        right[node] = r;
-        done = true;
-        break;
+      }
+      if (!done) {
+        start[node] = refs.length;
+        for (let j = from; j < to; j++) refs.push(pool[j]!);
+        end[node] = refs.length;
       }
     }
-    if (!done) {
-      if (refCount + list.length > refs.length) refs = grow(refs, 2 * (refCount + list.length));
-      start[node] = refCount;
-      refs.set(list, refCount);
-      refCount += list.length;
-      end[node] = refCount;
-    }
+    pool = next;
+    poolUsed = used;
+    level = nextLevel;
   }
   return {
-    nodeBox: nodeBox.slice(0, nodes * box), axis: axis.slice(0, nodes), split: split.slice(0, nodes),
-    left: left.slice(0, nodes), right: right.slice(0, nodes), start: start.slice(0, nodes), end: end.slice(0, nodes),
-    refs: refs.slice(0, refCount),
+    nodeBox: Float64Array.from(nodeBox), axis: Int32Array.from(axis), split: Float64Array.from(split),
+    left: Int32Array.from(left), right: Int32Array.from(right), start: Int32Array.from(start), end: Int32Array.from(end),
+    refs: Int32Array.from(refs),
   };
 }
 
@@ -440,11 +438,14 @@ interface Scratch {
   /** Nodes to visit, and their regions' distances² when pushed (the tree is at most TREE_DEPTH deep). */
   stack: Int32Array;
   stackBound: Float64Array;
-  /** Pieces whose capsule is near enough to open, and their capsule distances². */
+  /** Pieces whose capsule is near enough to open, their capsule distances², and q's projection on the chord. */
   open: Int32Array;
   openBound: Float64Array;
+  openU: Float64Array;
   opened: number;
-  /** Candidates offered: distance, segment, t. */
+  /** The projection u of the last capsule measured, and of the piece being opened (Newton's first guess). */
+  u: number;
+  /** Candidates offered: squared distance, segment, t. */
   count: number;
   d: Float64Array;
   segmentOf: Int32Array;
@@ -469,7 +470,7 @@ function makeScratch(dim: number): Scratch {
   const n = 64;
   return {
     q: new Float64Array(dim), stack: new Int32Array(2 * TREE_DEPTH + 4), stackBound: new Float64Array(2 * TREE_DEPTH + 4),
-    open: new Int32Array(n), openBound: new Float64Array(n), opened: 0,
+    open: new Int32Array(n), openBound: new Float64Array(n), openU: new Float64Array(n), opened: 0, u: 0,
     count: 0, d: new Float64Array(n), segmentOf: new Int32Array(n), tOf: new Float64Array(n),
     best: Infinity, tie: 0, bound: Infinity, f: new Float64Array(6), beta: new Float64Array(6 + 18 * (DEPTH + 1)),
     p: new Array<number>(dim).fill(0), v: new Array<number>(dim).fill(0), a: new Array<number>(dim).fill(0),
@@ -509,13 +510,16 @@ function search(index: Index, sc: Scratch, qReach: number): void {
         const lb = capsule(index, sc, piece);
         if (lb > sc.bound) continue;
         if (sc.opened === sc.open.length) {
-          const open = new Int32Array(2 * sc.opened), bound = new Float64Array(2 * sc.opened);
+          const open = new Int32Array(2 * sc.opened), bound = new Float64Array(2 * sc.opened), u = new Float64Array(2 * sc.opened);
           open.set(sc.open);
           bound.set(sc.openBound);
+          u.set(sc.openU);
           sc.open = open;
           sc.openBound = bound;
+          sc.openU = u;
         }
         sc.open[sc.opened] = piece;
+        sc.openU[sc.opened] = sc.u;
         sc.openBound[sc.opened++] = lb;
       }
       continue;
@@ -528,20 +532,25 @@ function search(index: Index, sc: Scratch, qReach: number): void {
     if (dn <= sc.bound) { stack[top] = near; stackBound[top++] = dn; }
   }
   // Open the kept pieces, nearest capsule first (insertion sort: there are few).
-  const open = sc.open, lbs = sc.openBound;
+  const open = sc.open, lbs = sc.openBound, us = sc.openU;
   for (let i = 1; i < sc.opened; i++) {
-    const piece = open[i]!, lb = lbs[i]!;
+    const piece = open[i]!, lb = lbs[i]!, u = us[i]!;
     let j = i - 1;
     for (; j >= 0 && lbs[j]! > lb; j--) {
       open[j + 1] = open[j]!;
       lbs[j + 1] = lbs[j]!;
+      us[j + 1] = us[j]!;
     }
     open[j + 1] = piece;
     lbs[j + 1] = lb;
+    us[j + 1] = u;
   }
-  for (let i = 0; i < sc.opened && lbs[i]! <= sc.bound; i++) interior(index, sc, open[i]!);
+  for (let i = 0; i < sc.opened && lbs[i]! <= sc.bound; i++) {
+    sc.u = us[i]!;
+    interior(index, sc, open[i]!);
+  }
   // The earliest candidate within the tie of the best.
-  const limit = Math.sqrt(sc.best) + sc.tie;
+  const limit = sc.bound;
   let segment = -1, t = 0;
   for (let i = 0; i < sc.count; i++) {
     if (!(sc.d[i]! <= limit)) continue;
@@ -586,7 +595,7 @@ function offer(sc: Scratch, d2: number, segment: number, t: number): void {
     sc.segmentOf = sg;
     sc.tOf = tt;
   }
-  sc.d[sc.count] = Math.sqrt(d2);
+  sc.d[sc.count] = d2;
   sc.segmentOf[sc.count] = segment;
   sc.tOf[sc.count++] = t;
 }
@@ -607,6 +616,7 @@ function capsule(index: Index, sc: Scratch, piece: number): number {
   let along = 0;
   for (let k = 0; k < dim; k++) along += (q[k]! - coef[c + k]!) * chords[h + k]!;
   const u = Math.min(1, Math.max(0, along * chords[h + dim]!));
+  sc.u = u;
   let d2 = 0, e2 = 0;
   for (let k = 0; k < dim; k++) {
     const A = coef[c + k]!;
@@ -697,7 +707,7 @@ function isolate(index: Index, sc: Scratch, piece: number, at: number, lo: numbe
 
 /** The minimum of the distance in [lo, hi] of a piece (f turns from − to + there), offered. */
 function minimum(index: Index, sc: Scratch, piece: number, lo: number, hi: number): void {
-  const tau = root(sc.f, lo, hi);
+  const tau = root(sc.f, lo, hi, sc.u);
   if (index.standIns) {
     polish(index, sc, piece, tAt(index, piece, tau), true);
     return;
@@ -712,15 +722,18 @@ function minimum(index: Index, sc: Scratch, piece: number, lo: number, hi: numbe
   offer(sc, d2, index.segmentOf[piece]!, tAt(index, piece, tau));
 }
 
-/** A root of the quintic f (power coefficients) in [lo, hi], by Newton's method kept in the bracket. */
-function root(f: Float64Array, lo: number, hi: number): number {
+/**
+ * A root of the quintic f (power coefficients) in [lo, hi], by Newton's method kept in the bracket, from
+ * `guess` when it lies inside (q's projection on the chord, close to the root on a flat piece).
+ */
+function root(f: Float64Array, lo: number, hi: number, guess: number): number {
   const f0 = f[0]!, f1 = f[1]!, f2 = f[2]!, f3 = f[3]!, f4 = f[4]!, f5 = f[5]!;
   const flo = f0 + lo * (f1 + lo * (f2 + lo * (f3 + lo * (f4 + lo * f5))));
   const fhi = f0 + hi * (f1 + hi * (f2 + hi * (f3 + hi * (f4 + hi * f5))));
   // No sign change left once rounded in the power basis: the root is at that end, to within rounding.
   if (!(flo < 0)) return lo;
   if (!(fhi > 0)) return hi;
-  let x = lo - (flo * (hi - lo)) / (fhi - flo);
+  let x = guess > lo && guess < hi ? guess : lo - (flo * (hi - lo)) / (fhi - flo);
   for (let i = 0; i < 100; i++) {
     const fx = f0 + x * (f1 + x * (f2 + x * (f3 + x * (f4 + x * f5))));
     if (fx === 0) return x;

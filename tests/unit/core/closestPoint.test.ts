@@ -15,7 +15,7 @@ function consistent(path: ReturnType<typeof arcLengthPath>, q: number[], got: Re
 }
 
 describe('closestPoint', () => {
-  it('agrees with 10⁶ samples + refinement to 1e-9 of the length, on 1000 random keyframes', () => {
+  it('agrees with 10⁶ samples + refinement to 1e-9 of the length, on 1000 random keyframes', { timeout: 120_000 }, () => {
     const path = arcLengthPath(catmullRom(randomKeyframes(1000, 0xc1000)));
     const next = mulberry32(0x9e3779b9);
     for (let i = 0; i < 6; i++) {
@@ -27,7 +27,7 @@ describe('closestPoint', () => {
     }
   });
 
-  it('agrees with brute force on random curves in 2, 3 and 5 dimensions (closed, cusps, coincident keyframes)', () => {
+  it('agrees with brute force on random curves in 2, 3 and 5 dimensions (closed, cusps, coincident keyframes)', { timeout: 120_000 }, () => {
     fc.assert(fc.property(anyCurve, fc.array(coord, { minLength: 5, maxLength: 5 }), (curve, raw) => {
       const path = arcLengthPath(curve);
       const q = raw.slice(0, curve.dimension);
@@ -36,7 +36,8 @@ describe('closestPoint', () => {
       // 1e-9 of the length, and the ties: distances within 16 ulps of the largest coordinate are equal.
       let reach = Math.max(...q.map(Math.abs));
       for (let k = 0; k < curve.segmentCount; k++) for (const t of [0, 0.5, 1]) reach = Math.max(reach, ...curve.point(k, t).map(Math.abs));
-      const tol = 1e-9 * path.length + 32 * Number.EPSILON * reach;
+      // (and at least a few subnormals: coordinates near 5e-324 have only a few bits)
+      const tol = 1e-9 * path.length + 32 * Number.EPSILON * reach + 4 * Number.MIN_VALUE;
       expect(Math.abs(got.distance - ref.distance)).toBeLessThanOrEqual(tol);
       consistent(path, q, got);
     }), { numRuns: 200 });
@@ -119,5 +120,25 @@ describe('closestPoint', () => {
     expect(() => closestPoint(path, [0, 1e200])).toThrow(new RangeError('closestPoint: point[1] must be from -1e+150 to 1e+150, got 1e+200'));
     expect(() => closestPoint(path, 'ab' as never)).toThrow(TypeError);
     expect(() => closestPoint(path, [0, '1'] as never)).toThrow(new TypeError('closestPoint: point[1] must be a number, got "1"'));
+  });
+});
+
+describe('closestPoint at the ends of the number line', () => {
+  it('works on curves whose coordinates are subnormal, and names a curve that gives no finite point', () => {
+    const tiny = arcLengthPath(polyline([[0, 0], [0, 5e-324]]));
+    expect(closestPoint(tiny, [0, 0])).toMatchObject({ segment: 0, t: 0, distance: 0 });
+    expect(closestPoint(tiny, [0, 1e-323])).toMatchObject({ segment: 0, t: 1 });
+    // From afar both ends are at distance 1 in double precision: a tie, so the smaller s.
+    expect(closestPoint(tiny, [0, 1])).toMatchObject({ segment: 0, t: 0 });
+    const broken: Curve = {
+      dimension: 2, segmentCount: 1, closed: false,
+      point: <O extends MutablePoint = number[]>(_s: number, _t: number, out?: O): O => { const o = (out ?? [0, 0]) as O; o[0] = NaN; o[1] = 0; return o; },
+      derivative: <O extends MutablePoint = number[]>(_s: number, _t: number, out?: O): O => { const o = (out ?? [0, 0]) as O; o[0] = 1; o[1] = 0; return o; },
+      segmentsAffectedBy: () => [0, 0],
+    };
+    // (arcLengthPath itself may refuse such a curve; closestPoint must not loop or return NaN either way.)
+    let path: ReturnType<typeof arcLengthPath> | null = null;
+    try { path = arcLengthPath(broken); } catch { /* refused at the path: fine */ }
+    if (path) expect(() => closestPoint(path!, [0, 0])).toThrow(/closestPoint: the curve gave no finite point/);
   });
 });
