@@ -18,6 +18,9 @@ export { locate, pointAtLerp, paramAt, pointAtSpline, type Location } from './ar
 export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthPathOptions, type Method } from './arclength/path.js';
 export { arcLengthBetween } from './arclength/measure.js';
 export { closestPoint, type ClosestPoint } from './geometry/closestPoint.js';
+export { frames, type Frame, type FramesOptions } from './geometry/frames.js';
+export { bounds, type Bounds } from './geometry/bounds.js';
+export { spacedPoints } from './geometry/spacedPoints.js';
 
 export { uniform, type UniformProfile } from './profiles/uniform.js';
 export { parabolicEase, type ParabolicEase } from './profiles/parabolicEase.js';

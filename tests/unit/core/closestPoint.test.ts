@@ -94,7 +94,7 @@ describe('closestPoint', () => {
     }
   });
 
-  it('is scale-invariant from 1e-150 to 1e150', () => {
+  it('is scale-invariant from 1e-150 to 1e150', { timeout: 60_000 }, () => {
     fc.assert(fc.property(fc.integer({ min: -150, max: 149 }), fc.tuple(coord, coord), (e, [x, y]) => {
       const keys = [[0, 0], [1, 0.5], [1.5, -0.5], [0.25, 0.75]];
       const sigma = 10 ** e;

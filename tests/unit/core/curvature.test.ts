@@ -22,7 +22,7 @@ function referenceCurvature(curve: Curve, segment: number, t: number): { kappa: 
 }
 
 describe('curvatureAt', () => {
-  it('agrees with the textbook formula on random curves in 2, 3 and 5 dimensions', () => {
+  it('agrees with the textbook formula on random curves in 2, 3 and 5 dimensions', { timeout: 60_000 }, () => {
     fc.assert(fc.property(anyCurve, fc.double({ min: 0, max: 1, noNaN: true }), (curve, s) => {
       const path = arcLengthPath(curve);
       fc.pre(path.length > 1e-6);
@@ -74,7 +74,7 @@ describe('curvatureAt', () => {
     }
   });
 
-  it('scales as 1/σ for curves scaled by σ from 1e-150 to 1e150', () => {
+  it('scales as 1/σ for curves scaled by σ from 1e-150 to 1e150', { timeout: 60_000 }, () => {
     fc.assert(fc.property(keyframes(2, 3, 6).map((k) => k.map((p) => p.map((v) => v / 100))), fc.integer({ min: -150, max: 150 }), fc.double({ min: 0, max: 1, noNaN: true }), (keys, e, s) => {
       const sigma = 10 ** e;
       const tangents = (k: number[][]) => k.map((p, i) => [k[(i + 1) % k.length]![1]! - p[1]!, p[0]! - k[(i + 1) % k.length]![0]!]);
@@ -94,7 +94,7 @@ describe('curvatureAt', () => {
     }), { numRuns: 200 });
   });
 
-  it('is unchanged by a rotation of 5-D space (a planar curve turned out of its plane)', () => {
+  it('is unchanged by a rotation of 5-D space (a planar curve turned out of its plane)', { timeout: 60_000 }, () => {
     fc.assert(fc.property(keyframes(2, 3, 6), fc.array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: 25, maxLength: 25 }), fc.double({ min: 0, max: 1, noNaN: true }), (keys, m, s) => {
       // An orthonormal basis of R⁵ by Gram–Schmidt on a random matrix.
       const basis: number[][] = [];

@@ -1,0 +1,30 @@
+/**
+ * Points at equal arc length: count points at s = i / (count − 1), i = 0 … count − 1, ends included, written
+ * one after another into a Float64Array (count × dimension). They are the path's own pointAt(s): with the
+ * exact method the arc length between neighbours is length / (count − 1) to about 1e-13 of each segment's
+ * length (the path's tolerance); with the lecture's methods it is as even as their table makes it.
+ */
+import type { ArcLengthPath } from '../arclength/path.js';
+import { checkCurve } from '../arclength/sampleTable.js';
+import { DEFAULTS } from '../defaults.js';
+import { checkInteger, rangeError, typeError } from '../validate.js';
+
+export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Array): Float64Array {
+  const fn = 'spacedPoints';
+  if (!path || typeof path !== 'object' || typeof path.pointAt !== 'function') {
+    typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
+  }
+  checkCurve(fn, path.curve);
+  const dim = path.curve.dimension;
+  checkInteger(fn, 'count', count, 2, Math.floor(DEFAULTS.maxRows / dim));
+  if (out !== undefined && !(out instanceof Float64Array)) typeError(fn, 'out must be a Float64Array', out);
+  if (out && out.length < count * dim) rangeError(fn, `out must hold ${count} × ${dim} = ${count * dim} numbers`, out.length);
+  const o = out ?? new Float64Array(count * dim);
+  const p = new Array<number>(dim).fill(0);
+  for (let i = 0; i < count; i++) {
+    // i / (count − 1) reaches 1 exactly at the last point.
+    path.pointAt(i === count - 1 ? 1 : i / (count - 1), p);
+    for (let k = 0; k < dim; k++) o[i * dim + k] = p[k]!;
+  }
+  return o;
+}
