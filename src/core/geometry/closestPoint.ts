@@ -728,14 +728,23 @@ function minimum(index: Index, sc: Scratch, piece: number, lo: number, hi: numbe
  */
 function root(f: Float64Array, lo: number, hi: number, guess: number): number {
   const f0 = f[0]!, f1 = f[1]!, f2 = f[2]!, f3 = f[3]!, f4 = f[4]!, f5 = f[5]!;
-  const flo = f0 + lo * (f1 + lo * (f2 + lo * (f3 + lo * (f4 + lo * f5))));
-  const fhi = f0 + hi * (f1 + hi * (f2 + hi * (f3 + hi * (f4 + hi * f5))));
-  // No sign change left once rounded in the power basis: the root is at that end, to within rounding.
-  if (!(flo < 0)) return lo;
-  if (!(fhi > 0)) return hi;
+  const value = (x: number) => f0 + x * (f1 + x * (f2 + x * (f3 + x * (f4 + x * f5))));
+  let flo = value(lo), fhi = value(hi);
+  if (!(flo < 0 && fhi > 0)) {
+    // An end where f is 0 (a root there as well, such as where a straight piece stops: f = (P − q)·P′ with
+    // P′ = 0) or that rounding put on the wrong side: bracket the crossing from − to + between samples.
+    let a = lo, fa = flo, found = false;
+    for (let i = 1; i <= 32 && !found; i++) {
+      const x = lo + ((hi - lo) * i) / 32, fx = value(x);
+      if (fa < 0 && fx > 0) { lo = a; hi = x; flo = fa; fhi = fx; found = true; }
+      a = x;
+      fa = fx;
+    }
+    if (!found) return flo >= 0 ? lo : hi;
+  }
   let x = guess > lo && guess < hi ? guess : lo - (flo * (hi - lo)) / (fhi - flo);
   for (let i = 0; i < 100; i++) {
-    const fx = f0 + x * (f1 + x * (f2 + x * (f3 + x * (f4 + x * f5))));
+    const fx = value(x);
     if (fx === 0) return x;
     if (fx < 0) lo = x; else hi = x;
     const slope = f1 + x * (2 * f2 + x * (3 * f3 + x * (4 * f4 + x * 5 * f5)));

@@ -1,7 +1,7 @@
 // closestPoint: the global nearest point, against brute force (dense samples, every local minimum refined).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { arcLengthPath, catmullRom, closestPoint, graph, hermite, polyline, type Curve, type MutablePoint } from 'arcpace';
+import { arcLengthPath, bezier, catmullRom, closestPoint, graph, hermite, polyline, type Curve, type MutablePoint } from 'arcpace';
 import { bruteNearest } from '../../bruteForce.js';
 import { anyCurve, coord } from '../../geometryArbitraries.js';
 import { mulberry32, randomKeyframes } from '../../../bench/curves.js';
@@ -49,6 +49,14 @@ describe('closestPoint', () => {
     const got = closestPoint(u, [2.5, 8]);
     expect(got.segment).toBe(2);
     expect(Math.abs(got.distance - 1.5)).toBeLessThan(1e-6);
+  });
+
+  it('finds the foot of the perpendicular on a straight segment that stops at its end (retracted handles)', () => {
+    // b1 = b2 = b3: a straight line walked ever slower, C′(1) = 0. (C − q)·C′ is then zero at t = 1 as well
+    // as at the foot, which once let the root finder settle on the end.
+    const line = arcLengthPath(bezier([[0, 0, -90], [0, -100, 0], [0, -100, 0], [0, -100, 0]]));
+    const got = closestPoint(line, [0, 0, 0]);
+    expect(Math.abs(got.distance - 9000 / Math.hypot(90, 100))).toBeLessThan(1e-12);
   });
 
   it('breaks ties towards the smaller s', () => {
