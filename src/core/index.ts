@@ -10,6 +10,7 @@ export { hermite, type HermiteOptions } from './curves/hermite.js';
 export { bezier, type BezierOptions } from './curves/bezier.js';
 export { polyline, type PolylineOptions } from './curves/polyline.js';
 export { graph, type GraphCurve, type GraphOptions } from './curves/graph.js';
+export { svgPath, svgPaths } from './curves/svgPath.js';
 export { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
 export type { CubicCurve } from './curves/cubicCurve.js';
 
