@@ -33,9 +33,12 @@ describe('frames', () => {
 
   it('agree with a rotation-method reference, to within that reference’s own error, whatever the count', { timeout: 120_000 }, () => {
     fc.assert(fc.property(fc.array(pointOf(3), { minLength: 3, maxLength: 6 }), fc.constantFrom(0, 0.5, 1), fc.constantFrom(5, 17, 65), (keys, alpha, count) => {
+      // Features the reference's uniform steps can resolve: keyframes apart (no segment too small for its
+      // samples to see, where the frame may turn by anything), and a tangent that turns by under 0.3 rad per 1/400.
+      const gaps = keys.slice(1).map((p, i) => Math.hypot(...p.map((v, k) => v - keys[i]![k]!)));
+      fc.pre(Math.min(...gaps) > 0.01 * Math.max(...gaps));
       const path = arcLengthPath(catmullRom(keys, { alpha }));
       fc.pre(path.length > 1e-3);
-      // Features the reference's uniform steps can resolve: a tangent that turns by under 0.3 rad per 1/400.
       let before: number[] | null = null;
       for (let i = 0; i <= 400; i++) {
         const p = path.paramAt(i / 400), d = path.curve.derivative(p.segment, p.t), len = Math.hypot(...d);
