@@ -1,10 +1,17 @@
 /**
  * The graph of a function, y = f(x) for x from x0 to x1, as a curve of `segments` equal steps in x:
  * the lecture's first example, f(x) = cos(x). Segment i covers x(i) … x(i+1) with x = x0 + (i + t)·Δx.
- * C(t) = (x, f(x)) and C'(t) = (Δx, f'(x)·Δx). f' is the given derivative, or else a fourth-order central
- * difference (error about h⁴·f⁽⁵⁾/30 with h = 1e-3·Δx, or the rounding of x where that is larger).
+ * C(t) = (x, f(x)), C'(t) = (Δx, f'(x)·Δx) and C''(t) = (0, f''(x)·Δx²). f' is the given derivative, or else
+ * a fourth-order difference of f (error about h⁴·f⁽⁵⁾/30), central where x ± 2h lies in [x0, x1] and
+ * one-sided near the ends, so f is never asked for a value outside [x0, x1] and functions undefined beyond
+ * it (x^1.5 below 0, log at 0) work; h starts at 1e-3·Δx and is halved until two estimates agree to 1e-10.
+ * f'' is a difference of the same kind, of f' or of f.
+ *
+ * Values are checked as they are computed: f(x) must be a finite number within ±1e150 (the coordinates every
+ * curve accepts: their squares must not overflow), and so must f'(x)·Δx; anything else is a RangeError that
+ * names x.
  */
-import { checkFinite, checkInteger, checkOptions, checkSegment, rangeError, typeError } from '../validate.js';
+import { MAX_COORDINATE, checkBetween, checkFinite, checkInteger, checkOptions, checkSegment, rangeError, typeError } from '../validate.js';
 import { segmentParam } from './cubicCurve.js';
 import type { Curve, MutablePoint } from '../types.js';
 
@@ -21,8 +28,8 @@ export interface GraphCurve extends Curve {
 export function graph(f: (x: number) => number, x0: number, x1: number, segments: number, options?: GraphOptions): GraphCurve {
   const fn = 'graph';
   if (typeof f !== 'function') typeError(fn, 'f must be a function of x', f);
-  checkFinite(fn, 'x0', x0);
-  checkFinite(fn, 'x1', x1);
+  checkBetween(fn, 'x0', checkFinite(fn, 'x0', x0), -MAX_COORDINATE, MAX_COORDINATE);
+  checkBetween(fn, 'x1', checkFinite(fn, 'x1', x1), -MAX_COORDINATE, MAX_COORDINATE);
   if (!(x1 > x0)) rangeError(fn, `x1 must be greater than x0 (${x0})`, x1);
   checkInteger(fn, 'segments', segments, 1, 1 << 20);
   const df = checkOptions(fn, options).derivative as GraphOptions['derivative'];
@@ -31,31 +38,49 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
   if (!Number.isFinite(dx) || !(dx > 0)) rangeError(fn, `x1 − x0 must be a finite, positive width (x0 ${x0})`, x1);
   // The finite difference's step: 1e-3 of a segment, but never below the rounding of x itself.
   const step = (x: number) => Math.max(1e-3 * dx, 6e-6 * Math.max(1, Math.abs(x)));
-  /** g(x), which must be finite (g is f or its derivative). */
-  const finite = (name: string, g: (x: number) => number, x: number): number => {
-    const y = g(x);
-    if (!Number.isFinite(y)) rangeError(fn, `${name}(${x}) must be a finite number`, y);
-    return y;
+  /** g(x), which must be finite and within ±limit (g is f, or f′ scaled by Δx). */
+  const checked = (name: string, g: (x: number) => number, x: number, scale: number, what: string): number => {
+    const y = g(x) * scale;
+    if (Number.isFinite(y) && Math.abs(y) <= MAX_COORDINATE) return y;
+    if (!Number.isFinite(y)) rangeError(fn, `${name}(${x})${what} must be a finite number`, y);
+    return rangeError(fn, `${name}(${x})${what} must be from ${-MAX_COORDINATE} to ${MAX_COORDINATE}`, y);
   };
-  const value = (x: number) => finite('f', f, x);
+  const value = (x: number) => checked('f', f, x, 1, '');
   // Every keyframe is evaluated once, so a function that fails anywhere fails now, not later.
-  for (let i = 0; i <= segments; i++) value(x0 + i * dx);
-  const slope = df
-    ? (x: number) => finite('derivative', df, x)
+  for (let i = 0; i <= segments; i++) value(i === segments ? x1 : x0 + i * dx);
+  // Steps of the differences: at most an eighth of [x0, x1], so that a one-sided stencil fits inside it.
+  const width = x1 - x0;
+  // Without f′: the difference at step h, then at h/2, h/4, … until two agree to 1e-10 (of 1 + |f′|, as the
+  // speed needs), or h reaches the rounding of x. A smooth f agrees at once; near a steep end (log near 0),
+  // where one step of 1e-3 of a segment sees f′ change many times over, the step shrinks to fit.
+  const raw = df
+    ? (x: number) => df(x)
     : (x: number) => {
-        const h = step(x);
-        return (value(x - 2 * h) - 8 * value(x - h) + 8 * value(x + h) - value(x + 2 * h)) / (12 * h);
+        let h = Math.min(step(x), width / 8);
+        const floor = 1e-7 * Math.max(Math.abs(x), dx);
+        let d = stencil(value, x, h, x0, x1, FIRST) / h;
+        for (let i = 0; i < 40 && h > floor; i++) {
+          h /= 2;
+          const next = stencil(value, x, h, x0, x1, FIRST) / h;
+          const agree = Math.abs(next - d) <= 1e-10 * (1 + Math.abs(next));
+          d = next;
+          if (agree) break;
+        }
+        return d;
       };
+  /** f′(x)·Δx, the curve's dC_y/dt. */
+  const velocity = (x: number) => checked(df ? 'derivative' : "f'", raw, x, dx, ` × Δx (${dx})`);
+  const slope = (x: number) => velocity(x) / dx;
   // f″ for curvature: by the same kind of difference, of the given derivative or else of f itself (with a
   // wider step, as a second difference loses twice the digits), never outside [x0, x1].
-  const width = x1 - x0;
   const bend = (x: number): number => {
     const h = Math.min(df ? step(x) : Math.max(5e-3 * dx, 1e-4 * Math.max(1, Math.abs(x))), width / 8);
     return df ? stencil(slope, x, h, x0, x1, FIRST) / h : stencil(value, x, h, x0, x1, SECOND) / (h * h);
   };
-  const xAt = (segment: number, t: number): number => {
-    const tt = segmentParam(fn, 'point', segments, segment, t);
-    return segment + 1 === segments && tt === 1 ? x1 : x0 + (segment + tt) * dx;
+  const xAt = (method: string, segment: number, t: number): number => {
+    const tt = segmentParam(fn, method, segments, segment, t);
+    // (never past x1 by rounding)
+    return segment + 1 === segments && tt === 1 ? x1 : Math.min(x1, x0 + (segment + tt) * dx);
   };
   return {
     dimension: 2,
@@ -63,22 +88,21 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
     closed: false,
     point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
       const o = (out ?? [0, 0]) as O;
-      const x = xAt(segment, t);
+      const x = xAt('point', segment, t);
       o[0] = x;
       o[1] = value(x);
       return o;
     },
     derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
       const o = (out ?? [0, 0]) as O;
-      const x = xAt(segment, t);
       o[0] = dx;
-      o[1] = slope(x) * dx;
+      o[1] = velocity(xAt('derivative', segment, t));
       return o;
     },
     secondDerivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
       const o = (out ?? [0, 0]) as O;
       o[0] = 0;
-      o[1] = bend(xAt(segment, t)) * dx * dx;
+      o[1] = bend(xAt('secondDerivative', segment, t)) * dx * dx;
       return o;
     },
     segmentsAffectedBy(index: number): [number, number] {

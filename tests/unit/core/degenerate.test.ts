@@ -49,7 +49,7 @@ describe('bad input is refused when the curve or table is built', () => {
     ['segmentsAffectedBy past the last keyframe', () => catmullRom(good).segmentsAffectedBy(3), RangeError, /catmullRom.segmentsAffectedBy: index must be an integer from 0 to 2, got 3/],
     ['segmentsAffectedBy of a Bézier control point that is not there', () => bezier([[0, 0], [1, 1], [2, 1], [3, 0]]).segmentsAffectedBy(4), RangeError, /index must be an integer from 0 to 3, got 4/],
     ['segmentsAffectedBy NaN', () => graph(Math.cos, 0, 1, 4).segmentsAffectedBy(NaN), RangeError, /index must be an integer from 0 to 4, got NaN/],
-    ['graph wider than a double', () => graph((x) => x, -1e308, 1e308, 2), RangeError, /x1 − x0 must be a finite, positive width/],
+    ['graph wider than the coordinate cap', () => graph((x) => x, -1e308, 1e308, 2), RangeError, /graph: x0 must be from -1e\+150 to 1e\+150, got -1e\+308/],
     ['arcLengthBetween without a curve', () => arcLengthBetween(null as never), TypeError, /arcLengthBetween: curve must be a Curve/],
     ['updateArcLengthPath without a path', () => updateArcLengthPath(null as never, polyline(good), 0, 1), TypeError, /updateArcLengthPath: path must be an ArcLengthPath/],
     ['s given as text', () => arcLengthPath(polyline(good)).pointAt('0.5' as never), TypeError, /pointAt: s must be a number, got "0.5"/],
@@ -88,10 +88,12 @@ describe('NaN queries are errors; out-of-range ones are clamped', () => {
 
 describe('degenerate curves give finite results', () => {
   it('a graph over a very narrow range still measures its length without a given derivative', () => {
+    // f is only sampled inside [x0, x1] (issue 11), so over a width w its slope is known to about
+    // ε·|f| / w, and the length as well as that allows.
     for (const w of [1e-6, 1e-9, 1e-12]) {
       const estimated = arcLengthPath(graph(Math.cos, 1, 1 + w, 4)).length;
       const exact = arcLengthPath(graph(Math.cos, 1, 1 + w, 4, { derivative: (x) => -Math.sin(x) })).length;
-      expect(Math.abs(estimated - exact) / exact).toBeLessThan(1e-6);
+      expect(Math.abs(estimated - exact) / exact).toBeLessThan(Math.max(1e-9, (100 * Number.EPSILON) / w));
     }
   });
   const finite = (p: number[]) => p.every(Number.isFinite);
