@@ -10,8 +10,15 @@
  *
  * Ends of an open curve: 'duplicate' (the lecture's convention) repeats the end keyframe, so the first
  * segment uses p0, p0, p1, p2 and the last p(n−3), p(n−2), p(n−1), p(n−1); 'reflect' uses the mirror
- * image 2·p0 − p1 (and 2·p(n−1) − p(n−2)), as three.js does. A zero knot interval (coincident keyframes,
- * or a duplicated end with alpha > 0) borrows the segment's own interval, which keeps the tangent finite.
+ * image 2·p0 − p1 (and 2·p(n−1) − p(n−2)), as three.js does.
+ *
+ * Coincident keyframes with alpha > 0 make a zero knot interval, and it stays zero. A segment whose own
+ * interval d1 is zero (p1 = p2) is the limit d1 → 0 of the formulas above, m1 = m2 = 0: the single point
+ * p1, which arc length steps over. A zero neighbouring interval d0 or d2 (a duplicated end, or a repeated
+ * keyframe next door) takes the segment's own d1, which keeps the tangent finite. Every interval is a length
+ * raised to alpha, computed without squaring underflow or overflow, so the curve is the same at every scale
+ * (keyframes scaled by σ give the curve scaled by σ). Uniform Catmull-Rom (alpha 0) has no knot intervals:
+ * by its definition, a repeated keyframe gives a small loop there.
  */
 import { DEFAULTS } from '../defaults.js';
 import { checkBetween, checkBoolean, checkChoice, checkOptions, flattenPoints } from '../validate.js';
@@ -63,27 +70,32 @@ export function catmullRom(points: ArrayLike<PointLike>, options?: CatmullRomOpt
     let d0 = 1, d1 = 1, d2 = 1;
     if (alpha !== 0) {
       d1 = knot(ext, j1, j2, dim, alpha);
-      if (!(d1 > 0)) d1 = 1;
       d0 = knot(ext, j0, j1, dim, alpha);
       d2 = knot(ext, j2, j3, dim, alpha);
       if (!(d0 > 0)) d0 = d1;
       if (!(d2 > 0)) d2 = d1;
     }
+    // p1 = p2 with alpha > 0: the segment is the point p1 (m1 = m2 = 0, the limit d1 → 0).
+    const still = alpha !== 0 && !(d1 > 0);
     for (let k = 0; k < dim; k++) {
       const p0 = ext[j0 + k]!, p1 = ext[j1 + k]!, p2 = ext[j2 + k]!, p3 = ext[j3 + k]!;
-      const m1 = alpha === 0 ? (p2 - p0) / 2 : d1 * ((p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1);
-      const m2 = alpha === 0 ? (p3 - p1) / 2 : d1 * ((p2 - p1) / d1 - (p3 - p1) / (d1 + d2) + (p3 - p2) / d2);
+      const m1 = alpha === 0 ? (p2 - p0) / 2 : still ? 0 : d1 * ((p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1);
+      const m2 = alpha === 0 ? (p3 - p1) / 2 : still ? 0 : d1 * ((p2 - p1) / d1 - (p3 - p1) / (d1 + d2) + (p3 - p2) / d2);
       putHermite(curve, i, k, p1, p2, m1, m2);
     }
   }
   return curve;
 }
 
+/** |p(b) − p(a)|^alpha, the distance scaled by its largest coordinate first so that no square under- or overflows. */
 function knot(ext: Float64Array, a: number, b: number, dim: number, alpha: number): number {
+  let largest = 0;
+  for (let k = 0; k < dim; k++) largest = Math.max(largest, Math.abs(ext[b + k]! - ext[a + k]!));
+  if (largest === 0) return 0;
   let sum = 0;
   for (let k = 0; k < dim; k++) {
-    const d = ext[b + k]! - ext[a + k]!;
+    const d = (ext[b + k]! - ext[a + k]!) / largest;
     sum += d * d;
   }
-  return Math.pow(sum, alpha / 2);
+  return Math.pow(largest * Math.sqrt(sum), alpha);
 }
