@@ -9,8 +9,8 @@
  * coordinates, so no square overflows or underflows at any scale the constructors accept (±1e150).
  *
  * C″ of a cubic chain is 2c + 6d·t from its power-basis coefficients; a curve with `secondDerivative` uses
- * it; any other curve gets a fourth-order finite difference of C′ in t, one-sided near a segment's ends so
- * that t never leaves [0, 1].
+ * it; any other curve gets a second-order difference of C′ with a step of 2⁻¹⁶ in t, one-sided near a
+ * segment's ends so that t never leaves [0, 1] (about 1e-10 relative on smooth curves).
  *
  * Where the curve stands still (C′ = 0: a cusp, or a stop), κ is its limit along the curve. There
  * C′ ≈ C″·(t − t₀) + ½C‴·(t − t₀)², so κ ≈ |C″ ∧ C‴| / (2|C″|³·|t − t₀|): Infinity where C″ and C‴ are not
@@ -20,51 +20,38 @@
 import { CubicCurve } from '../curves/cubicCurve.js';
 import type { Curve, MutablePoint } from '../types.js';
 
-/** Step in t of the finite differences: a power of two, so t ± k·h is exact at the segment's ends. */
-const H = 2 ** -10;
+/** Step in t of the finite differences: a power of two, so that t ± H is exact near the segment's ends. */
+const H = 2 ** -16;
 
-/** Fourth-order first-derivative stencils: offsets (in steps) and weights over 12h. */
-const CENTRAL = [[-2, 1], [-1, -8], [1, 8], [2, -1]];
-const FORWARD = [[0, -25], [1, 48], [2, -36], [3, 16], [4, -3]];
-const BACKWARD = FORWARD.map(([k, w]) => [-k!, -w!]);
-
-type Field = (segment: number, t: number, out: MutablePoint) => MutablePoint;
-
-/** d/dt of g at (segment, t) by a fourth-order difference that stays inside [0, 1]. */
-function difference(g: Field, dim: number, segment: number, t: number, out: MutablePoint): MutablePoint {
-  const stencil = t < 2 * H ? FORWARD : t > 1 - 2 * H ? BACKWARD : CENTRAL;
-  const v = new Array<number>(dim);
-  for (let k = 0; k < dim; k++) out[k] = 0;
-  for (const [step, w] of stencil) {
-    g(segment, t + step! * H, v);
-    for (let k = 0; k < dim; k++) out[k] = out[k]! + w! * v[k]!;
-  }
-  for (let k = 0; k < dim; k++) out[k] = out[k]! / (12 * H);
+/**
+ * d/dt of g at t: the slope at t of the parabola through g at a, a + H, a + 2H, the three steps placed
+ * round t but inside [0, 1]. Second order: error about H²·|g‴|/3 (1e-10 of g‴), rounding about 3ε·|g|/H.
+ */
+function difference(g: (t: number, out: MutablePoint) => MutablePoint, dim: number, t: number, out: MutablePoint): MutablePoint {
+  const a = Math.min(1 - 2 * H, Math.max(0, t - H)), u = (t - a) / H;
+  const f0 = g(a, new Array<number>(dim)), f1 = g(a + H, new Array<number>(dim)), f2 = g(a + 2 * H, new Array<number>(dim));
+  for (let k = 0; k < dim; k++) out[k] = ((u - 1.5) * f0[k]! - (2 * u - 2) * f1[k]! + (u - 0.5) * f2[k]!) / H;
   return out;
 }
 
 /** C″ of (segment, t), written into out. Trusts its arguments. */
 export function secondDerivative<O extends MutablePoint>(curve: Curve, segment: number, t: number, out: O): O {
-  const dim = curve.dimension;
-  if (curve instanceof CubicCurve) {
-    const c = curve.coefficients;
-    const base = segment * 4 * dim;
-    for (let k = 0; k < dim; k++) out[k] = 2 * c[base + 2 * dim + k]! + 6 * t * c[base + 3 * dim + k]!;
-    return out;
-  }
-  if (typeof curve.secondDerivative === 'function') return curve.secondDerivative(segment, t, out);
-  return difference((seg, tt, o) => curve.derivative(seg, tt, o), dim, segment, t, out) as O;
+  return higher(2, curve, segment, t, out);
 }
 
-/** C‴ of (segment, t) into out: 6d of a cubic, else a difference of C″. Only needed where C′ = 0. */
-function thirdDerivative(curve: Curve, segment: number, t: number, out: MutablePoint): MutablePoint {
+/**
+ * C″ (order 2) or C‴ (order 3) of (segment, t) into out: from a cubic's coefficients (2c + 6d·t, 6d), the
+ * curve's own secondDerivative, or a difference of the order below.
+ */
+function higher<O extends MutablePoint>(order: 2 | 3, curve: Curve, segment: number, t: number, out: O): O {
   const dim = curve.dimension;
   if (curve instanceof CubicCurve) {
-    const c = curve.coefficients;
-    for (let k = 0; k < dim; k++) out[k] = 6 * c[segment * 4 * dim + 3 * dim + k]!;
+    const c = curve.coefficients, base = segment * 4 * dim;
+    for (let k = 0; k < dim; k++) out[k] = (order === 2 ? 2 * c[base + 2 * dim + k]! : 0) + 6 * (order === 2 ? t : 1) * c[base + 3 * dim + k]!;
     return out;
   }
-  return difference((seg, tt, o) => secondDerivative(curve, seg, tt, o), dim, segment, t, out);
+  if (order === 2 && typeof curve.secondDerivative === 'function') return curve.secondDerivative(segment, t, out);
+  return difference((tt, o) => (order === 2 ? curve.derivative(segment, tt, o) : higher(2, curve, segment, tt, o)), dim, t, out) as O;
 }
 
 function largest(v: ArrayLike<number>, dim: number): number {
@@ -103,25 +90,19 @@ function wedge(a: ArrayLike<number>, b: ArrayLike<number>, dim: number, cube: bo
 export function curvature(curve: Curve, segment: number, t: number): number {
   const dim = curve.dimension;
   const d1 = curve.derivative(segment, t, new Array<number>(dim));
-  const d2 = secondDerivative(curve, segment, t, new Array<number>(dim));
+  const d2 = higher(2, curve, segment, t, new Array<number>(dim));
   const k = wedge(d1, d2, dim, true);
   if (k >= 0) return k;
   if (largest(d2, dim) === 0) return 0;
-  const d3 = thirdDerivative(curve, segment, t, new Array<number>(dim));
+  const d3 = higher(3, curve, segment, t, new Array<number>(dim));
   // Parallel to within rounding: the stop is on a straight line.
   return wedge(d2, d3, dim, false) <= 1e-12 ? 0 : Infinity;
 }
 
-/** v / |v| in place, scaled first so that nothing overflows; false (v unchanged) when v = 0. */
+/** v / |v| in place (Math.hypot: nothing overflows); false when v = 0. */
 function normalize(v: MutablePoint, dim: number): boolean {
-  const m = largest(v, dim);
-  if (!(m > 0)) return false;
-  let sum = 0;
-  for (let k = 0; k < dim; k++) {
-    v[k] = v[k]! / m;
-    sum += v[k]! * v[k]!;
-  }
-  const len = Math.sqrt(sum);
+  const len = Math.hypot(...Array.from({ length: dim }, (_, k) => v[k]!));
+  if (!(len > 0)) return false;
   for (let k = 0; k < dim; k++) v[k] = v[k]! / len;
   return true;
 }
@@ -135,11 +116,11 @@ function normalize(v: MutablePoint, dim: number): boolean {
 export function direction(curve: Curve, segment: number, t: number, out: MutablePoint): boolean {
   const dim = curve.dimension;
   if (normalize(curve.derivative(segment, t, out), dim)) return true;
-  if (normalize(secondDerivative(curve, segment, t, out), dim)) {
+  if (normalize(higher(2, curve, segment, t, out), dim)) {
     if (t === 1) for (let k = 0; k < dim; k++) out[k] = -out[k]!;
     return true;
   }
-  if (normalize(thirdDerivative(curve, segment, t, out), dim)) return true;
+  if (normalize(higher(3, curve, segment, t, out), dim)) return true;
   for (let k = 0; k < dim; k++) out[k] = 0;
   return false;
 }
