@@ -7,10 +7,12 @@
 //   3. a scratch project in os.tmpdir() that installs the tarball offline and uses it from Node ESM
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
-//   4. sizes: `parabolicEase` alone ≤ 1 kB min+gz (tree-shaking works), and the whole core against two
-//      figures: the issue's target of 8 kB min+gz, which the core does NOT meet (about 11.5 kB; even with
-//      every string literal emptied it is about 9.5 kB, also printed) and which is printed as a target, not
-//      failed on; and a regression budget of 12 kB that fails the check, so the core cannot grow unnoticed.
+//   4. sizes (issue 11 replaced the package issue's 8 kB target and 12 kB budget): the whole core ≤ 16 kB
+//      min+gz; a typical import (catmullRom, arcLengthPath, motion, parabolicEase) ≤ 8 kB; `parabolicEase`
+//      alone ≤ 1 kB; and each optional function (closestPoint, frames, bounds, spacedPoints, svgPath,
+//      svgPaths) tree-shakes away: its module is not in the typical import's bundle, and importing it as
+//      well is what adds its size (printed per function). The core with every string literal emptied is
+//      printed too, as a floor under any wording of the messages.
 // Prints one line per check and the figures; `--report <file>` also writes them as JSON (npm test uses
 // reports/package-check.json). Exits non-zero if any check fails. The scratch project is always removed.
 import { spawnSync } from 'node:child_process';
@@ -26,9 +28,15 @@ const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
 const reportArg = process.argv.indexOf('--report');
 const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'reports/package-check.json') : null;
 
-const TARGET_CORE = 8000; // bytes, min+gz (kB = 1000 bytes here): the target of the package issue, not yet met
-const BUDGET_CORE = 12000; // bytes, min+gz: the regression budget that fails the check
+const BUDGET_CORE = 16000; // bytes, min+gz (kB = 1000 bytes here): the whole core, issue 11
+const BUDGET_TYPICAL = 8000; // the typical import below, issue 11
 const BUDGET_EASE = 1000;
+const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
+/** Functions that must cost nothing unless imported, and the module each lives in. */
+const OPTIONAL = {
+  closestPoint: 'geometry/closestPoint.js', frames: 'geometry/frames.js', bounds: 'geometry/bounds.js',
+  spacedPoints: 'geometry/spacedPoints.js', svgPath: 'curves/svgPath.js', svgPaths: 'curves/svgPath.js',
+};
 
 const checks = [];
 const sizes = {};
@@ -241,24 +249,47 @@ try {
       const short = (f) => f.replace(/^.*node_modules\/arcpace\/dist\//, '');
       const core = await measure("export * from 'arcpace';");
       const ease = await measure("export { parabolicEase } from 'arcpace';");
-      sizes.core = { min: core.min, gzip: core.gz, gzipWithoutStrings: core.bareGz, budget: BUDGET_CORE, target: TARGET_CORE, targetMet: core.gz <= TARGET_CORE };
+      const typical = await measure(`export { ${TYPICAL.join(', ')} } from 'arcpace';`);
+      const optional = {};
+      for (const name of Object.keys(OPTIONAL)) {
+        const alone = await measure(`export { ${name} } from 'arcpace';`);
+        const added = await measure(`export { ${[...TYPICAL, name].join(', ')} } from 'arcpace';`);
+        optional[name] = { alone: alone.gz, addsToTypical: added.gz - typical.gz, aloneModules: Object.keys(alone.inputs).map(short) };
+      }
+      sizes.core = { min: core.min, gzip: core.gz, gzipWithoutStrings: core.bareGz, budget: BUDGET_CORE };
+      sizes.typical = { imports: TYPICAL, min: typical.min, gzip: typical.gz, budget: BUDGET_TYPICAL, modules: Object.keys(typical.inputs).map(short).filter((f) => f !== '<stdin>') };
       sizes.parabolicEase = { min: ease.min, gzip: ease.gz, budget: BUDGET_EASE };
+      sizes.optional = Object.fromEntries(Object.entries(optional).map(([n, o]) => [n, { alone: o.alone, addsToTypical: o.addsToTypical }]));
       const biggest = Object.entries(core.inputs).map(([f, { bytesInOutput }]) => [short(f), bytesInOutput]).sort((a, b) => b[1] - a[1]);
       sizes.biggestModules = Object.fromEntries(biggest.slice(0, 6));
       sizes.parabolicEaseModules = Object.keys(ease.inputs).map(short).filter((f) => f !== '<stdin>');
-      measured = { core, ease };
-      console.log(`        core: ${kB(core.gz)} min+gz, ${kB(core.min)} min (regression budget ${kB(BUDGET_CORE)}; target ${kB(TARGET_CORE)}: ${core.gz <= TARGET_CORE ? 'met' : 'NOT MET'}); ` +
+      measured = { core, ease, typical, optional };
+      console.log(`        core: ${kB(core.gz)} min+gz, ${kB(core.min)} min (budget ${kB(BUDGET_CORE)}); ` +
+        `typical import (${TYPICAL.join(', ')}): ${kB(typical.gz)} min+gz, ${kB(typical.min)} min (budget ${kB(BUDGET_TYPICAL)}); ` +
         `parabolicEase alone: ${kB(ease.gz)} min+gz, ${kB(ease.min)} min (budget ${kB(BUDGET_EASE)})`);
+      console.log(`        each optional function, alone and added to the typical import (min+gz): ${Object.entries(optional).map(([n, o]) => `${n} ${kB(o.alone)} / +${kB(o.addsToTypical)}`).join(', ')}`);
       console.log(`        the core with every string literal emptied (no error message at all): ${kB(core.bareGz)} min+gz`);
       console.log(`        biggest modules (minified bytes in the core bundle): ${biggest.slice(0, 6).map(([f, b]) => `${f} ${b}`).join(', ')}`);
       console.log(`        parabolicEase alone pulls in: ${sizes.parabolicEaseModules.join(', ')}`);
     });
     if (measured) {
-      const { core, ease } = measured;
-      await check(`size regression budget: the whole core ≤ ${kB(BUDGET_CORE)} min+gz (the 8 kB target is reported above)`, () => {
+      const { core, ease, typical, optional } = measured;
+      await check(`size budget: the whole core ≤ ${kB(BUDGET_CORE)} min+gz`, () => {
         assert(core.gz <= BUDGET_CORE, `the whole core is ${kB(core.gz)} min+gz, over the ${kB(BUDGET_CORE)} budget; ` +
           `biggest modules: ${Object.entries(sizes.biggestModules).map(([f, b]) => `${f} ${b} B`).join(', ')}`);
         return `${kB(core.gz)}`;
+      });
+      await check(`size budget: the typical import ≤ ${kB(BUDGET_TYPICAL)} min+gz`, () => {
+        assert(typical.gz <= BUDGET_TYPICAL, `${TYPICAL.join(', ')} take ${kB(typical.gz)} min+gz, over the ${kB(BUDGET_TYPICAL)} budget; modules: ${sizes.typical.modules.join(', ')}`);
+        return `${kB(typical.gz)}`;
+      });
+      await check('tree-shaking: no optional function is in the typical import, and each adds its own size only when imported', () => {
+        for (const [name, module] of Object.entries(OPTIONAL)) {
+          assert(!sizes.typical.modules.includes(module), `${module} (${name}) is in the typical import's bundle`);
+          assert(optional[name].aloneModules.includes(module), `${name} alone does not bundle ${module}: the measurement is wrong`);
+          assert(optional[name].addsToTypical > 0, `importing ${name} as well adds nothing: the measurement is wrong`);
+        }
+        return `${Object.keys(OPTIONAL).length} functions, modules ${[...new Set(Object.values(OPTIONAL))].join(', ')}`;
       });
       await check(`size budget: parabolicEase alone ≤ ${kB(BUDGET_EASE)} min+gz (tree-shaking works)`, () => {
         assert(ease.gz <= BUDGET_EASE, `parabolicEase alone is ${kB(ease.gz)} min+gz, over the ${kB(BUDGET_EASE)} budget`);
