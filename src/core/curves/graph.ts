@@ -5,7 +5,8 @@
  * a fourth-order difference of f (error about h⁴·f⁽⁵⁾/30), central where x ± 2h lies in [x0, x1] and
  * one-sided near the ends, so f is never asked for a value outside [x0, x1] and functions undefined beyond
  * it (x^1.5 below 0, log at 0) work; h starts at 1e-3·Δx and is halved until two estimates agree to 1e-10.
- * f'' is a difference of the same kind, of f' or of f.
+ * Over a range too narrow for that (below about 5e-5·|x|), f' is the derivative of the quartic through f at
+ * five points spread over the range instead. f'' is a difference of the same kind, of f' or of f.
  *
  * Values are checked as they are computed: f(x) must be a finite number within ±1e150 (the coordinates every
  * curve accepts: their squares must not overflow), and so must f'(x)·Δx; anything else is a RangeError that
@@ -53,6 +54,21 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
   // Without f′: the difference at step h, then at h/2, h/4, … until two agree to 1e-10 (of 1 + |f′|, as the
   // speed needs), or h reaches the rounding of x. A smooth f agrees at once; near a steep end (log near 0),
   // where one step of 1e-3 of a segment sees f′ change many times over, the step shrinks to fit.
+  // A range too narrow for a difference step clear of the rounding of x (width/8 below 6e-6·|x|): f′ comes
+  // from the quartic through f at five points spread over the range, differentiated in the range's own
+  // coordinate u ∈ [0, 1] (x itself is rounded to steps that are a visible part of such a range): smooth,
+  // its error (about ε·|f| / width) the same everywhere, where differences at each x would be noise that
+  // the quadrature could not integrate.
+  const narrow = !df && width / 8 < 6e-6 * Math.max(1, Math.abs(x0), Math.abs(x1));
+  // Its forward differences Δᵏf₀ are taken once (neighbours' differences, exact where they are close), and
+  // p′ by Newton's forward-difference form in s = 4u: well conditioned, so smooth in u to the last digit.
+  const diff = narrow ? [0, 1, 2, 3, 4].map((i) => value(i === 4 ? x1 : x0 + (i * width) / 4)) : [];
+  for (let k = 1; k < diff.length; k++) for (let i = diff.length - 1; i >= k; i--) diff[i] = diff[i]! - diff[i - 1]!;
+  /** dy/du of that quartic at u: 4·Σ_k Δᵏf₀ · d/ds C(s, k). */
+  const quartic = (u: number) => {
+    const s = 4 * u;
+    return 4 * (diff[1]! + (diff[2]! * (2 * s - 1)) / 2 + (diff[3]! * (3 * s * s - 6 * s + 2)) / 6 + (diff[4]! * (((4 * s - 18) * s + 22) * s - 6)) / 24);
+  };
   const raw = df
     ? (x: number) => df(x)
     : (x: number) => {
@@ -96,7 +112,8 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
     derivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
       const o = (out ?? [0, 0]) as O;
       o[0] = dx;
-      o[1] = velocity(xAt('derivative', segment, t));
+      const x = xAt('derivative', segment, t);
+      o[1] = narrow ? checked("f'", () => quartic((segment + Math.min(1, Math.max(0, t))) / segments), x, 1 / segments, ` × Δx (${dx})`) : velocity(x);
       return o;
     },
     secondDerivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {

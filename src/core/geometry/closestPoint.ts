@@ -53,7 +53,7 @@ export interface ClosestPoint {
 /** Pieces per segment (one for a straight one). */
 const PIECES = 16;
 /** A leaf lists at most LEAF pieces, unless halving its region leaves a side with more than SEPARATES of them. */
-const LEAF = 64;
+const LEAF = 16;
 const SEPARATES = 0.85;
 /** Halvings of a piece before a cluster of roots of f is taken as one. */
 const DEPTH = 40;
@@ -90,16 +90,18 @@ interface Index {
 
 interface Search {
   q: Float64Array;
-  /** The tie, the least distance found and the bound (least + tie)² beyond which anything is pruned. */
+  /** The tie, the least squared distance found and the bound (√least + tie)² beyond which anything is pruned. */
   tie: number;
   least: number;
   bound: number;
-  /** The chosen candidate: the earliest within the tie of the least. */
+  /** The chosen candidate (squared distance, segment, t): the earliest within the tie of the least. */
   d: number;
   segment: number;
   t: number;
   /** q's projection on the chord of the piece being opened: Newton's first guess. */
   u: number;
+  /** The quintic's power coefficients, for the piece being opened. */
+  f: Float64Array;
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -112,7 +114,8 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   const curve = path.curve;
   checkCurve(fn, curve);
   const dim = curve.dimension;
-  const list = checkList(fn, 'point', point, `an array of ${dim} numbers`);
+  const list = point as ArrayLike<unknown>;
+  if (!list || typeof list !== 'object' || typeof list.length !== 'number') checkList(fn, 'point', point, `an array of ${dim} numbers`);
   if (list.length !== dim) throw new RangeError(`${fn}: point has ${list.length} coordinates, expected ${dim} like the curve`);
   for (let k = 0; k < dim; k++) {
     const v = list[k];
@@ -130,13 +133,17 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
     // So far from a curve this small that all of it ties: clamped so that squares stay finite.
     q[k] = Math.min(2 ** 500, Math.max(-(2 ** 500), v));
   }
-  const st: Search = { q, tie: 16 * Number.EPSILON * reach, least: Infinity, bound: Infinity, d: Infinity, segment: -1, t: 0, u: 0 };
+  const st: Search = { q, tie: 16 * Number.EPSILON * reach, least: Infinity, bound: Infinity, d: Infinity, segment: -1, t: 0, u: 0, f: new Float64Array(6) };
   search(index, st);
   const { segment, t } = st;
   // Only a custom curve whose points are not finite numbers leaves no candidate.
   if (segment < 0) throw new RangeError(`${fn}: the curve gave no finite point to measure (its point() returned NaN or ±Infinity)`);
   const at = curve.point(segment, t);
-  return { s: path.sAt(segment, t), segment, t, point: at, distance: Math.hypot(...at.map((v, k) => v - (list[k] as number))) };
+  let largest = 0, sum = 0;
+  for (let k = 0; k < dim; k++) largest = Math.max(largest, Math.abs(at[k]! - (list[k] as number)));
+  // |at − q| scaled by its largest coordinate, so that no square under- or overflows
+  for (let k = 0; k < dim && largest > 0; k++) sum += ((at[k]! - (list[k] as number)) / largest) ** 2;
+  return { s: path.sAt(segment, t), segment, t, point: at, distance: largest * Math.sqrt(sum) };
 }
 
 // ——— pieces and the tree ———
@@ -377,10 +384,13 @@ function search(index: Index, st: Search): void {
     if (df <= st.bound) { stack[top] = far; bounds[top++] = df; }
     if (dn <= st.bound) { stack[top] = near; bounds[top++] = dn; }
   }
-  // Nearest capsule first.
-  const order = Array.from({ length: open.length / 3 }, (_, i) => 3 * i).sort((x, y) => open[x]! - open[y]!);
-  for (const i of order) {
-    if (open[i]! > st.bound) break;
+  // Nearest capsule first (an insertion sort of the triples: there are few).
+  for (let i = 3; i < open.length; i += 3) {
+    for (let j = i; j > 0 && open[j - 3]! > open[j]!; j -= 3) {
+      for (let k = 0; k < 3; k++) [open[j - 3 + k], open[j + k]] = [open[j + k]!, open[j - 3 + k]!];
+    }
+  }
+  for (let i = 0; i < open.length && open[i]! <= st.bound; i += 3) {
     st.u = open[i + 2]!;
     interior(index, st, open[i + 1]!);
   }
@@ -388,14 +398,13 @@ function search(index: Index, st: Search): void {
 
 /** Records a candidate at squared distance d2: the earliest (smaller segment, then t) within the tie of the least. */
 function offer(st: Search, d2: number, segment: number, t: number): void {
-  const d = Math.sqrt(d2);
-  if (d < st.least) {
-    st.least = d;
-    st.bound = (d + st.tie) ** 2;
+  if (d2 < st.least) {
+    st.least = d2;
+    st.bound = (Math.sqrt(d2) + st.tie) ** 2;
   }
-  const limit = st.least + st.tie;
-  if (d <= limit && (st.d > limit || segment < st.segment || (segment === st.segment && t < st.t))) {
-    st.d = d;
+  // (all squared: st.least, st.d and the bound)
+  if (d2 <= st.bound && (st.segment < 0 || st.d > st.bound || segment < st.segment || (segment === st.segment && t < st.t))) {
+    st.d = d2;
     st.segment = segment;
     st.t = t;
   }
@@ -439,7 +448,7 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
 
 /**
  * A piece's lower bound, (distance from q to its chord − the capsule's radius)² (0 inside); as an upper
- * bound, the piece's point at q's projection u on the chord (left in st.u) is offered.
+ * bound, the piece's point at q's projection u on the chord (left in st.u) is offered, if within reach.
  */
 function capsuleDistance(index: Index, st: Search, p: number): number {
   const { dim, coef, cap } = index, q = st.q, c = p * 4 * dim, h = p * (dim + 2);
@@ -450,9 +459,10 @@ function capsuleDistance(index: Index, st: Search, p: number): number {
     const e = q[k]! - coef[c + k]! - u * cap[h + k]!;
     d2 += e * e;
   }
-  candidate(index, st, p, u, false);
-  const gap = Math.sqrt(d2) - cap[h + dim + 1]!;
-  return gap > 0 ? gap * gap : 0;
+  const gap = Math.sqrt(d2) - cap[h + dim + 1]!, lb = gap > 0 ? gap * gap : 0;
+  // (a piece beyond the bound has no point to offer)
+  if (lb <= st.bound) candidate(index, st, p, u, false);
+  return lb;
 }
 
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
@@ -468,40 +478,50 @@ function interior(index: Index, st: Search, p: number): void {
     f4 += 5 * C * D;
     f5 += 3 * D * D;
   }
+  st.f.set([f0, f1, f2, f3, f4, f5]);
   candidate(index, st, p, 0, false);
   candidate(index, st, p, 1, false);
   // Bernstein coefficients of f on [0, 1]: β_i = Σ_{j ≤ i} C(i, j) / C(5, j) · f_j.
-  const beta = [f0, f0 + f1 / 5, f0 + (2 * f1) / 5 + f2 / 10, f0 + (3 * f1) / 5 + (3 * f2) / 10 + f3 / 10,
-    f0 + (4 * f1) / 5 + (6 * f2) / 10 + (4 * f3) / 10 + f4 / 5, f0 + f1 + f2 + f3 + f4 + f5];
-  const value = (x: number) => f0 + x * (f1 + x * (f2 + x * (f3 + x * (f4 + x * f5))));
-  const slope = (x: number) => f1 + x * (2 * f2 + x * (3 * f3 + x * (4 * f4 + x * 5 * f5)));
-  const isolate = (b: number[], lo: number, hi: number, depth: number): void => {
-    let changes = 0, first = 0, last = 0;
-    for (const x of b) {
-      const sign = x > 0 ? 1 : x < 0 ? -1 : 0;
-      if (sign === 0 || sign === last) continue;
-      if (last === 0) first = sign; else changes++;
-      last = sign;
-    }
-    if (changes === 0 || (changes === 1 && first > 0)) return;
-    if (changes === 1 || depth >= DEPTH) {
-      candidate(index, st, p, root(value, slope, lo, hi, st.u), true);
-      return;
-    }
-    // de Casteljau at the middle: the left half's coefficients are the first entry of each row of the
-    // triangle, the right half's the last.
-    const left: number[] = [], right: number[] = [];
-    for (let row = b.slice(); row.length > 0; row = row.slice(1).map((x, i) => 0.5 * (row[i]! + x))) {
-      left.push(row[0]!);
-      right.unshift(row[row.length - 1]!);
-    }
-    const mid = 0.5 * (lo + hi);
-    isolate(left, lo, mid, depth + 1);
-    // A root exactly at the split is in neither half's sign changes.
-    if (left[5] === 0) candidate(index, st, p, mid, true);
-    isolate(right, mid, hi, depth + 1);
-  };
-  isolate(beta, 0, 1, 0);
+  isolate(index, st, p, [f0, f0 + f1 / 5, f0 + (2 * f1) / 5 + f2 / 10, f0 + (3 * f1) / 5 + (3 * f2) / 10 + f3 / 10,
+    f0 + (4 * f1) / 5 + (6 * f2) / 10 + (4 * f3) / 10 + f4 / 5, f0 + f1 + f2 + f3 + f4 + f5], 0, 1, 0);
+}
+
+/** f(x) (or f′(x)) from its power coefficients. */
+function horner(f: Float64Array, x: number, slope: boolean): number {
+  let sum = 0;
+  for (let j = 5; j >= (slope ? 1 : 0); j--) sum = sum * x + (slope ? j : 1) * f[j]!;
+  return sum;
+}
+
+/**
+ * Every interval of [lo, hi] in which the quintic with Bernstein coefficients b turns from − to + once (a
+ * minimum of the distance), or a cluster of roots DEPTH halvings did not separate, has its root offered.
+ */
+function isolate(index: Index, st: Search, p: number, b: number[], lo: number, hi: number, depth: number): void {
+  let changes = 0, first = 0, last = 0;
+  for (const x of b) {
+    const sign = x > 0 ? 1 : x < 0 ? -1 : 0;
+    if (sign === 0 || sign === last) continue;
+    if (last === 0) first = sign; else changes++;
+    last = sign;
+  }
+  if (changes === 0 || (changes === 1 && first > 0)) return;
+  if (changes === 1 || depth >= DEPTH) {
+    candidate(index, st, p, root(st.f, lo, hi, st.u), true);
+    return;
+  }
+  // de Casteljau at the middle: the left half's coefficients are the first entry of each row of the
+  // triangle, the right half's the last.
+  const left: number[] = [], right: number[] = [];
+  for (let row = b.slice(); row.length > 0; row = row.slice(1).map((x, i) => 0.5 * (row[i]! + x))) {
+    left.push(row[0]!);
+    right.unshift(row[row.length - 1]!);
+  }
+  const mid = 0.5 * (lo + hi);
+  isolate(index, st, p, left, lo, mid, depth + 1);
+  // A root exactly at the split is in neither half's sign changes.
+  if (left[5] === 0) candidate(index, st, p, mid, true);
+  isolate(index, st, p, right, mid, hi, depth + 1);
 }
 
 /**
@@ -509,7 +529,8 @@ function interior(index: Index, st: Search, p: number): void {
  * when it lies inside. An end where f is 0 (a root there as well, as where a straight piece stops, P′ = 0)
  * or on the wrong side by rounding: the crossing is first bracketed between 32 samples.
  */
-function root(value: (x: number) => number, slope: (x: number) => number, lo: number, hi: number, guess: number): number {
+function root(f: Float64Array, lo: number, hi: number, guess: number): number {
+  const value = (x: number) => horner(f, x, false);
   let flo = value(lo), fhi = value(hi);
   if (!(flo < 0 && fhi > 0)) {
     let x = lo, fx = flo, found = false;
@@ -525,7 +546,7 @@ function root(value: (x: number) => number, slope: (x: number) => number, lo: nu
     const fx = value(x);
     if (fx === 0) return x;
     if (fx < 0) lo = x; else hi = x;
-    let next = x - fx / slope(x);
+    let next = x - fx / horner(f, x, true);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next === x || hi - lo <= 4 * Number.EPSILON) return next;
     x = next;

@@ -99,10 +99,15 @@ export function curvature(curve: Curve, segment: number, t: number): number {
   return wedge(d2, d3, dim, false) <= 1e-12 ? 0 : Infinity;
 }
 
-/** v / |v| in place (Math.hypot: nothing overflows); false when v = 0. */
+/**
+ * v / |v| in place, v first divided by its largest coordinate (Math.hypot alone loses a subnormal vector's
+ * direction: |(0, −5e-324, 5e-324)| rounds to 5e-324); false when v = 0.
+ */
 function normalize(v: MutablePoint, dim: number): boolean {
+  const m = largest(v, dim);
+  if (!(m > 0)) return false;
+  for (let k = 0; k < dim; k++) v[k] = v[k]! / m;
   const len = Math.hypot(...Array.from({ length: dim }, (_, k) => v[k]!));
-  if (!(len > 0)) return false;
   for (let k = 0; k < dim; k++) v[k] = v[k]! / len;
   return true;
 }

@@ -185,8 +185,10 @@ function reflect(r: number[], t: number[], x: number[], xNext: number[], tNext: 
   // A reflection does not depend on the length of its vector: each is scaled to a largest coordinate of 1
   // first, so that v·v neither underflows on a tiny curve nor overflows on a huge one.
   const v1 = scaled([xNext[0]! - x[0]!, xNext[1]! - x[1]!, xNext[2]! - x[2]!]);
-  // Coincident points: a corner in no distance (one reflection alone would mirror the frame).
-  if (!v1) {
+  // Coincident points, or a step within the rounding of the coordinates (whose direction is noise): a
+  // corner in no distance, taken by the smallest rotation (a reflection by noise would mirror the frame).
+  const size = Math.max(...x.map(Math.abs), ...xNext.map(Math.abs));
+  if (!v1 || Math.max(...[0, 1, 2].map((k) => Math.abs(xNext[k]! - x[k]!))) <= 1e-12 * size) {
     rotate(r, t, tNext);
     return;
   }

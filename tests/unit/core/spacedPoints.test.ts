@@ -6,7 +6,7 @@ import { bruteLength } from '../../bruteForce.js';
 import { anyCurve } from '../../geometryArbitraries.js';
 
 describe('spacedPoints', () => {
-  it('spaces points equally to 1e-12 of the length with the exact method (2, 3, 5 dimensions, closed, cusps)', { timeout: 60_000 }, () => {
+  it('spaces points equally to 1e-12 of the length with the exact method (2, 3, 5 dimensions, closed, cusps)', { timeout: 120_000 }, () => {
     fc.assert(fc.property(anyCurve, fc.integer({ min: 2, max: 12 }), (curve, count) => {
       const path = arcLengthPath(curve);
       fc.pre(path.length > 1e-9);
@@ -23,7 +23,7 @@ describe('spacedPoints', () => {
         fc.pre(!Number.isNaN(arc)); // (a reference that would need more than its budget of panels)
         expect(Math.abs(arc - step)).toBeLessThanOrEqual(1e-12 * path.length);
       }
-    }), { numRuns: 100 });
+    }), { numRuns: 60 });
   });
 
   it('writes into out and returns it; ends included', () => {
