@@ -83,9 +83,10 @@ interface Index {
   /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
   readonly seen: Int32Array;
   query: number;
-  /** The search's stack (the tree is a few dozen levels deep at most: two entries a level). */
+  /** The search's stack (the tree is a few dozen levels deep at most: two entries a level), and state. */
   readonly stack: Int32Array;
   readonly bounds: Float64Array;
+  readonly st: Search;
 }
 
 interface Search {
@@ -100,8 +101,15 @@ interface Search {
   t: number;
   /** q's projection on the chord of the piece being opened: Newton's first guess. */
   u: number;
-  /** The quintic's power coefficients, for the piece being opened. */
+  /** The quintic's power coefficients and Bernstein coefficients, for the piece being opened. */
   f: Float64Array;
+  beta: number[];
+  /** Pieces to open: lower bound, piece, u, for each. */
+  open: number[];
+}
+
+function newSearch(dim: number): Search {
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [] };
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -125,7 +133,8 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   }
   let index = indexes.get(curve);
   if (!index) indexes.set(curve, (index = build(curve)));
-  const q = new Float64Array(dim);
+  // One search state per index, reused (a stand-in's curve runs your code, which might query again: a new one).
+  const st = index.cubic ? index.st : newSearch(dim), q = st.q;
   let reach = index.reach;
   for (let k = 0; k < dim; k++) {
     const v = (list[k] as number) * index.inv;
@@ -133,7 +142,9 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
     // So far from a curve this small that all of it ties: clamped so that squares stay finite.
     q[k] = Math.min(2 ** 500, Math.max(-(2 ** 500), v));
   }
-  const st: Search = { q, tie: 16 * Number.EPSILON * reach, least: Infinity, bound: Infinity, d: Infinity, segment: -1, t: 0, u: 0, f: new Float64Array(6) };
+  st.tie = 16 * Number.EPSILON * reach;
+  st.least = st.bound = st.d = Infinity;
+  st.segment = -1;
   search(index, st);
   const { segment, t } = st;
   // Only a custom curve whose points are not finite numbers leaves no candidate.
@@ -272,7 +283,7 @@ function build(curve: Curve): Index {
     curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg, t0, t1, coef, box, cap,
     nodeBox: Float64Array.from(nodeBox), axis: Int32Array.from(axis), split: Float64Array.from(split),
     a: Int32Array.from(a), b: Int32Array.from(b), refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
-    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4),
+    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim),
   };
 }
 
@@ -339,6 +350,13 @@ function capsule(coef: Float64Array, c: number, dim: number, out: Float64Array, 
 
 /** Squared distance from q to box i (min corner then max corner) of `boxes`. */
 function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Array): number {
+  if (dim === 2) {
+    // (the common case, unrolled: this runs for every box the search looks at)
+    const o = 4 * i, x = q[0]!, y = q[1]!;
+    const ex = x < boxes[o]! ? boxes[o]! - x : x > boxes[o + 2]! ? x - boxes[o + 2]! : 0;
+    const ey = y < boxes[o + 1]! ? boxes[o + 1]! - y : y > boxes[o + 3]! ? y - boxes[o + 3]! : 0;
+    return ex * ex + ey * ey;
+  }
   let sum = 0;
   for (let k = 0; k < dim; k++) {
     const v = q[k]!, lo = boxes[i * 2 * dim + k]!, hi = boxes[i * 2 * dim + dim + k]!;
@@ -356,7 +374,8 @@ function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Arra
 function search(index: Index, st: Search): void {
   const { dim, box, nodeBox, refs, seen } = index, q = st.q;
   const query = ++index.query;
-  const open: number[] = []; // lower bound, piece, u, for each piece to open
+  const open = st.open;
+  open.length = 0;
   // (the tree is at most a few dozen levels deep: two entries a level)
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
@@ -478,12 +497,19 @@ function interior(index: Index, st: Search, p: number): void {
     f4 += 5 * C * D;
     f5 += 3 * D * D;
   }
-  st.f.set([f0, f1, f2, f3, f4, f5]);
-  candidate(index, st, p, 0, false);
-  candidate(index, st, p, 1, false);
+  const f = st.f, b = st.beta;
+  f[0] = f0; f[1] = f1; f[2] = f2; f[3] = f3; f[4] = f4; f[5] = f5;
+  // An end is a minimum on the piece only if the distance does not fall going inwards: f(0) ≥ 0, f(1) ≤ 0.
+  if (f0 >= 0) candidate(index, st, p, 0, false);
+  if (f0 + f1 + f2 + f3 + f4 + f5 <= 0) candidate(index, st, p, 1, false);
   // Bernstein coefficients of f on [0, 1]: β_i = Σ_{j ≤ i} C(i, j) / C(5, j) · f_j.
-  isolate(index, st, p, [f0, f0 + f1 / 5, f0 + (2 * f1) / 5 + f2 / 10, f0 + (3 * f1) / 5 + (3 * f2) / 10 + f3 / 10,
-    f0 + (4 * f1) / 5 + (6 * f2) / 10 + (4 * f3) / 10 + f4 / 5, f0 + f1 + f2 + f3 + f4 + f5], 0, 1, 0);
+  b[0] = f0;
+  b[1] = f0 + f1 / 5;
+  b[2] = f0 + (2 * f1) / 5 + f2 / 10;
+  b[3] = f0 + (3 * f1) / 5 + (3 * f2) / 10 + f3 / 10;
+  b[4] = f0 + (4 * f1) / 5 + (6 * f2) / 10 + (4 * f3) / 10 + f4 / 5;
+  b[5] = f0 + f1 + f2 + f3 + f4 + f5;
+  isolate(index, st, p, b, 0, 1, 0);
 }
 
 /** f(x) (or f′(x)) from its power coefficients. */
@@ -530,12 +556,11 @@ function isolate(index: Index, st: Search, p: number, b: number[], lo: number, h
  * or on the wrong side by rounding: the crossing is first bracketed between 32 samples.
  */
 function root(f: Float64Array, lo: number, hi: number, guess: number): number {
-  const value = (x: number) => horner(f, x, false);
-  let flo = value(lo), fhi = value(hi);
+  let flo = horner(f, lo, false), fhi = horner(f, hi, false);
   if (!(flo < 0 && fhi > 0)) {
     let x = lo, fx = flo, found = false;
     for (let i = 1; i <= 32 && !found; i++) {
-      const y = lo + ((hi - lo) * i) / 32, fy = value(y);
+      const y = lo + ((hi - lo) * i) / 32, fy = horner(f, y, false);
       if (fx < 0 && fy > 0) [lo, hi, flo, fhi, found] = [x, y, fx, fy, true];
       [x, fx] = [y, fy];
     }
@@ -543,7 +568,7 @@ function root(f: Float64Array, lo: number, hi: number, guess: number): number {
   }
   let x = guess > lo && guess < hi ? guess : lo - (flo * (hi - lo)) / (fhi - flo);
   for (let i = 0; i < 100; i++) {
-    const fx = value(x);
+    const fx = horner(f, x, false);
     if (fx === 0) return x;
     if (fx < 0) lo = x; else hi = x;
     let next = x - fx / horner(f, x, true);
