@@ -104,12 +104,13 @@ interface Search {
   /** The quintic's power coefficients and Bernstein coefficients, for the piece being opened. */
   f: Float64Array;
   beta: number[];
-  /** Pieces to open: lower bound, piece, u, for each. */
+  /** Pieces to open: lower bound, piece, u, for each; and a leaf's pieces by box distance. */
   open: number[];
+  near: number[];
 }
 
 function newSearch(dim: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [] };
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: [] };
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -387,12 +388,23 @@ function search(index: Index, st: Search): void {
     if (bounds[top]! > st.bound) continue;
     const d = index.axis[node]!, l = index.a[node]!, r = index.b[node]!;
     if (d < 0) {
+      // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
+      const near = st.near;
+      near.length = 0;
       for (let j = l; j < r; j++) {
         const p = refs[j]!;
         if (seen[p] === query) continue;
         seen[p] = query;
-        if (boxDistance(box, p, dim, q) > st.bound) continue;
-        const lb = capsuleDistance(index, st, p);
+        const lb = boxDistance(box, p, dim, q);
+        if (lb > st.bound) continue;
+        let i = near.length;
+        near.push(lb, p);
+        for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
+        near[i] = lb;
+        near[i + 1] = p;
+      }
+      for (let i = 0; i < near.length && near[i]! <= st.bound; i += 2) {
+        const p = near[i + 1]!, lb = capsuleDistance(index, st, p);
         if (lb <= st.bound) open.push(lb, p, st.u);
       }
       continue;
