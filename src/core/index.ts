@@ -10,6 +10,7 @@ export { hermite, type HermiteOptions } from './curves/hermite.js';
 export { bezier, type BezierOptions } from './curves/bezier.js';
 export { polyline, type PolylineOptions } from './curves/polyline.js';
 export { graph, type GraphCurve, type GraphOptions } from './curves/graph.js';
+export { svgPath, svgPaths } from './curves/svgPath.js';
 export { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
 export type { CubicCurve } from './curves/cubicCurve.js';
 
@@ -17,6 +18,10 @@ export { buildSampleTable, rebuildSegments, sampleTableFromRows, tableRow, type 
 export { locate, pointAtLerp, paramAt, pointAtSpline, type Location } from './arclength/lookup.js';
 export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthPathOptions, type Method } from './arclength/path.js';
 export { arcLengthBetween } from './arclength/measure.js';
+export { closestPoint, type ClosestPoint } from './geometry/closestPoint.js';
+export { frames, type Frame, type FramesOptions } from './geometry/frames.js';
+export { bounds, type Bounds } from './geometry/bounds.js';
+export { spacedPoints } from './geometry/spacedPoints.js';
 
 export { uniform, type UniformProfile } from './profiles/uniform.js';
 export { parabolicEase, type ParabolicEase } from './profiles/parabolicEase.js';

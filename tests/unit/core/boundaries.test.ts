@@ -24,8 +24,7 @@ describe('curve.point and curve.derivative take t as a number (defect 5)', () =>
         expect(() => curve.point(0, t as number), String(t)).toThrow(TypeError);
         expect(() => curve.point(0, t as number), String(t)).toThrow(/point: t must be a number/);
         expect(() => curve.derivative(0, t as number), String(t)).toThrow(TypeError);
-        // graph() names its point for both (src/core/curves/graph.ts passes 'point' to segmentParam).
-        expect(() => curve.derivative(0, t as number), String(t)).toThrow(name === 'graph' ? /graph\.point: t must be a number/ : /derivative: t must be a number/);
+        expect(() => curve.derivative(0, t as number), String(t)).toThrow(/derivative: t must be a number/);
       }
       // A number is still clamped, NaN is still a RangeError, and a wrong kind of segment is a TypeError.
       expect(curve.point(0, -1)).toEqual(curve.point(0, 0));
