@@ -75,8 +75,9 @@ describe('curvatureAt', () => {
   });
 
   it('scales as 1/σ for curves scaled by σ from 1e-150 to 1e150', { timeout: 60_000 }, () => {
-    // (|coordinates| ≤ 1/2, so that the tangents, differences of two, stay within ±1e150 once scaled)
-    fc.assert(fc.property(keyframes(2, 3, 6).map((k) => k.map((p) => p.map((v) => v / 200))), fc.integer({ min: -150, max: 150 }), fc.double({ min: 0, max: 1, noNaN: true }), (keys, e, s) => {
+    // (|coordinates| ≤ 0.4, so that the tangents, differences of two, stay within ±1e150 once scaled: at ≤ 1/2
+    // a difference such as −0.5e150 − 0.5e150 rounds to −1.0000000000000002e150, which hermite rightly refuses)
+    fc.assert(fc.property(keyframes(2, 3, 6).map((k) => k.map((p) => p.map((v) => v / 250))), fc.integer({ min: -150, max: 150 }), fc.double({ min: 0, max: 1, noNaN: true }), (keys, e, s) => {
       const sigma = 10 ** e;
       const tangents = (k: number[][]) => k.map((p, i) => [k[(i + 1) % k.length]![1]! - p[1]!, p[0]! - k[(i + 1) % k.length]![0]!]);
       const unit = arcLengthPath(hermite(keys, tangents(keys)));

@@ -3,12 +3,31 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { arcLengthPath, bezier, catmullRom, frames, hermite, polyline, type Curve, type MutablePoint } from 'arcpace';
 import { referenceNormals } from '../../rmfReference.js';
-import { curvesOf, cuspCurve, keyframes, pointOf } from '../../geometryArbitraries.js';
+import { curvesOf, cuspCurve, keyframes } from '../../geometryArbitraries.js';
 
 const dot = (a: number[], b: number[]) => a.reduce((s, v, k) => s + v * b[k]!, 0);
 const cross = (a: number[], b: number[]) => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
 /** The angle between two unit vectors, without acos's loss of digits near 0. */
 const angle = (a: number[], b: number[]) => Math.atan2(Math.hypot(...cross(a, b)), dot(a, b));
+
+/**
+ * Keyframes the reference's uniform steps can resolve, by construction: a walk of 3 to 6 points whose steps
+ * are 1 to 3 long and whose direction turns by at most 44° at each (an offset of at most 0.08·5·√3 ≈ 0.69 added to a unit vector). Random points (pointOf) make curves
+ * with tight loops that the preconditions below reject 99 % of the time, so that a run could end on fast-check's
+ * "too many pre-condition failures" (seed -1414721256 did).
+ */
+const gentleWalk = fc.array(fc.tuple(fc.integer({ min: 10, max: 30 }), fc.array(fc.integer({ min: -5, max: 5 }), { minLength: 3, maxLength: 3 })), { minLength: 2, maxLength: 5 })
+  .map((steps) => {
+    const keys = [[0, 0, 0]];
+    let dir = [1, 0, 0];
+    for (const [length, turn] of steps) {
+      const d = dir.map((v, k) => v + 0.08 * turn[k]!), len = Math.hypot(...d);
+      dir = d.map((v) => v / len);
+      const last = keys[keys.length - 1]!;
+      keys.push(last.map((v, k) => v + (length / 10) * dir[k]!));
+    }
+    return keys;
+  });
 
 describe('frames', () => {
   it('are orthonormal and right-handed, with the path’s points and tangents (3-D, closed, cusps, coincident keyframes)', { timeout: 60_000 }, () => {
@@ -32,7 +51,7 @@ describe('frames', () => {
   });
 
   it('agree with a rotation-method reference, to within that reference’s own error, whatever the count', { timeout: 120_000 }, () => {
-    fc.assert(fc.property(fc.array(pointOf(3), { minLength: 3, maxLength: 6 }), fc.constantFrom(0, 0.5, 1), fc.constantFrom(5, 17, 65), (keys, alpha, count) => {
+    fc.assert(fc.property(gentleWalk, fc.constantFrom(0, 0.5, 1), fc.constantFrom(5, 17, 65), (keys, alpha, count) => {
       // Features the reference's uniform steps can resolve: keyframes apart (no segment too small for its
       // samples to see, where the frame may turn by anything), and a tangent that turns by under 0.3 rad per 1/400.
       const gaps = keys.slice(1).map((p, i) => Math.hypot(...p.map((v, k) => v - keys[i]![k]!)));
