@@ -46,7 +46,7 @@ function exactPointsOf(curve: Curve, avoid: number): Float64Array {
   const exact = exactPath(curve, avoid);
   let byTable = exactPoints.get(curve);
   if (!byTable) exactPoints.set(curve, (byTable = new Map()));
-  let pts = byTable.get(exact.table.samplesPerSegment);
+  let pts = byTable.get(exact.samplesPerSegment);
   if (!pts) {
     pts = new Float64Array(2 * LENS_SAMPLES);
     const p = [0, 0];
@@ -54,7 +54,7 @@ function exactPointsOf(curve: Curve, avoid: number): Float64Array {
       exact.pointAt(sSet[i]!, p);
       pts[2 * i] = p[0]!; pts[2 * i + 1] = p[1]!;
     }
-    byTable.set(exact.table.samplesPerSegment, pts);
+    byTable.set(exact.samplesPerSegment, pts);
   }
   return pts;
 }
@@ -72,7 +72,7 @@ function errorsOf(path: ArcLengthPath, exact: Float64Array): Float64Array {
 
 export function maxErrorOf(path: ArcLengthPath): number {
   let m = 0;
-  for (const e of errorsOf(path, exactPointsOf(path.curve, path.table.samplesPerSegment))) m = Math.max(m, e);
+  for (const e of errorsOf(path, exactPointsOf(path.curve, path.samplesPerSegment))) m = Math.max(m, e);
   return m;
 }
 
