@@ -144,6 +144,6 @@ function drawLegend(ctx: CanvasRenderingContext2D, x: number, y: number, width: 
   if (vm.legend.speed) item(bar(COLORS.wspd), 'speed-controlled Watson (○ every 1/24)');
   ctx.fillStyle = COLORS.muted;
   ctx.font = '20px system-ui, sans-serif';
-  const about = `${vm.doc.title} · ${vm.controls.stats}`;
+  const about = `${vm.bar.title} · ${vm.controls.stats}`;
   ctx.fillText(about, Math.max(cx, x + width - ctx.measureText(about).width - 24), mid);
 }

@@ -173,6 +173,13 @@ test('step 7: both Watsons; the speed-controlled one keeps length / duration', a
   await expect(val(page, 'controlled-speed')).toHaveText(f4(arcLengthPath(lectureCurve).length / 6));
   await expect(page.getByLabel('Segment-wise Watson')).toBeVisible();
   await expect(page.getByLabel('Speed-controlled Watson')).toBeVisible();
+  // The lecture's own setting is one click away, and the step says why its Watson wobbles.
+  await page.getByRole('button', { name: 'Method 2 (the lecture\'s)' }).click();
+  await expect(page.getByRole('button', { name: 'Method 2 (the lecture\'s)' })).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(async () => Number(await val(page, 'controlled-ripple-pct').textContent())).toBeGreaterThan(10);
+  await expect(page.locator('#lesson-text')).toContainText('Watson wobbles');
+  await page.getByRole('button', { name: 'Exact method' }).click();
+  await expect(val(page, 'controlled-speed')).toHaveText(f4(arcLengthPath(lectureCurve).length / 6));
 });
 
 test('step 8: uniform, then parabolic ease with draggable t1 and t2 and live vMax, v(t), s(t)', async ({ page }) => {

@@ -5,6 +5,7 @@
  * motion as @keyframes of translate positions (path.pointAt at the profile's s for each time step).
  */
 import type { Derived } from './derive.js';
+import { editedPreset } from '../model/presets.js';
 
 const n = (v: number, digits = 5) => {
   const r = Number(v.toFixed(digits));
@@ -112,11 +113,12 @@ export function tableCsv(table: Derived['table']): string {
 const METHOD_NAMES = { lerp: 'method-1-lerp', spline: 'method-2-spline', exact: 'exact' } as const;
 
 /**
- * A file name that says what the document is now: its title, curve type, method and samples per segment,
+ * A file name that says what the document is now: its title ("edited" after it, once a preset's keyframes or
+ * curve have changed), curve type, method and samples per segment,
  * e.g. arcpace-lecture-example-catmullrom-method-2-spline-4-per-segment.png.
  */
 export function fileName(doc: Derived['doc'], ext: string): string {
   const slug = (s: string) => s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
-  const parts = [slug(doc.title) || 'document', slug(doc.curve.type), METHOD_NAMES[doc.method], `${doc.samplesPerSegment}-per-segment`];
+  const parts = [slug(doc.title) || 'document', ...(editedPreset(doc) ? ['edited'] : []), slug(doc.curve.type), METHOD_NAMES[doc.method], `${doc.samplesPerSegment}-per-segment`];
   return `arcpace-${parts.join('-')}.${ext}`;
 }

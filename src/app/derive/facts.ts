@@ -106,8 +106,9 @@ const bends = new WeakMap<object, Bend>();
 
 /**
  * The tightest bend: the largest curvature κ along the path, found by a scan of 2000 equal steps of s and of
- * both sides of every keyframe, and a golden-section search around the largest. A corner or cusp (κ
- * infinite) is reported as such.
+ * both sides of every keyframe, and a golden-section search around the largest. A corner (a polyline's
+ * keyframe) is not a bend here: the curvature on either side of it is 0. The slow-in-bends plan knows its
+ * corners (limitAt is 0 there), and step 10 asks it.
  */
 export function tightestBend(d: Derived): Bend {
   const known = bends.get(d.path);

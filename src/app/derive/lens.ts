@@ -70,9 +70,15 @@ function errorsOf(path: ArcLengthPath, exact: Float64Array): Float64Array {
   return out;
 }
 
+const maxErrors = new WeakMap<ArcLengthPath, number>();
+
+/** The largest distance between `path`'s points and the exact ones over the lens's s values (kept per path). */
 export function maxErrorOf(path: ArcLengthPath): number {
+  const known = maxErrors.get(path);
+  if (known !== undefined) return known;
   let m = 0;
   for (const e of errorsOf(path, exactPointsOf(path.curve, path.samplesPerSegment))) m = Math.max(m, e);
+  maxErrors.set(path, m);
   return m;
 }
 

@@ -4,13 +4,13 @@
  */
 import { locate, paramAt, pointAtLerp, type SampleTable } from 'arcpace';
 import { keyLetter, maxSamplesPerSegment, timedByCurve, type Doc } from '../model/doc.js';
-import { presetOf } from '../model/presets.js';
+import { editedPreset, presetOf } from '../model/presets.js';
 import type { AppState, Message } from '../model/session.js';
 import type { LessonView } from './lessonView.js';
 import type { Derived } from './derive.js';
 import { count, fmt, fmtPoint, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
-import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
+import { lens, maxErrorOf, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { controlledFacts, segmentWiseFacts } from './facts.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
@@ -87,7 +87,7 @@ export interface ProfileHandleSpec { name: string; t: number; s: number; cls: st
 export interface ViewModel {
   doc: Doc;
   derived: Derived;
-  bar: { preset: string; lessonLabel: string; lessonPressed: boolean; canUndo: boolean; canRedo: boolean };
+  bar: { preset: string; title: string; lessonLabel: string; lessonPressed: boolean; canUndo: boolean; canRedo: boolean };
   message: Message | null;
   saveError: string | null;
   lesson: LessonView | null;
@@ -223,7 +223,9 @@ export function speedCaption(d: Derived): { segmentWise: string; controlled: str
   const seg = `from ${fmt(f.min, 2)} to ${fmt(f.max, 2)} units/s${f.jumps ? ', jumping at the keyframes' : ': no jump at the keyframes, but every segment takes the same time, long or short'}.`;
   let spd: string;
   const profile = d.doc.profile.kind;
-  if (c.ripple < 1e-6) spd = `a steady ${fmt(c.mean, 3)} units/s (${METHOD_LABEL[d.path.method]}).`;
+  if (c.ripple < 1e-6 && d.path.method === 'lerp') {
+    spd = `a steady ${fmt(c.mean, 3)} units/s, but along the chords between samples (Method 1), not the curve: up to ${fmt(maxErrorOf(d.path), 3)} from where the exact method puts him.`;
+  } else if (c.ripple < 1e-6) spd = `a steady ${fmt(c.mean, 3)} units/s (${METHOD_LABEL[d.path.method]}).`;
   else if (profile === 'uniform') {
     const why = d.path.method === 'spline'
       ? `Method 2 lerps t′ between the table's rows, so his speed changes from row to row; more samples per segment, or the exact method, make it steady`
@@ -291,6 +293,8 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     derived: d,
     bar: {
       preset: presetOf(doc) ?? '',
+      /** The document's title, marked once a preset's curve has been edited (the PNG's legend says it). */
+      title: editedPreset(doc) ? `${doc.title} (edited)` : doc.title,
       lessonLabel: state.lesson ? 'Leave lesson' : 'Lesson',
       lessonPressed: !!state.lesson,
       canUndo: state.past.length > 0,

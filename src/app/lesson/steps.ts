@@ -10,6 +10,7 @@ import {
 import type { Derived } from '../derive/derive.js';
 import { controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
 import { fmt, fmtPoint, sci } from '../derive/format.js';
+import { maxErrorOf } from '../derive/lens.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
 import { K, type Block, type Part } from '../derive/text.js';
@@ -187,6 +188,27 @@ export function printedRule(): Block {
 
 // ---------------------------------------------------------------------------------------------------------
 // The steps.
+
+/**
+ * Step 10's sentence on where the curve is slowest, by whichever limit binds there: a corner of the curve (the
+ * plan must stop: its limit is 0), the tightest bend's √(a_lat / κ), or the top speed when even that bend
+ * allows more.
+ */
+function bendSentence(d: Derived, bend: { kappa: number; s: number }, bendLimit: number): Block {
+  const p = d.doc.profile;
+  const plan = d.plan!;
+  const L = d.path.length;
+  // Corners are at keyframes (a polyline's, or where a curve doubles back): the plan's limit there is 0.
+  const corner = d.segmentStarts.find((s) => plan.limitAt(Math.min(L, s * L)) === 0);
+  if (corner !== undefined) {
+    return { p: ['This curve has a corner at s = ', K('corner-s', fmt(corner, 3)), ': no speed can take it, so the plan stops there (its limit is ', K('limit-at-bend', '0'), ' units/s).'] };
+  }
+  if (!(bend.kappa > 0)) return { p: ['This curve does not bend, so the top speed ', K('limit-at-bend', fmt(p.speed, 4)), ' units/s is its only limit.'] };
+  const where = ['The tightest bend of this curve has κ = ', K('kappa-max', fmt(bend.kappa, 4)), ' (radius ', fmt(1 / bend.kappa, 4), ') at s = ', fmt(bend.s, 3), ': there √(a_lat / κ) = √(', fmt(p.maxLateral, 3), ' / ', fmt(bend.kappa, 4), ') = '];
+  return bendLimit < p.speed
+    ? { p: [...where, K('limit-at-bend', fmt(bendLimit, 4)), ' units/s, under the top speed ', fmt(p.speed, 3), ': the bend sets the limit.'] }
+    : { p: [...where, K('bend-allows', fmt(bendLimit, 4)), ' units/s, more than the top speed ', K('limit-at-bend', fmt(p.speed, 3)), ': even there the top speed is the limit, and Watson slows only to start and stop.'] };
+}
 
 export const STEPS: readonly LessonStep[] = [
   {
@@ -374,14 +396,31 @@ export const STEPS: readonly LessonStep[] = [
     show: 'playback',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, lookup: false },
+    controls: (d) => [{
+      kind: 'buttons',
+      label: 'Look up s by',
+      buttons: [
+        { label: 'Exact method', action: { type: 'method', value: 'exact' }, pressed: d.doc.method === 'exact' },
+        { label: 'Method 2 (the lecture\'s)', action: { type: 'method', value: 'spline' }, pressed: d.doc.method === 'spline' },
+        { label: 'Method 1', action: { type: 'method', value: 'lerp' }, pressed: d.doc.method === 'lerp' },
+      ],
+    }],
     text(d) {
       const { min: lo, max: hi } = segmentWiseFacts(d);
       const c = controlledFacts(d);
       const v = c.mean;
+      const method = d.doc.method;
+      const n = d.doc.samplesPerSegment;
+      const controlled: Block = method === 'spline'
+        ? { p: ['Speed-controlled, by Method 2 on the table of ', String(n), ' samples per segment: from ', K('controlled-min', fmt(c.min, 2)), ' to ', K('controlled-max', fmt(c.max, 2)), ' units/s, a ', K('controlled-ripple-pct', fmt(100 * c.ripple, 1)), ' % wobble. Method 2 finds t′ by a straight line between two rows, but inside a row arc length does not grow in a straight line with t: equal times give unequal distances, and Watson wobbles. The exact method solves for t instead. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
+        : method === 'lerp'
+          ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(maxErrorOf(d.path), 4)), ' from where the exact method puts him. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
+          : { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] };
+      const flat = method === 'spline' ? 'one that wobbles from row to row (speed-controlled, Method 2)' : 'one flat line (speed-controlled)';
       return [
         { p: ['Both Watsons cover the whole curve in ', fmt(d.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
-        { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] },
-        { note: ['Press Play and watch the two ghost trails: the green circles are evenly spaced, the orange squares are not. The speed plot shows one flat line (speed-controlled) and one that ', segmentWiseFacts(d).jumps ? 'jumps at the keyframes' : 'rises and falls within each segment, with no jump at the keyframes', ' (segment-wise).'] },
+        controlled,
+        { note: ['Press Play and watch the two ghost trails: the green circles are ', method === 'spline' ? 'nearly' : '', method === 'spline' ? ' evenly spaced' : 'evenly spaced', ', the orange squares are not. The speed plot shows ', flat, ' and one that ', segmentWiseFacts(d).jumps ? 'jumps at the keyframes' : 'rises and falls within each segment, with no jump at the keyframes', ' (segment-wise).'] },
       ];
     },
   },
@@ -475,7 +514,7 @@ export const STEPS: readonly LessonStep[] = [
     text(d) {
       const p = d.doc.profile;
       const bend = tightestBend(d);
-      const limit = Math.min(p.speed, Math.sqrt(p.maxLateral / bend.kappa));
+      const bendLimit = Math.sqrt(p.maxLateral / bend.kappa);
       const atTop = d.path.length / p.speed;
       const blocks: Block[] = [
         { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
@@ -491,7 +530,7 @@ export const STEPS: readonly LessonStep[] = [
       if (!d.plan) return [...blocks, { note: [d.profileError ?? 'This profile needs the exact method.'] }];
       return [
         ...blocks,
-        { p: ['The tightest bend of this curve has κ = ', K('kappa-max', fmt(bend.kappa, 4)), ' (radius ', fmt(1 / bend.kappa, 4), ') at s = ', fmt(bend.s, 3), ': there √(a_lat / κ) = √(', fmt(p.maxLateral, 3), ' / ', fmt(bend.kappa, 4), ') = ', K('limit-at-bend', fmt(limit, 4)), ' units/s, under the top speed ', fmt(p.speed, 3), '.'] },
+        bendSentence(d, bend, bendLimit),
         { p: ['Planned so, from rest to rest, the curve takes ', K('plan-duration', fmt(d.duration, 3)), ' s; at the top speed all the way it would take ', K('constant-duration', fmt(atTop, 3)), ' s.'] },
         { note: ['The curve is coloured by its speed limit (dark: slow). In the speed plot the dashed line is the limit where Watson is: his speed stays under it, so he brakes before the bend and speeds up after it. Move the slider to change a_lat.'] },
       ];

@@ -113,7 +113,30 @@ export const PRESETS: Readonly<Record<PresetName, Preset>> = {
   },
 };
 
-/** The preset a document still is (its keyframes and title unchanged), for the Preset list to show. */
-export function presetOf(doc: Pick<Doc, 'title'>): PresetName | null {
-  return PRESET_NAMES.find((name) => PRESETS[name].label === doc.title) ?? null;
+/**
+ * What makes a document the curve a preset loaded: its title, keyframes, tangents, curve and table settings.
+ * (The view, playback, profile and lookup may change: the curve on screen is still the preset's.)
+ */
+const curveKey = (d: Doc) => JSON.stringify([d.title, d.keyframes, d.tangents, d.curve, d.samplesPerSegment, d.segmentEnds, d.method]);
+const presetKeys = new Map<PresetName, string>();
+const presetCache = new WeakMap<Doc, PresetName | null>();
+
+/** The preset a document still is (its curve and table as loaded), for the Preset list to show. */
+export function presetOf(doc: Doc): PresetName | null {
+  let found = presetCache.get(doc);
+  if (found !== undefined) return found;
+  found = null;
+  for (const name of PRESET_NAMES) {
+    if (PRESETS[name].label !== doc.title) continue;
+    let key = presetKeys.get(name);
+    if (key === undefined) presetKeys.set(name, (key = curveKey(PRESETS[name].make())));
+    if (key === curveKey(doc)) found = name;
+  }
+  presetCache.set(doc, found);
+  return found;
+}
+
+/** A document that still has a preset's title but whose curve or table has since been edited. */
+export function editedPreset(doc: Doc): boolean {
+  return presetOf(doc) === null && PRESET_NAMES.some((name) => PRESETS[name].label === doc.title);
 }

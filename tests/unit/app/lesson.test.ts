@@ -150,6 +150,37 @@ describe('step 7 and the speed plot\'s caption', () => {
     expect(controlledFacts(d).ripple).toBeLessThan(1e-9);
   });
 
+  it('step 7 with the lecture\'s Method 2 on 4 samples per segment: the wobble, measured, and why', () => {
+    const { d, blocks } = stepState(7, (doc) => { doc.method = 'spline'; });
+    const c = controlledFacts(d);
+    expect(d.path.method).toBe('spline');
+    expect(c.ripple).toBeGreaterThan(0.1);
+    expect(num(blocks, 'controlled-min')).toBeCloseTo(c.min, 2);
+    expect(num(blocks, 'controlled-max')).toBeCloseTo(c.max, 2);
+    expect(num(blocks, 'controlled-ripple-pct')).toBeCloseTo(100 * c.ripple, 1);
+    expect(text(blocks)).toMatch(/Method 2 finds t′ by a straight line between two rows/);
+    expect(text(blocks)).toMatch(/one that wobbles from row to row/);
+    expect(text(blocks)).not.toMatch(/one flat line/);
+    // The buttons say which method is on, and switch it.
+    const buttons = STEPS[6]!.controls!(d, { time: 0, rows: 1 })[0]!;
+    expect(buttons.kind === 'buttons' && buttons.buttons.map((b) => [b.label, !!b.pressed])).toEqual([['Exact method', false], ['Method 2 (the lecture\'s)', true], ['Method 1', false]]);
+  });
+
+  it('step 7 with Method 1: steady along the chords, and how far from the exact position', () => {
+    const { d, blocks } = stepState(7, (doc) => { doc.method = 'lerp'; });
+    expect(Number(value(blocks, 'controlled-ripple'))).toBeLessThan(1e-6);
+    const exact = arcLengthPath(catmullRom(LECTURE));
+    let worst = 0;
+    for (let i = 0; i <= 4000; i++) {
+      const s = i / 4000, a = d.path.pointAt(s), b = exact.pointAt(s);
+      worst = Math.max(worst, Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!));
+    }
+    // The lens's 2000 s values miss a little of the worst case between them, never more than that.
+    expect(num(blocks, 'lerp-error')).toBeGreaterThan(0.9 * worst);
+    expect(num(blocks, 'lerp-error')).toBeLessThanOrEqual(worst + 1e-4);
+    expect(text(blocks)).toMatch(/along the chords between samples, not the curve/);
+  });
+
   it('the caption calls the exact method\'s Watson steady, and says why Method 2 at 4 samples per segment wobbles', () => {
     const exact = createDerive()(withFittedView(PRESETS.lectureExact.make()));
     expect(speedCaption(exact).controlled).toMatch(/^a steady 0\.786 units\/s \(the exact method\)\.$/);
@@ -158,6 +189,8 @@ describe('step 7 and the speed plot\'s caption', () => {
     const c = controlledFacts(lecture);
     expect(c.ripple).toBeGreaterThan(0.1);
     expect(speedCaption(lecture).controlled).toBe(`from ${c.min.toFixed(2)} to ${c.max.toFixed(2)} units/s under the uniform profile, a ${(100 * c.ripple).toFixed(1)} % wobble: Method 2 lerps t′ between the table's rows, so his speed changes from row to row; more samples per segment, or the exact method, make it steady.`);
+    const lerp = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), method: 'lerp' }));
+    expect(speedCaption(lerp).controlled).toMatch(/^a steady 0\.7\d\d units\/s, but along the chords between samples \(Method 1\), not the curve: up to 0\.0\d\d from where the exact method puts him\.$/);
     const poly = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), curve: { ...PRESETS.lectureExact.make().curve, type: 'polyline' } }));
     expect(speedCaption(poly).segmentWise).toMatch(/jumping at the keyframes/);
   });
@@ -189,6 +222,25 @@ describe('step 10: speed limits from curvature', () => {
     expect(num(blocks, 'plan-duration')).toBeCloseTo(d.plan!.duration, 3);
     expect(num(blocks, 'constant-duration')).toBeCloseTo(path.length / d.doc.profile.speed, 3);
     expect(d.duration).toBe(d.plan!.duration);
+  });
+
+  it('says which limit binds: the bend, the top speed when the bend allows more, or a corner', () => {
+    const bent = stepState(10);
+    expect(text(bent.blocks)).toMatch(/the bend sets the limit/);
+    // a_lat = 10: √(10 / 2.2656) ≈ 2.10 > 1.2, so the top speed binds everywhere.
+    const fast = stepState(10, (doc) => { doc.profile = { ...doc.profile, maxLateral: 10 }; });
+    const k = num(fast.blocks, 'kappa-max');
+    expect(num(fast.blocks, 'bend-allows')).toBeCloseTo(Math.sqrt(10 / k), 4);
+    expect(num(fast.blocks, 'bend-allows')).toBeGreaterThan(fast.d.doc.profile.speed);
+    expect(num(fast.blocks, 'limit-at-bend')).toBe(fast.d.doc.profile.speed);
+    expect(text(fast.blocks)).toMatch(/even there the top speed is the limit/);
+    expect(text(fast.blocks)).not.toMatch(/under the top speed/);
+    // A polyline turns at its keyframes with no radius at all: the plan stops there.
+    const poly = stepState(10, (doc) => { doc.curve = { ...doc.curve, type: 'polyline' }; });
+    expect(poly.d.plan!.limitAt(poly.d.path.segmentStarts[1]! * poly.d.path.length)).toBe(0);
+    expect(num(poly.blocks, 'corner-s')).toBeCloseTo(poly.d.path.segmentStarts[1]!, 3);
+    expect(num(poly.blocks, 'limit-at-bend')).toBe(0);
+    expect(() => num(poly.blocks, 'kappa-max')).toThrow();
   });
 
   it('says why there is no plan when the method is not exact, instead of numbers', () => {

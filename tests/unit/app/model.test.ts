@@ -10,7 +10,8 @@ import {
 import {
   compact, decodeFromUrl, encodeForUrl, expand, parseDocument, serialize, validateDocument,
 } from '../../../src/app/model/parse.js';
-import { PRESETS, PRESET_NAMES, presetOf } from '../../../src/app/model/presets.js';
+import { PRESETS, PRESET_NAMES, editedPreset, presetOf } from '../../../src/app/model/presets.js';
+import { fileName } from '../../../src/app/derive/exports.js';
 import { gridLines } from '../../../src/app/derive/frame.js';
 import { URL_DOC_LIMIT } from '../../../src/app/platform/address.js';
 
@@ -191,9 +192,21 @@ describe('the document\'s rules', () => {
     expect(sanitizeView({ xmin: 3, xmax: 3, ymin: 0, ymax: 1 }).xmax - 3).toBeCloseTo(5e-7, 12);
   });
 
-  it('knows which preset a document still is', () => {
+  it('knows which preset a document still is, until its curve or table is edited', () => {
     expect(presetOf(lecture())).toBe('lecture');
+    expect(editedPreset(lecture())).toBe(false);
     expect(presetOf({ ...lecture(), title: 'Mine' })).toBe(null);
+    expect(editedPreset({ ...lecture(), title: 'Mine' })).toBe(false);
+    // The view, the playback and the lookup are not the curve: the preset still shows.
+    expect(presetOf({ ...lecture(), duration: 9, lookup: 0.2, view: { xmin: 0, xmax: 9, ymin: 0, ymax: 3 } })).toBe('lecture');
+    expect(presetOf(PRESETS.lectureExact.make())).toBe('lectureExact');
+    // A keyframe moved, or another method: no longer the preset, and the name says "edited".
+    const moved = { ...lecture(), keyframes: lecture().keyframes.map((p, i) => (i === 2 ? [p[0]!, p[1]! + 0.1] : p)) as Doc['keyframes'] };
+    expect(presetOf(moved)).toBe(null);
+    expect(editedPreset(moved)).toBe(true);
+    expect(fileName(moved, 'png')).toBe('arcpace-lecture-example-edited-catmullrom-method-2-spline-4-per-segment.png');
+    expect(fileName(lecture(), 'png')).toBe('arcpace-lecture-example-catmullrom-method-2-spline-4-per-segment.png');
+    expect(presetOf({ ...lecture(), method: 'exact' })).toBe(null);
   });
 });
 
