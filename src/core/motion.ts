@@ -127,6 +127,7 @@ export function motion(options: MotionOptions): Motion {
   if (given.length > 1 && given.join() !== 'profile,duration') {
     throw new TypeError(`${fn}: options.${given.join(' and options.')} cannot go together: give a profile and a duration, a speed (the duration is length / speed), or a plan`);
   }
+  if (given.length === 0) throw new TypeError(`${fn}: options needs a profile and a duration, a speed (units per second), or a plan; it has none of them`);
   const profile = speed === undefined ? plan ?? (opts.profile as SpeedProfile | undefined) : undefined;
   if (speed === undefined && (!profile || typeof profile.distance !== 'function' || typeof profile.velocity !== 'function')) {
     typeError(fn, `options.${plan ? 'plan' : 'profile'} must have distance(time) and velocity(time)`, profile);

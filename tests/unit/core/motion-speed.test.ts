@@ -65,6 +65,8 @@ describe('motion({ path, speed }): constant speed in the curve units per second'
       ['a duration that overflows', () => motion({ path: arcLengthPath(polyline([[0, 0], [1e150, 0]])), speed: 1e-200 }), RangeError,
         /^motion: the duration length \/ speed must be a finite number, got Infinity$/],
       ['neither profile nor speed', () => motion({ path } as never), TypeError,
+        /^motion: options needs a profile and a duration, a speed \(units per second\), or a plan; it has none of them$/],
+      ['a duration without a profile', () => motion({ path, duration: 2 } as never), TypeError,
         /^motion: options\.profile must have distance\(time\) and velocity\(time\), got undefined$/],
       ['a loop word it does not know', () => motion({ path, speed: 1, loop: 'bounce' as never }), RangeError,
         /motion: options\.loop must be true, false, 'repeat' or 'pingpong', got "bounce"/],
