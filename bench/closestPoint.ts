@@ -11,7 +11,7 @@
  * Environment: BENCH_ROUNDS (default 7) rounds; BENCH_QUERIES (default 20 000) queries per round.
  */
 import os from 'node:os';
-import { arcLengthPath, catmullRom, closestPoint, type ArcLengthPath } from 'arcpace';
+import { arcLengthPath, catmullRom, closestPoint, type SampleTable } from 'arcpace';
 import { curveRandom, mulberry32 } from './curves.js';
 import { collect, consume, interleaved, median } from './timing.js';
 
@@ -25,9 +25,13 @@ const path = arcLengthPath(catmullRom(keyframes));
 const next = mulberry32(0xc105e);
 const queries = Array.from({ length: QUERIES }, () => [next() * 1200 - 100, next() * 1200 - 100]);
 
-/** The nearest row of the path's own table: O(rows) per query, the baseline. */
-function scanTable(p: ArcLengthPath, q: number[]): number {
-  const samples = p.table.samples, rows = p.table.rows, qx = q[0]!, qy = q[1]!;
+/**
+ * The nearest row of the path's own table: O(rows) per query, the baseline. `path.table` makes a new table
+ * at every read, so the table is read once, here, and the scan runs over its samples.
+ */
+const table = path.table;
+function scanTable(p: SampleTable, q: number[]): number {
+  const samples = p.samples, rows = p.rows, qx = q[0]!, qy = q[1]!;
   let best = Infinity, row = 0;
   for (let r = 0; r < rows; r++) {
     const dx = samples[2 * r]! - qx, dy = samples[2 * r + 1]! - qy;
@@ -48,7 +52,7 @@ const perQuery = (f: (q: number[]) => number, which: number) => () => {
   cpu[which]!.push((used.user + used.system) / queries.length); // µs per query
   return ((performance.now() - start) * 1000) / queries.length;
 };
-const tasks = [perQuery((q) => closestPoint(path, q).distance, 0), perQuery((q) => scanTable(path, q), 1)];
+const tasks = [perQuery((q) => closestPoint(path, q).distance, 0), perQuery((q) => scanTable(table, q), 1)];
 collect();
 for (const t of tasks) t(); // warm-up (and the index of `path` is built here)
 cpu[0]!.length = cpu[1]!.length = 0;
@@ -78,7 +82,7 @@ const tableBytes = t.segment.byteLength + t.t.byteLength + t.arcLength.byteLengt
 
 // How far the table scan lands from the true nearest distance (as a fraction of the length).
 let worstScan = 0;
-for (const q of queries.slice(0, 2000)) worstScan = Math.max(worstScan, scanTable(path, q) - closestPoint(path, q).distance);
+for (const q of queries.slice(0, 2000)) worstScan = Math.max(worstScan, scanTable(table, q) - closestPoint(path, q).distance);
 
 const spread = (v: number[]) => `${Math.min(...v).toFixed(2)} … ${Math.max(...v).toFixed(2)}`;
 const ratios = closest.map((c, i) => scan[i]! / c);
