@@ -73,12 +73,11 @@ interface Index {
   readonly coef: Float64Array;
   readonly box: Float64Array;
   readonly cap: Float64Array;
-  /** Per node: its region (2·dim), split axis (−1 for a leaf) and value, and children, or a leaf's refs[a, b). */
-  readonly nodeBox: Float64Array;
-  readonly axis: Int32Array;
-  readonly split: Float64Array;
-  readonly a: Int32Array;
-  readonly b: Int32Array;
+  /**
+   * Per node, in one run of 2·dim + 4 numbers (a node's numbers are read together): its region (2·dim), its
+   * split axis (−1 for a leaf) and value, and its children, or a leaf's refs[a, b).
+   */
+  readonly nodes: Float64Array;
   readonly refs: Int32Array;
   /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
   readonly seen: Int32Array;
@@ -104,13 +103,13 @@ interface Search {
   /** The quintic's power coefficients and Bernstein coefficients, for the piece being opened. */
   f: Float64Array;
   beta: number[];
-  /** Pieces to open: lower bound, piece, u, for each; and a leaf's pieces by box distance. */
+  /** Pieces to open: lower bound, piece, u, for each (it grows to the most a query needed, and stays); a leaf's pieces by box distance. */
   open: number[];
-  near: number[];
+  near: Float64Array;
 }
 
-function newSearch(dim: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: [] };
+function newSearch(dim: number, leaf: number): Search {
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(2 * leaf) };
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -135,7 +134,7 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   let index = indexes.get(curve);
   if (!index) indexes.set(curve, (index = build(curve)));
   // One search state per index, reused (a stand-in's curve runs your code, which might query again: a new one).
-  const st = index.cubic ? index.st : newSearch(dim), q = st.q;
+  const st = index.cubic ? index.st : newSearch(dim, index.st.near.length >> 1), q = st.q;
   let reach = index.reach;
   for (let k = 0; k < dim; k++) {
     const v = (list[k] as number) * index.inv;
@@ -223,7 +222,7 @@ function build(curve: Curve): Index {
     }
     return lo <= hi;
   };
-  const nodeBox: number[] = [], axis: number[] = [], split: number[] = [], a: number[] = [], b: number[] = [], refs: number[] = [];
+  const regions: Float64Array[] = [], axis: number[] = [], split: number[] = [], a: number[] = [], b: number[] = [], refs: number[] = [];
   const queue: [number, number[], Float64Array, number][] = [];
   let depth = 0;
   const add = (list: number[], region: Float64Array, level: number): number => {
@@ -239,13 +238,12 @@ function build(curve: Curve): Index {
       region[d] = Math.max(region[d]!, lo);
       region[dim + d] = Math.min(region[dim + d]!, hi);
     }
-    for (let j = 0; j < box2; j++) nodeBox.push(region[j]!);
-    axis.push(-1); split.push(0); a.push(0); b.push(0);
+    axis.push(-1); split.push(0); a.push(0); b.push(0); regions.push(region);
     queue.push([axis.length - 1, list, region, level]);
     return axis.length - 1;
   };
   add(Array.from({ length: n }, (_, i) => i), new Float64Array(box2).map((_, j) => (j < dim ? -Infinity : Infinity)), 0);
-  let listed = n;
+  let listed = n, widest = 0;
   for (let head = 0; head < queue.length; head++) {
     const [node, list, region, level] = queue[head]!;
     queue[head] = undefined as never;
@@ -275,16 +273,24 @@ function build(curve: Curve): Index {
       b[node] = add(above, upper, level + 1);
     }
     if (axis[node]! < 0) {
+      widest = Math.max(widest, list.length);
       a[node] = refs.length;
       for (let j = 0; j < list.length; j++) refs.push(list[j]!);
       b[node] = refs.length;
     }
   }
+  const S = box2 + 4, nodes = new Float64Array(axis.length * S);
+  for (let i = 0; i < axis.length; i++) {
+    nodes.set(regions[i]!, i * S);
+    nodes[i * S + box2] = axis[i]!;
+    nodes[i * S + box2 + 1] = split[i]!;
+    nodes[i * S + box2 + 2] = a[i]!;
+    nodes[i * S + box2 + 3] = b[i]!;
+  }
   return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg, t0, t1, coef, box, cap,
-    nodeBox: Float64Array.from(nodeBox), axis: Int32Array.from(axis), split: Float64Array.from(split),
-    a: Int32Array.from(a), b: Int32Array.from(b), refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
-    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim),
+    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg, t0, t1, coef, box, cap, nodes,
+    refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
+    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
 }
 
@@ -349,18 +355,18 @@ function capsule(coef: Float64Array, c: number, dim: number, out: Float64Array, 
 
 // ——— the search ———
 
-/** Squared distance from q to box i (min corner then max corner) of `boxes`. */
-function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Array): number {
+/** Squared distance from q to the box (min corner then max corner) at boxes[o]. */
+function boxDistance(boxes: Float64Array, o: number, dim: number, q: Float64Array): number {
   if (dim === 2) {
     // (the common case, unrolled: this runs for every box the search looks at)
-    const o = 4 * i, x = q[0]!, y = q[1]!;
+    const x = q[0]!, y = q[1]!;
     const ex = x < boxes[o]! ? boxes[o]! - x : x > boxes[o + 2]! ? x - boxes[o + 2]! : 0;
     const ey = y < boxes[o + 1]! ? boxes[o + 1]! - y : y > boxes[o + 3]! ? y - boxes[o + 3]! : 0;
     return ex * ex + ey * ey;
   }
   let sum = 0;
   for (let k = 0; k < dim; k++) {
-    const v = q[k]!, lo = boxes[i * 2 * dim + k]!, hi = boxes[i * 2 * dim + dim + k]!;
+    const v = q[k]!, lo = boxes[o + k]!, hi = boxes[o + dim + k]!;
     const e = v < lo ? lo - v : v > hi ? v - hi : 0;
     sum += e * e;
   }
@@ -368,63 +374,77 @@ function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Arra
 }
 
 /**
- * Down the tree, q's own side first: every piece listed in a region within reach has its box, then its
- * capsule measured (which offers a point of the piece near q); the pieces still within reach are then
- * opened, nearest capsule first, while they stay within it.
+ * Straight down to q's own leaf first, each side not taken stacked with its distance from the cut (a lower
+ * bound for all it holds), so that the best distance is small before any other region is measured; then
+ * every stacked region within reach, nearest side first. In a leaf, every piece listed has its box, then its
+ * capsule measured (which offers a point of the piece near q); the pieces still within reach are then opened,
+ * nearest capsule first, while they stay within it.
  */
 function search(index: Index, st: Search): void {
-  const { dim, box, nodeBox, refs, seen } = index, q = st.q;
+  const { dim, nodes } = index, q = st.q, S = 2 * dim + 4;
   const query = ++index.query;
-  const open = st.open;
-  open.length = 0;
-  // (the tree is at most a few dozen levels deep: two entries a level)
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
-  let top = 1;
-  stack[0] = 0;
-  bounds[0] = boxDistance(nodeBox, 0, dim, q);
+  let top = 0, node = 0, m = 0;
+  for (let d = nodes[2 * dim]!; d >= 0; d = nodes[node * S + 2 * dim]!) {
+    const o = node * S + 2 * dim, e = q[d]! - nodes[o + 1]!;
+    stack[top] = nodes[o + (e <= 0 ? 3 : 2)]!;
+    bounds[top++] = e * e;
+    node = nodes[o + (e <= 0 ? 2 : 3)]!;
+  }
+  m = leaf(index, st, node, query, m);
   while (top > 0) {
-    const node = stack[--top]!;
+    node = stack[--top]!;
     if (bounds[top]! > st.bound) continue;
-    const d = index.axis[node]!, l = index.a[node]!, r = index.b[node]!;
+    const o = node * S, lb = boxDistance(nodes, o, dim, q);
+    if (lb > st.bound) continue;
+    const d = nodes[o + 2 * dim]!;
     if (d < 0) {
-      // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
-      const near = st.near;
-      near.length = 0;
-      for (let j = l; j < r; j++) {
-        const p = refs[j]!;
-        if (seen[p] === query) continue;
-        seen[p] = query;
-        const lb = boxDistance(box, p, dim, q);
-        if (lb > st.bound) continue;
-        let i = near.length;
-        near.push(lb, p);
-        for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
-        near[i] = lb;
-        near[i + 1] = p;
-      }
-      for (let i = 0; i < near.length && near[i]! <= st.bound; i += 2) {
-        const p = near[i + 1]!, lb = capsuleDistance(index, st, p);
-        if (lb <= st.bound) open.push(lb, p, st.u);
-      }
+      m = leaf(index, st, node, query, m);
       continue;
     }
-    // The other side first onto the stack, so that q's own is taken first.
-    const nearL = q[d]! <= index.split[node]!;
-    const far = nearL ? r : l, near = nearL ? l : r, df = boxDistance(nodeBox, far, dim, q), dn = boxDistance(nodeBox, near, dim, q);
-    if (df <= st.bound) { stack[top] = far; bounds[top++] = df; }
-    if (dn <= st.bound) { stack[top] = near; bounds[top++] = dn; }
+    // The far side first onto the stack, so that q's own is taken first.
+    const e = q[d]! - nodes[o + 2 * dim + 1]!;
+    stack[top] = nodes[o + 2 * dim + (e <= 0 ? 3 : 2)]!;
+    bounds[top++] = Math.max(lb, e * e);
+    stack[top] = nodes[o + 2 * dim + (e <= 0 ? 2 : 3)]!;
+    bounds[top++] = lb;
   }
   // Nearest capsule first (an insertion sort of the triples: there are few).
-  for (let i = 3; i < open.length; i += 3) {
+  const open = st.open;
+  for (let i = 3; i < m; i += 3) {
     for (let j = i; j > 0 && open[j - 3]! > open[j]!; j -= 3) {
       for (let k = 0; k < 3; k++) [open[j - 3 + k], open[j + k]] = [open[j + k]!, open[j - 3 + k]!];
     }
   }
-  for (let i = 0; i < open.length && open[i]! <= st.bound; i += 3) {
+  for (let i = 0; i < m && open[i]! <= st.bound; i += 3) {
     st.u = open[i + 2]!;
     interior(index, st, open[i + 1]!);
   }
+}
+
+/** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
+function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
+  const { dim, box, refs, seen, nodes } = index, q = st.q, near = st.near, open = st.open, o = node * (2 * dim + 4) + 2 * dim;
+  // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
+  let count = 0;
+  for (let j = nodes[o + 2]!, r = nodes[o + 3]!; j < r; j++) {
+    const p = refs[j]!;
+    if (seen[p] === query) continue;
+    seen[p] = query;
+    const lb = boxDistance(box, p * 2 * dim, dim, q);
+    if (lb > st.bound) continue;
+    let i = count;
+    for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
+    near[i] = lb;
+    near[i + 1] = p;
+    count += 2;
+  }
+  for (let i = 0; i < count && near[i]! <= st.bound; i += 2) {
+    const p = near[i + 1]!, lb = capsuleDistance(index, st, p);
+    if (lb <= st.bound) { open[m] = lb; open[m + 1] = p; open[m + 2] = st.u; m += 3; }
+  }
+  return m;
 }
 
 /** Records a candidate at squared distance d2: the earliest (smaller segment, then t) within the tie of the least. */
