@@ -279,6 +279,17 @@ function build(curve: Curve): Index {
       b[node] = refs.length;
     }
   }
+  // Pieces renumbered in the order the leaves list them, so that a leaf's pieces lie together in memory.
+  const id = new Int32Array(n).fill(-1);
+  let next = 0;
+  for (const p of refs) if (id[p]! < 0) id[p] = next++;
+  for (let p = 0; p < n; p++) if (id[p]! < 0) id[p] = next++;
+  const move = <T extends Float64Array | Int32Array>(from: T, w: number): T => {
+    const to = from.slice() as T;
+    for (let p = 0; p < n; p++) to.set(from.subarray(p * w, p * w + w), id[p]! * w);
+    return to;
+  };
+  for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
   const S = box2 + 4, nodes = new Float64Array(axis.length * S);
   for (let i = 0; i < axis.length; i++) {
     nodes.set(regions[i]!, i * S);
@@ -288,7 +299,8 @@ function build(curve: Curve): Index {
     nodes[i * S + box2 + 3] = b[i]!;
   }
   return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg, t0, t1, coef, box, cap, nodes,
+    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg: move(seg, 1), t0: move(t0, 1), t1: move(t1, 1),
+    coef: move(coef, 4 * dim), box: move(box, box2), cap: move(cap, capN), nodes,
     refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
     stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
