@@ -74,10 +74,13 @@ interface Index {
   readonly box: Float64Array;
   readonly cap: Float64Array;
   /**
-   * Per node, in one run of 2·dim + 4 numbers (a node's numbers are read together): its region (2·dim), its
-   * split axis (−1 for a leaf) and value, and its children, or a leaf's refs[a, b).
+   * Per node, in four 32-bit words (small, so that the way down stays in the cache): its cut (a float32, as
+   * the tree was cut there), its split axis (−1 for a leaf), and its children a, a + 1, or a leaf's refs[a, b).
+   * Its region (2·dim, shrunk to what it lists) is in `regions`.
    */
-  readonly nodes: Float64Array;
+  readonly tree: Int32Array;
+  readonly cuts: Float32Array;
+  readonly regions: Float64Array;
   readonly refs: Int32Array;
   /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
   readonly seen: Int32Array;
@@ -251,7 +254,7 @@ function build(curve: Curve): Index {
     // per halving, while capsules covering all of it do not drop, and copying them on would be waste.
     const order = Array.from({ length: dim }, (_, d) => d).sort((x, y) => region[dim + y]! - region[y]! - (region[dim + x]! - region[x]!));
     for (let i = 0; i < dim && list.length > LEAF && listed <= 32 * n && axis[node]! < 0; i++) {
-      const d = order[i]!, at = 0.5 * (region[d]! + region[dim + d]!);
+      const d = order[i]!, at = Math.fround(0.5 * (region[d]! + region[dim + d]!));
       if (!(at > region[d]! && at < region[dim + d]!)) continue;
       const lower = region.slice(), upper = region.slice();
       lower[dim + d] = upper[d] = at;
@@ -290,17 +293,17 @@ function build(curve: Curve): Index {
     return to;
   };
   for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
-  const S = box2 + 4, nodes = new Float64Array(axis.length * S);
+  const tree = new Int32Array(4 * axis.length), cuts = new Float32Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
   for (let i = 0; i < axis.length; i++) {
-    nodes.set(regions[i]!, i * S);
-    nodes[i * S + box2] = axis[i]!;
-    nodes[i * S + box2 + 1] = split[i]!;
-    nodes[i * S + box2 + 2] = a[i]!;
-    nodes[i * S + box2 + 3] = b[i]!;
+    nodes.set(regions[i]!, i * box2);
+    cuts[4 * i] = split[i]!;
+    tree[4 * i + 1] = axis[i]!;
+    tree[4 * i + 2] = a[i]!;
+    tree[4 * i + 3] = b[i]!;
   }
   return {
     curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg: move(seg, 1), t0: move(t0, 1), t1: move(t1, 1),
-    coef: move(coef, 4 * dim), box: move(box, box2), cap: move(cap, capN), nodes,
+    coef: move(coef, 4 * dim), box: move(box, box2), cap: move(cap, capN), tree, cuts, regions: nodes,
     refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
     stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
@@ -393,33 +396,33 @@ function boxDistance(boxes: Float64Array, o: number, dim: number, q: Float64Arra
  * nearest capsule first, while they stay within it.
  */
 function search(index: Index, st: Search): void {
-  const { dim, nodes } = index, q = st.q, S = 2 * dim + 4;
+  const { dim, tree, cuts, regions } = index, q = st.q;
   const query = ++index.query;
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
   let top = 0, node = 0, m = 0;
-  for (let d = nodes[2 * dim]!; d >= 0; d = nodes[node * S + 2 * dim]!) {
-    const o = node * S + 2 * dim, e = q[d]! - nodes[o + 1]!;
-    stack[top] = nodes[o + (e <= 0 ? 3 : 2)]!;
+  for (let d = tree[1]!; d >= 0; d = tree[4 * node + 1]!) {
+    const e = q[d]! - cuts[4 * node]!, kid = tree[4 * node + 2]!;
+    stack[top] = e <= 0 ? kid + 1 : kid;
     bounds[top++] = e * e;
-    node = nodes[o + (e <= 0 ? 2 : 3)]!;
+    node = e <= 0 ? kid : kid + 1;
   }
   m = leaf(index, st, node, query, m);
   while (top > 0) {
     node = stack[--top]!;
     if (bounds[top]! > st.bound) continue;
-    const o = node * S, lb = boxDistance(nodes, o, dim, q);
+    const lb = boxDistance(regions, node * 2 * dim, dim, q);
     if (lb > st.bound) continue;
-    const d = nodes[o + 2 * dim]!;
+    const d = tree[4 * node + 1]!;
     if (d < 0) {
       m = leaf(index, st, node, query, m);
       continue;
     }
     // The far side first onto the stack, so that q's own is taken first.
-    const e = q[d]! - nodes[o + 2 * dim + 1]!;
-    stack[top] = nodes[o + 2 * dim + (e <= 0 ? 3 : 2)]!;
+    const e = q[d]! - cuts[4 * node]!, kid = tree[4 * node + 2]!;
+    stack[top] = e <= 0 ? kid + 1 : kid;
     bounds[top++] = Math.max(lb, e * e);
-    stack[top] = nodes[o + 2 * dim + (e <= 0 ? 2 : 3)]!;
+    stack[top] = e <= 0 ? kid : kid + 1;
     bounds[top++] = lb;
   }
   // Nearest capsule first (an insertion sort of the triples: there are few).
@@ -437,10 +440,10 @@ function search(index: Index, st: Search): void {
 
 /** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
 function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
-  const { dim, box, refs, seen, nodes } = index, q = st.q, near = st.near, open = st.open, o = node * (2 * dim + 4) + 2 * dim;
+  const { dim, box, refs, seen, tree } = index, q = st.q, near = st.near, open = st.open;
   // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
   let count = 0;
-  for (let j = nodes[o + 2]!, r = nodes[o + 3]!; j < r; j++) {
+  for (let j = tree[4 * node + 2]!, r = tree[4 * node + 3]!; j < r; j++) {
     const p = refs[j]!;
     if (seen[p] === query) continue;
     seen[p] = query;
