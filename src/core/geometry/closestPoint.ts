@@ -65,14 +65,13 @@ interface Index {
   /** 1 / the power of two all coordinates are divided by; the largest |coordinate| of any box, scaled. */
   readonly inv: number;
   readonly reach: number;
-  /** Per piece: its segment and parameter range. */
-  readonly seg: Int32Array;
-  readonly t0: Float64Array;
-  readonly t1: Float64Array;
-  /** Per piece: A, B, C, D (4·dim); its box, min then max corner (2·dim); chord, 1/|chord|², radius (dim + 2). */
-  readonly coef: Float64Array;
+  /**
+   * Per piece, in one run of W = 5·dim + 5 numbers (what the search reads of a piece, together): A, B, C, D
+   * (4·dim); chord, 1/|chord|², radius (dim + 2); its segment and parameter range [t0, t1]. Apart, its box
+   * (2·dim: min then max corner), which is read first and for more pieces.
+   */
+  readonly rec: Float64Array;
   readonly box: Float64Array;
-  readonly cap: Float64Array;
   /**
    * Per node, in four 32-bit words (small, so that the way down stays in the cache): its cut (a float32, as
    * the tree was cut there), its split axis (−1 for a leaf), and its children a, a + 1, or a leaf's refs[a, b).
@@ -293,6 +292,15 @@ function build(curve: Curve): Index {
     return to;
   };
   for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
+  const W = 5 * dim + 5, rec = new Float64Array(n * W);
+  for (let p = 0; p < n; p++) {
+    const o = id[p]! * W;
+    rec.set(coef.subarray(p * 4 * dim, (p + 1) * 4 * dim), o);
+    rec.set(cap.subarray(p * capN, (p + 1) * capN), o + 4 * dim);
+    rec[o + W - 3] = seg[p]!;
+    rec[o + W - 2] = t0[p]!;
+    rec[o + W - 1] = t1[p]!;
+  }
   const tree = new Int32Array(4 * axis.length), cuts = new Float32Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
   for (let i = 0; i < axis.length; i++) {
     nodes.set(regions[i]!, i * box2);
@@ -302,8 +310,7 @@ function build(curve: Curve): Index {
     tree[4 * i + 3] = b[i]!;
   }
   return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg: move(seg, 1), t0: move(t0, 1), t1: move(t1, 1),
-    coef: move(coef, 4 * dim), box: move(box, box2), cap: move(cap, capN), tree, cuts, regions: nodes,
+    curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, box: move(box, box2), tree, cuts, regions: nodes,
     refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
     stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
@@ -478,7 +485,7 @@ function offer(st: Search, d2: number, segment: number, t: number): void {
 
 /** The segment's t at τ of a piece (its ends exactly). */
 function tAt(index: Index, p: number, tau: number): number {
-  const t0 = index.t0[p]!, t1 = index.t1[p]!;
+  const o = p * (5 * index.dim + 5), t0 = index.rec[o + 5 * index.dim + 3]!, t1 = index.rec[o + 5 * index.dim + 4]!;
   return tau <= 0 ? t0 : tau >= 1 ? t1 : t0 + (t1 - t0) * tau;
 }
 
@@ -486,18 +493,18 @@ function tAt(index: Index, p: number, tau: number): number {
 function candidate(index: Index, st: Search, p: number, tau: number, polish: boolean): void {
   const dim = index.dim, q = st.q;
   if (index.cubic) {
-    const coef = index.coef, c = p * 4 * dim;
+    const coef = index.rec, c = p * (5 * dim + 5);
     let d2 = 0;
     for (let k = 0; k < dim; k++) {
       const e = coef[c + k]! - q[k]! + tau * (coef[c + dim + k]! + tau * (coef[c + 2 * dim + k]! + tau * coef[c + 3 * dim + k]!));
       d2 += e * e;
     }
-    offer(st, d2, index.seg[p]!, tAt(index, p, tau));
+    offer(st, d2, coef[c + 5 * dim + 2]!, tAt(index, p, tau));
     return;
   }
   // Newton's method on F(t) = (C(t) − q)·C′(t), F′ = |C′|² + (C − q)·C″, kept inside the piece and to steps
   // that bring it nearer.
-  const { curve, inv } = index, segment = index.seg[p]!, ta = index.t0[p]!, tb = index.t1[p]!;
+  const { curve, inv, rec } = index, o = p * (5 * dim + 5), segment = rec[o + 5 * dim + 2]!, ta = rec[o + 5 * dim + 3]!, tb = rec[o + 5 * dim + 4]!;
   const e = (x: number) => curve.point(segment, x).map((v, k) => v * inv - q[k]!);
   const norm2 = (v: number[]) => v.reduce((s, x) => s + x * x, 0);
   let x = tAt(index, p, tau), g = e(x), d2 = norm2(g);
@@ -517,7 +524,7 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
  * bound, the piece's point at q's projection u on the chord (left in st.u) is offered, if within reach.
  */
 function capsuleDistance(index: Index, st: Search, p: number): number {
-  const { dim, coef, cap } = index, q = st.q, c = p * 4 * dim, h = p * (dim + 2);
+  const { dim, rec: coef } = index, q = st.q, c = p * (5 * dim + 5), h = c + 4 * dim, cap = coef;
   let along = 0, d2 = 0;
   for (let k = 0; k < dim; k++) along += (q[k]! - coef[c + k]!) * cap[h + k]!;
   const u = (st.u = Math.min(1, Math.max(0, along * cap[h + dim]!)));
@@ -533,7 +540,7 @@ function capsuleDistance(index: Index, st: Search, p: number): number {
 
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
 function interior(index: Index, st: Search, p: number): void {
-  const { dim } = index, c = p * 4 * dim, coef = index.coef, q = st.q;
+  const { dim } = index, c = p * (5 * dim + 5), coef = index.rec, q = st.q;
   let f0 = 0, f1 = 0, f2 = 0, f3 = 0, f4 = 0, f5 = 0;
   for (let k = 0; k < dim; k++) {
     const E = coef[c + k]! - q[k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
