@@ -73,12 +73,12 @@ interface Index {
   readonly rec: Float64Array;
   readonly box: Float64Array;
   /**
-   * Per node, in four 32-bit words (small, so that the way down stays in the cache): its cut (a float32, as
-   * the tree was cut there), its split axis (−1 for a leaf), and its children a, a + 1, or a leaf's refs[a, b).
-   * Its region (2·dim, shrunk to what it lists) is in `regions`.
+   * Per node, 16 bytes (small, so that the way down stays in the cache): as a float64 its cut, or a leaf's
+   * end b; as 32-bit integers (at 4i + 2 and 4i + 3) its split axis (−1 for a leaf), and its children a and
+   * a + 1, or a leaf's refs[a, b). Its region (2·dim, shrunk to what it lists) is in `regions`.
    */
   readonly tree: Int32Array;
-  readonly cuts: Float32Array;
+  readonly cuts: Float64Array;
   readonly regions: Float64Array;
   readonly refs: Int32Array;
   /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
@@ -253,7 +253,7 @@ function build(curve: Curve): Index {
     // per halving, while capsules covering all of it do not drop, and copying them on would be waste.
     const order = Array.from({ length: dim }, (_, d) => d).sort((x, y) => region[dim + y]! - region[y]! - (region[dim + x]! - region[x]!));
     for (let i = 0; i < dim && list.length > LEAF && listed <= 32 * n && axis[node]! < 0; i++) {
-      const d = order[i]!, at = Math.fround(0.5 * (region[d]! + region[dim + d]!));
+      const d = order[i]!, at = 0.5 * (region[d]! + region[dim + d]!);
       if (!(at > region[d]! && at < region[dim + d]!)) continue;
       const lower = region.slice(), upper = region.slice();
       lower[dim + d] = upper[d] = at;
@@ -301,13 +301,12 @@ function build(curve: Curve): Index {
     rec[o + W - 2] = t0[p]!;
     rec[o + W - 1] = t1[p]!;
   }
-  const tree = new Int32Array(4 * axis.length), cuts = new Float32Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
+  const tree = new Int32Array(4 * axis.length), cuts = new Float64Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
   for (let i = 0; i < axis.length; i++) {
     nodes.set(regions[i]!, i * box2);
-    cuts[4 * i] = split[i]!;
-    tree[4 * i + 1] = axis[i]!;
-    tree[4 * i + 2] = a[i]!;
-    tree[4 * i + 3] = b[i]!;
+    cuts[2 * i] = axis[i]! < 0 ? b[i]! : split[i]!;
+    tree[4 * i + 2] = axis[i]!;
+    tree[4 * i + 3] = a[i]!;
   }
   return {
     curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, box: move(box, box2), tree, cuts, regions: nodes,
@@ -408,8 +407,8 @@ function search(index: Index, st: Search): void {
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
   let top = 0, node = 0, m = 0;
-  for (let d = tree[1]!; d >= 0; d = tree[4 * node + 1]!) {
-    const e = q[d]! - cuts[4 * node]!, kid = tree[4 * node + 2]!;
+  for (let d = tree[2]!; d >= 0; d = tree[4 * node + 2]!) {
+    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
     stack[top] = e <= 0 ? kid + 1 : kid;
     bounds[top++] = e * e;
     node = e <= 0 ? kid : kid + 1;
@@ -420,13 +419,13 @@ function search(index: Index, st: Search): void {
     if (bounds[top]! > st.bound) continue;
     const lb = boxDistance(regions, node * 2 * dim, dim, q);
     if (lb > st.bound) continue;
-    const d = tree[4 * node + 1]!;
+    const d = tree[4 * node + 2]!;
     if (d < 0) {
       m = leaf(index, st, node, query, m);
       continue;
     }
     // The far side first onto the stack, so that q's own is taken first.
-    const e = q[d]! - cuts[4 * node]!, kid = tree[4 * node + 2]!;
+    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
     stack[top] = e <= 0 ? kid + 1 : kid;
     bounds[top++] = Math.max(lb, e * e);
     stack[top] = e <= 0 ? kid : kid + 1;
@@ -447,10 +446,10 @@ function search(index: Index, st: Search): void {
 
 /** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
 function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
-  const { dim, box, refs, seen, tree } = index, q = st.q, near = st.near, open = st.open;
+  const { dim, box, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open;
   // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
   let count = 0;
-  for (let j = tree[4 * node + 2]!, r = tree[4 * node + 3]!; j < r; j++) {
+  for (let j = tree[4 * node + 3]!, r = cuts[2 * node]!; j < r; j++) {
     const p = refs[j]!;
     if (seen[p] === query) continue;
     seen[p] = query;
