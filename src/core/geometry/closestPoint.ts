@@ -66,12 +66,11 @@ interface Index {
   readonly inv: number;
   readonly reach: number;
   /**
-   * Per piece, in one run of W = 5·dim + 5 numbers (what the search reads of a piece, together): A, B, C, D
-   * (4·dim); chord, 1/|chord|², radius (dim + 2); its segment and parameter range [t0, t1]. Apart, its box
-   * (2·dim: min then max corner), which is read first and for more pieces.
+   * Per piece, in one run of 6·dim + 4 numbers (what the search reads of a piece, together): its box (2·dim:
+   * min then max corner), A, B, C, D (4·dim), the capsule's radius round the chord B + C + D, its segment and
+   * parameter range [t0, t1].
    */
   readonly rec: Float64Array;
-  readonly box: Float64Array;
   /**
    * Per node, 16 bytes (small, so that the way down stays in the cache): as a float64 its cut, or a leaf's
    * end b; as 32-bit integers (at 4i + 2 and 4i + 3) its split axis (−1 for a leaf), and its children a and
@@ -292,11 +291,12 @@ function build(curve: Curve): Index {
     return to;
   };
   for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
-  const W = 5 * dim + 5, rec = new Float64Array(n * W);
+  const W = 6 * dim + 4, rec = new Float64Array(n * W);
   for (let p = 0; p < n; p++) {
     const o = id[p]! * W;
-    rec.set(coef.subarray(p * 4 * dim, (p + 1) * 4 * dim), o);
-    rec.set(cap.subarray(p * capN, (p + 1) * capN), o + 4 * dim);
+    rec.set(box.subarray(p * box2, (p + 1) * box2), o);
+    rec.set(coef.subarray(p * 4 * dim, (p + 1) * 4 * dim), o + box2);
+    rec[o + W - 4] = cap[p * capN + dim + 1]!;
     rec[o + W - 3] = seg[p]!;
     rec[o + W - 2] = t0[p]!;
     rec[o + W - 1] = t1[p]!;
@@ -309,7 +309,7 @@ function build(curve: Curve): Index {
     tree[4 * i + 3] = a[i]!;
   }
   return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, box: move(box, box2), tree, cuts, regions: nodes,
+    curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, tree, cuts, regions: nodes,
     refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
     stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
@@ -446,14 +446,14 @@ function search(index: Index, st: Search): void {
 
 /** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
 function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
-  const { dim, box, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open;
+  const { dim, rec, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open;
   // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
   let count = 0;
   for (let j = tree[4 * node + 3]!, r = cuts[2 * node]!; j < r; j++) {
     const p = refs[j]!;
     if (seen[p] === query) continue;
     seen[p] = query;
-    const lb = boxDistance(box, p * 2 * dim, dim, q);
+    const lb = boxDistance(rec, p * (6 * dim + 4), dim, q);
     if (lb > st.bound) continue;
     let i = count;
     for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
@@ -484,7 +484,7 @@ function offer(st: Search, d2: number, segment: number, t: number): void {
 
 /** The segment's t at τ of a piece (its ends exactly). */
 function tAt(index: Index, p: number, tau: number): number {
-  const o = p * (5 * index.dim + 5), t0 = index.rec[o + 5 * index.dim + 3]!, t1 = index.rec[o + 5 * index.dim + 4]!;
+  const o = (p + 1) * (6 * index.dim + 4), t0 = index.rec[o - 2]!, t1 = index.rec[o - 1]!;
   return tau <= 0 ? t0 : tau >= 1 ? t1 : t0 + (t1 - t0) * tau;
 }
 
@@ -492,18 +492,18 @@ function tAt(index: Index, p: number, tau: number): number {
 function candidate(index: Index, st: Search, p: number, tau: number, polish: boolean): void {
   const dim = index.dim, q = st.q;
   if (index.cubic) {
-    const coef = index.rec, c = p * (5 * dim + 5);
+    const coef = index.rec, c = p * (6 * dim + 4) + 2 * dim;
     let d2 = 0;
     for (let k = 0; k < dim; k++) {
       const e = coef[c + k]! - q[k]! + tau * (coef[c + dim + k]! + tau * (coef[c + 2 * dim + k]! + tau * coef[c + 3 * dim + k]!));
       d2 += e * e;
     }
-    offer(st, d2, coef[c + 5 * dim + 2]!, tAt(index, p, tau));
+    offer(st, d2, coef[c + 4 * dim + 1]!, tAt(index, p, tau));
     return;
   }
   // Newton's method on F(t) = (C(t) − q)·C′(t), F′ = |C′|² + (C − q)·C″, kept inside the piece and to steps
   // that bring it nearer.
-  const { curve, inv, rec } = index, o = p * (5 * dim + 5), segment = rec[o + 5 * dim + 2]!, ta = rec[o + 5 * dim + 3]!, tb = rec[o + 5 * dim + 4]!;
+  const { curve, inv, rec } = index, o = (p + 1) * (6 * dim + 4), segment = rec[o - 3]!, ta = rec[o - 2]!, tb = rec[o - 1]!;
   const e = (x: number) => curve.point(segment, x).map((v, k) => v * inv - q[k]!);
   const norm2 = (v: number[]) => v.reduce((s, x) => s + x * x, 0);
   let x = tAt(index, p, tau), g = e(x), d2 = norm2(g);
@@ -523,15 +523,19 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
  * bound, the piece's point at q's projection u on the chord (left in st.u) is offered, if within reach.
  */
 function capsuleDistance(index: Index, st: Search, p: number): number {
-  const { dim, rec: coef } = index, q = st.q, c = p * (5 * dim + 5), h = c + 4 * dim, cap = coef;
-  let along = 0, d2 = 0;
-  for (let k = 0; k < dim; k++) along += (q[k]! - coef[c + k]!) * cap[h + k]!;
-  const u = (st.u = Math.min(1, Math.max(0, along * cap[h + dim]!)));
+  const { dim, rec } = index, q = st.q, c = p * (6 * dim + 4) + 2 * dim;
+  let along = 0, chord2 = 0, d2 = 0;
   for (let k = 0; k < dim; k++) {
-    const e = q[k]! - coef[c + k]! - u * cap[h + k]!;
+    const v = rec[c + dim + k]! + rec[c + 2 * dim + k]! + rec[c + 3 * dim + k]!;
+    along += (q[k]! - rec[c + k]!) * v;
+    chord2 += v * v;
+  }
+  const u = (st.u = chord2 > 0 ? Math.min(1, Math.max(0, along / chord2)) : 0);
+  for (let k = 0; k < dim; k++) {
+    const e = q[k]! - rec[c + k]! - u * (rec[c + dim + k]! + rec[c + 2 * dim + k]! + rec[c + 3 * dim + k]!);
     d2 += e * e;
   }
-  const gap = Math.sqrt(d2) - cap[h + dim + 1]!, lb = gap > 0 ? gap * gap : 0;
+  const gap = Math.sqrt(d2) - rec[c + 4 * dim]!, lb = gap > 0 ? gap * gap : 0;
   // (a piece beyond the bound has no point to offer)
   if (lb <= st.bound) candidate(index, st, p, u, false);
   return lb;
@@ -539,7 +543,7 @@ function capsuleDistance(index: Index, st: Search, p: number): number {
 
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
 function interior(index: Index, st: Search, p: number): void {
-  const { dim } = index, c = p * (5 * dim + 5), coef = index.rec, q = st.q;
+  const { dim } = index, c = p * (6 * dim + 4) + 2 * dim, coef = index.rec, q = st.q;
   let f0 = 0, f1 = 0, f2 = 0, f3 = 0, f4 = 0, f5 = 0;
   for (let k = 0; k < dim; k++) {
     const E = coef[c + k]! - q[k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
@@ -553,7 +557,9 @@ function interior(index: Index, st: Search, p: number): void {
   const f = st.f, b = st.beta;
   f[0] = f0; f[1] = f1; f[2] = f2; f[3] = f3; f[4] = f4; f[5] = f5;
   // An end is a minimum on the piece only if the distance does not fall going inwards: f(0) ≥ 0, f(1) ≤ 0.
-  if (f0 >= 0) candidate(index, st, p, 0, false);
+  // The start is offered even so: where the whole piece is within the tie (seen from very far), it is the
+  // point the tie rule asks for.
+  candidate(index, st, p, 0, false);
   if (f0 + f1 + f2 + f3 + f4 + f5 <= 0) candidate(index, st, p, 1, false);
   // Bernstein coefficients of f on [0, 1]: β_i = Σ_{j ≤ i} C(i, j) / C(5, j) · f_j.
   b[0] = f0;

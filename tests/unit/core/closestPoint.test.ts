@@ -69,6 +69,10 @@ describe('closestPoint', () => {
     // A polyline that doubles back over itself: the first pass wins.
     const back = arcLengthPath(polyline([[0, 0], [2, 0], [0, 0]]));
     expect(closestPoint(back, [1, 1])).toMatchObject({ segment: 0, t: 0.5, s: 0.25, distance: 1 });
+    // Seen from so far that every point of the curve is within the tie of every other: s = 0. (Only the
+    // ends of a piece that are local minima used to be offered: these gave s = 1 and s = 0.5.)
+    expect(closestPoint(arcLengthPath(polyline([[0, 0], [0, 1]])), [0, 1e140])).toMatchObject({ segment: 0, t: 0, s: 0 });
+    expect(closestPoint(arcLengthPath(polyline([[0, 0], [1, 1], [2, 0]])), [1, 1e140])).toMatchObject({ segment: 0, t: 0, s: 0 });
   });
 
   it('on curves that are not cubic: a graph, and a helix without secondDerivative', () => {
