@@ -53,7 +53,7 @@ export interface ClosestPoint {
 /** Pieces per segment (one for a straight one). */
 const PIECES = 16;
 /** A leaf lists at most LEAF pieces, unless halving its region leaves a side with more than SEPARATES of them. */
-const LEAF = 16;
+const LEAF = 12;
 const SEPARATES = 0.85;
 /** Halvings of a piece before a cluster of roots of f is taken as one. */
 const DEPTH = 40;
