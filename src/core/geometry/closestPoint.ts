@@ -435,7 +435,11 @@ function search(index: Index, st: Search): void {
   const open = st.open;
   for (let i = 3; i < m; i += 3) {
     for (let j = i; j > 0 && open[j - 3]! > open[j]!; j -= 3) {
-      for (let k = 0; k < 3; k++) [open[j - 3 + k], open[j + k]] = [open[j + k]!, open[j - 3 + k]!];
+      for (let k = 0; k < 3; k++) {
+        const x = open[j + k]!;
+        open[j + k] = open[j - 3 + k]!;
+        open[j - 3 + k] = x;
+      }
     }
   }
   for (let i = 0; i < m && open[i]! <= st.bound; i += 3) {
@@ -571,11 +575,11 @@ function interior(index: Index, st: Search, p: number): void {
   isolate(index, st, p, b, 0, 1, 0);
 }
 
-/** f(x) (or f′(x)) from its power coefficients. */
+/** f(x) (or f′(x)) from its power coefficients, by Horner's rule (written out: Newton's method runs on it). */
 function horner(f: Float64Array, x: number, slope: boolean): number {
-  let sum = 0;
-  for (let j = 5; j >= (slope ? 1 : 0); j--) sum = sum * x + (slope ? j : 1) * f[j]!;
-  return sum;
+  return slope
+    ? (((5 * f[5]! * x + 4 * f[4]!) * x + 3 * f[3]!) * x + 2 * f[2]!) * x + f[1]!
+    : ((((f[5]! * x + f[4]!) * x + f[3]!) * x + f[2]!) * x + f[1]!) * x + f[0]!;
 }
 
 /**
