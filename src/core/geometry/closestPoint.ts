@@ -66,9 +66,9 @@ interface Index {
   readonly inv: number;
   readonly reach: number;
   /**
-   * Per piece, in one run of 6·dim + 4 numbers (what the search reads of a piece, together): its box (2·dim:
-   * min then max corner), A, B, C, D (4·dim), the capsule's radius round the chord B + C + D, its segment and
-   * parameter range [t0, t1].
+   * Per piece, in one run of 5·dim + 4 numbers (what the search reads of a piece, together): first what its
+   * capsule is measured with, A and the chord B + C + D (2·dim), the radius (measured round that chord), then
+   * its segment and parameter range [t0, t1], then B, C, D (3·dim) for its points.
    */
   readonly rec: Float64Array;
   /**
@@ -110,7 +110,7 @@ interface Search {
 }
 
 function newSearch(dim: number, leaf: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(2 * leaf) };
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(3 * leaf) };
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -135,7 +135,7 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   let index = indexes.get(curve);
   if (!index) indexes.set(curve, (index = build(curve)));
   // One search state per index, reused (a stand-in's curve runs your code, which might query again: a new one).
-  const st = index.cubic ? index.st : newSearch(dim, index.st.near.length >> 1), q = st.q;
+  const st = index.cubic ? index.st : newSearch(dim, index.st.near.length / 3), q = st.q;
   let reach = index.reach;
   for (let k = 0; k < dim; k++) {
     const v = (list[k] as number) * index.inv;
@@ -291,15 +291,21 @@ function build(curve: Curve): Index {
     return to;
   };
   for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
-  const W = 6 * dim + 4, rec = new Float64Array(n * W);
+  const W = 5 * dim + 4, rec = new Float64Array(n * W);
   for (let p = 0; p < n; p++) {
-    const o = id[p]! * W;
-    rec.set(box.subarray(p * box2, (p + 1) * box2), o);
-    rec.set(coef.subarray(p * 4 * dim, (p + 1) * 4 * dim), o + box2);
-    rec[o + W - 4] = cap[p * capN + dim + 1]!;
-    rec[o + W - 3] = seg[p]!;
-    rec[o + W - 2] = t0[p]!;
-    rec[o + W - 1] = t1[p]!;
+    const o = id[p]! * W, c = p * 4 * dim;
+    for (let k = 0; k < dim; k++) {
+      const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
+      rec[o + k] = coef[c + k]!;
+      rec[o + dim + k] = B + C + D;
+      rec[o + 2 * dim + 4 + k] = B;
+      rec[o + 3 * dim + 4 + k] = C;
+      rec[o + 4 * dim + 4 + k] = D;
+    }
+    rec[o + 2 * dim] = cap[p * capN + dim + 1]!;
+    rec[o + 2 * dim + 1] = seg[p]!;
+    rec[o + 2 * dim + 2] = t0[p]!;
+    rec[o + 2 * dim + 3] = t1[p]!;
   }
   const tree = new Int32Array(4 * axis.length), cuts = new Float64Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
   for (let i = 0; i < axis.length; i++) {
@@ -450,24 +456,48 @@ function search(index: Index, st: Search): void {
 
 /** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
 function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
-  const { dim, rec, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open;
-  // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
+  const { dim, rec, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open, W = 5 * dim + 4;
+  // The leaf's capsules within reach, nearest first (an insertion sort: there are at most LEAF or so), so
+  // that the first point offered is near the best and the bound is tight for the rest. A capsule's bound is
+  // (distance from q to its chord − its radius)², 0 inside; u is q's projection on the chord.
   let count = 0;
   for (let j = tree[4 * node + 3]!, r = cuts[2 * node]!; j < r; j++) {
     const p = refs[j]!;
     if (seen[p] === query) continue;
     seen[p] = query;
-    const lb = boxDistance(rec, p * (6 * dim + 4), dim, q);
+    const o = p * W;
+    let along = 0, chord2 = 0, d2 = 0;
+    for (let k = 0; k < dim; k++) {
+      const v = rec[o + dim + k]!;
+      along += (q[k]! - rec[o + k]!) * v;
+      chord2 += v * v;
+    }
+    const u = chord2 > 0 ? Math.min(1, Math.max(0, along / chord2)) : 0;
+    for (let k = 0; k < dim; k++) {
+      const e = q[k]! - rec[o + k]! - u * rec[o + dim + k]!;
+      d2 += e * e;
+    }
+    const gap = Math.sqrt(d2) - rec[o + 2 * dim]!, lb = gap > 0 ? gap * gap : 0;
     if (lb > st.bound) continue;
     let i = count;
-    for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
+    for (; i > 0 && near[i - 3]! > lb; i -= 3) {
+      near[i] = near[i - 3]!;
+      near[i + 1] = near[i - 2]!;
+      near[i + 2] = near[i - 1]!;
+    }
     near[i] = lb;
     near[i + 1] = p;
-    count += 2;
+    near[i + 2] = u;
+    count += 3;
   }
-  for (let i = 0; i < count && near[i]! <= st.bound; i += 2) {
-    const p = near[i + 1]!, lb = capsuleDistance(index, st, p);
-    if (lb <= st.bound) { open[m] = lb; open[m + 1] = p; open[m + 2] = st.u; m += 3; }
+  // Each offers its point at u (which may tighten the bound, never below its own), and is to be opened.
+  for (let i = 0; i < count && near[i]! <= st.bound; i += 3) {
+    const p = near[i + 1]!, u = near[i + 2]!;
+    candidate(index, st, p, u, false);
+    open[m] = near[i]!;
+    open[m + 1] = p;
+    open[m + 2] = u;
+    m += 3;
   }
   return m;
 }
@@ -488,7 +518,7 @@ function offer(st: Search, d2: number, segment: number, t: number): void {
 
 /** The segment's t at τ of a piece (its ends exactly). */
 function tAt(index: Index, p: number, tau: number): number {
-  const o = (p + 1) * (6 * index.dim + 4), t0 = index.rec[o - 2]!, t1 = index.rec[o - 1]!;
+  const o = p * (5 * index.dim + 4) + 2 * index.dim, t0 = index.rec[o + 2]!, t1 = index.rec[o + 3]!;
   return tau <= 0 ? t0 : tau >= 1 ? t1 : t0 + (t1 - t0) * tau;
 }
 
@@ -496,18 +526,18 @@ function tAt(index: Index, p: number, tau: number): number {
 function candidate(index: Index, st: Search, p: number, tau: number, polish: boolean): void {
   const dim = index.dim, q = st.q;
   if (index.cubic) {
-    const coef = index.rec, c = p * (6 * dim + 4) + 2 * dim;
+    const rec = index.rec, o = p * (5 * dim + 4), b = o + 2 * dim + 4;
     let d2 = 0;
     for (let k = 0; k < dim; k++) {
-      const e = coef[c + k]! - q[k]! + tau * (coef[c + dim + k]! + tau * (coef[c + 2 * dim + k]! + tau * coef[c + 3 * dim + k]!));
+      const e = rec[o + k]! - q[k]! + tau * (rec[b + k]! + tau * (rec[b + dim + k]! + tau * rec[b + 2 * dim + k]!));
       d2 += e * e;
     }
-    offer(st, d2, coef[c + 4 * dim + 1]!, tAt(index, p, tau));
+    offer(st, d2, rec[o + 2 * dim + 1]!, tAt(index, p, tau));
     return;
   }
   // Newton's method on F(t) = (C(t) − q)·C′(t), F′ = |C′|² + (C − q)·C″, kept inside the piece and to steps
   // that bring it nearer.
-  const { curve, inv, rec } = index, o = (p + 1) * (6 * dim + 4), segment = rec[o - 3]!, ta = rec[o - 2]!, tb = rec[o - 1]!;
+  const { curve, inv, rec } = index, o = p * (5 * dim + 4) + 2 * dim, segment = rec[o + 1]!, ta = rec[o + 2]!, tb = rec[o + 3]!;
   const e = (x: number) => curve.point(segment, x).map((v, k) => v * inv - q[k]!);
   const norm2 = (v: number[]) => v.reduce((s, x) => s + x * x, 0);
   let x = tAt(index, p, tau), g = e(x), d2 = norm2(g);
@@ -522,35 +552,12 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
   offer(st, d2, segment, x);
 }
 
-/**
- * A piece's lower bound, (distance from q to its chord − the capsule's radius)² (0 inside); as an upper
- * bound, the piece's point at q's projection u on the chord (left in st.u) is offered, if within reach.
- */
-function capsuleDistance(index: Index, st: Search, p: number): number {
-  const { dim, rec } = index, q = st.q, c = p * (6 * dim + 4) + 2 * dim;
-  let along = 0, chord2 = 0, d2 = 0;
-  for (let k = 0; k < dim; k++) {
-    const v = rec[c + dim + k]! + rec[c + 2 * dim + k]! + rec[c + 3 * dim + k]!;
-    along += (q[k]! - rec[c + k]!) * v;
-    chord2 += v * v;
-  }
-  const u = (st.u = chord2 > 0 ? Math.min(1, Math.max(0, along / chord2)) : 0);
-  for (let k = 0; k < dim; k++) {
-    const e = q[k]! - rec[c + k]! - u * (rec[c + dim + k]! + rec[c + 2 * dim + k]! + rec[c + 3 * dim + k]!);
-    d2 += e * e;
-  }
-  const gap = Math.sqrt(d2) - rec[c + 4 * dim]!, lb = gap > 0 ? gap * gap : 0;
-  // (a piece beyond the bound has no point to offer)
-  if (lb <= st.bound) candidate(index, st, p, u, false);
-  return lb;
-}
-
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
 function interior(index: Index, st: Search, p: number): void {
-  const { dim } = index, c = p * (6 * dim + 4) + 2 * dim, coef = index.rec, q = st.q;
+  const { dim, rec } = index, o = p * (5 * dim + 4), c = o + 2 * dim + 4, q = st.q;
   let f0 = 0, f1 = 0, f2 = 0, f3 = 0, f4 = 0, f5 = 0;
   for (let k = 0; k < dim; k++) {
-    const E = coef[c + k]! - q[k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
+    const E = rec[o + k]! - q[k]!, B = rec[c + k]!, C = rec[c + dim + k]!, D = rec[c + 2 * dim + k]!;
     f0 += E * B;
     f1 += 2 * E * C + B * B;
     f2 += 3 * (E * D + B * C);
