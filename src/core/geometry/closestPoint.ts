@@ -245,12 +245,18 @@ function build(curve: Curve): Index {
   };
   add(Array.from({ length: n }, (_, i) => i), new Float64Array(box2).map((_, j) => (j < dim ? -Infinity : Infinity)), 0);
   let listed = n, widest = 0;
+  const order: number[] = [];
   for (let head = 0; head < queue.length; head++) {
     const [node, list, region, level] = queue[head]!;
     queue[head] = undefined as never;
     // Halve across the longest axis that separates: line-like pieces crossing a region drop to about 3/4
     // per halving, while capsules covering all of it do not drop, and copying them on would be waste.
-    const order = Array.from({ length: dim }, (_, d) => d).sort((x, y) => region[dim + y]! - region[y]! - (region[dim + x]! - region[x]!));
+    // (the axes longest first, ties to the lower axis: an insertion sort into `order`)
+    for (let d = 0, i = 0; d < dim && list.length > LEAF; d++, i = d) {
+      const w = region[dim + d]! - region[d]!;
+      for (; i > 0 && region[dim + order[i - 1]!]! - region[order[i - 1]!]! < w; i--) order[i] = order[i - 1]!;
+      order[i] = d;
+    }
     for (let i = 0; i < dim && list.length > LEAF && listed <= 32 * n && axis[node]! < 0; i++) {
       const d = order[i]!, at = 0.5 * (region[d]! + region[dim + d]!);
       if (!(at > region[d]! && at < region[dim + d]!)) continue;
