@@ -68,15 +68,21 @@ for (let r = 0; r < ROUNDS; r++) {
   firstCpu.push((used.user + used.system) / 1000);
   firstSamples.push(performance.now() - start);
 }
-// The index's memory: the heap a fresh curve's first query leaves behind, after a full collection.
-collect();
-const fresh = arcLengthPath(catmullRom(keyframes));
-collect();
-const heapBefore = process.memoryUsage();
-consume(closestPoint(fresh, queries[0]!).distance);
-collect();
-const heapAfter = process.memoryUsage();
-const indexBytes = heapAfter.heapUsed + heapAfter.arrayBuffers - heapBefore.heapUsed - heapBefore.arrayBuffers;
+// The index's memory: the heap a fresh curve's first query leaves behind, after a full collection; the
+// median of three fresh curves (one sample can be off by megabytes, whatever a collection left or took).
+const heldBytes: number[] = [];
+let fresh = path;
+for (let r = 0; r < 3; r++) {
+  collect();
+  fresh = arcLengthPath(catmullRom(keyframes));
+  collect();
+  const heapBefore = process.memoryUsage();
+  consume(closestPoint(fresh, queries[0]!).distance);
+  collect();
+  const heapAfter = process.memoryUsage();
+  heldBytes.push(heapAfter.heapUsed + heapAfter.arrayBuffers - heapBefore.heapUsed - heapBefore.arrayBuffers);
+}
+const indexBytes = median(heldBytes);
 const t = fresh.table;
 const tableBytes = t.segment.byteLength + t.t.byteLength + t.arcLength.byteLength + t.normalized.byteLength + t.samples.byteLength + t.buckets.byteLength;
 
