@@ -9,10 +9,14 @@
  * b3 = A + B + C + D (Farin, Curves and Surfaces for CAGD, §4.3): so in their bounding box, and in the
  * capsule round the chord b0 b3 whose radius reaches b1 and b2.
  *
- * Search. A k-d tree of space lists each piece in every leaf region its capsule reaches (so leaves do not
- * overlap, and a query goes straight down to its own), and is searched q's side first. A region, a box or
- * a capsule farther than the best distance so far is never opened; each capsule reached offers the piece's
- * point at q's projection on the chord as a candidate, so the best distance tightens at once.
+ * Search. A k-d tree of space (cut by the pieces' boxes) lists each piece in every leaf region its capsule
+ * reaches, so leaves do not overlap: a query goes straight down to its own leaf first, stacking each side
+ * it does not take with its distance from the cut, and only then looks at the stacked regions that are
+ * within reach, nearest first. In a leaf the capsules within reach are taken nearest first, and each offers
+ * the piece's point at q's projection on the chord, so the best distance tightens at once; a region or a
+ * capsule farther than the best distance so far is never opened. A query on a large curve is mostly cache
+ * misses, so what it reads is laid out to be read together: 16 bytes a node on the way down, and one record
+ * a piece (capsule first, then the coefficients), numbered in the order the leaves list them.
  *
  * Refinement. On an opened piece the minima of |P(τ) − q|² are where the quintic
  *   f(τ) = (P − q)·P′ = f0 + f1·τ + … + f5·τ⁵,  with E = A − q:
