@@ -193,9 +193,7 @@ function build(curve: Curve): Index {
         largest = Math.max(largest, Math.abs(box[i * box2 + d]!), Math.abs(box[i * box2 + dim + d]!));
         cap[i * capN + d] = b3 - A;
       }
-      const r = capsule(coef, c, dim, scratch, 0);
-      cap[i * capN + dim] = scratch[0]! > 0 ? 1 / scratch[0]! : 0;
-      cap[i * capN + dim + 1] = r + slack;
+      cap[i * capN + dim + 1] = capsule(coef, c, dim, scratch, 0) + slack;
     }
   }
   // Divided by a power of two at or above the largest coordinate (no lower than 2⁻¹⁰⁰⁰, whose inverse is
@@ -205,7 +203,6 @@ function build(curve: Curve): Index {
   for (let j = 0; j < box.length; j++) box[j]! *= inv;
   for (let i = 0; i < n; i++) {
     for (let d = 0; d < dim; d++) cap[i * capN + d]! *= inv;
-    cap[i * capN + dim]! *= scale * scale;
     cap[i * capN + dim + 1]! *= inv;
   }
 
@@ -295,11 +292,6 @@ function build(curve: Curve): Index {
   let next = 0;
   for (const p of refs) if (id[p]! < 0) id[p] = next++;
   for (let p = 0; p < n; p++) if (id[p]! < 0) id[p] = next++;
-  const move = <T extends Float64Array | Int32Array>(from: T, w: number): T => {
-    const to = from.slice() as T;
-    for (let p = 0; p < n; p++) to.set(from.subarray(p * w, p * w + w), id[p]! * w);
-    return to;
-  };
   for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
   const W = 5 * dim + 4, rec = new Float64Array(n * W);
   for (let p = 0; p < n; p++) {
@@ -394,13 +386,6 @@ function capsule(coef: Float64Array, c: number, dim: number, out: Float64Array, 
 
 /** Squared distance from q to the box (min corner then max corner) at boxes[o]. */
 function boxDistance(boxes: Float64Array, o: number, dim: number, q: Float64Array): number {
-  if (dim === 2) {
-    // (the common case, unrolled: this runs for every box the search looks at)
-    const x = q[0]!, y = q[1]!;
-    const ex = x < boxes[o]! ? boxes[o]! - x : x > boxes[o + 2]! ? x - boxes[o + 2]! : 0;
-    const ey = y < boxes[o + 1]! ? boxes[o + 1]! - y : y > boxes[o + 3]! ? y - boxes[o + 3]! : 0;
-    return ex * ex + ey * ey;
-  }
   let sum = 0;
   for (let k = 0; k < dim; k++) {
     const v = q[k]!, lo = boxes[o + k]!, hi = boxes[o + dim + k]!;
