@@ -9,10 +9,14 @@
  * b3 = A + B + C + D (Farin, Curves and Surfaces for CAGD, §4.3): so in their bounding box, and in the
  * capsule round the chord b0 b3 whose radius reaches b1 and b2.
  *
- * Search. A k-d tree of space lists each piece in every leaf region its capsule reaches (so leaves do not
- * overlap, and a query goes straight down to its own), and is searched q's side first. A region, a box or
- * a capsule farther than the best distance so far is never opened; each capsule reached offers the piece's
- * point at q's projection on the chord as a candidate, so the best distance tightens at once.
+ * Search. A k-d tree of space (cut by the pieces' boxes) lists each piece in every leaf region its capsule
+ * reaches, so leaves do not overlap: a query goes straight down to its own leaf first, stacking each side
+ * it does not take with its distance from the cut, and only then looks at the stacked regions that are
+ * within reach, nearest first. In a leaf the capsules within reach are taken nearest first, and each offers
+ * the piece's point at q's projection on the chord, so the best distance tightens at once; a region or a
+ * capsule farther than the best distance so far is never opened. A query on a large curve is mostly cache
+ * misses, so what it reads is laid out to be read together: 16 bytes a node on the way down, and one record
+ * a piece (capsule first, then the coefficients), numbered in the order the leaves list them.
  *
  * Refinement. On an opened piece the minima of |P(τ) − q|² are where the quintic
  *   f(τ) = (P − q)·P′ = f0 + f1·τ + … + f5·τ⁵,  with E = A − q:
@@ -53,7 +57,7 @@ export interface ClosestPoint {
 /** Pieces per segment (one for a straight one). */
 const PIECES = 16;
 /** A leaf lists at most LEAF pieces, unless halving its region leaves a side with more than SEPARATES of them. */
-const LEAF = 16;
+const LEAF = 12;
 const SEPARATES = 0.85;
 /** Halvings of a piece before a cluster of roots of f is taken as one. */
 const DEPTH = 40;
@@ -65,20 +69,20 @@ interface Index {
   /** 1 / the power of two all coordinates are divided by; the largest |coordinate| of any box, scaled. */
   readonly inv: number;
   readonly reach: number;
-  /** Per piece: its segment and parameter range. */
-  readonly seg: Int32Array;
-  readonly t0: Float64Array;
-  readonly t1: Float64Array;
-  /** Per piece: A, B, C, D (4·dim); its box, min then max corner (2·dim); chord, 1/|chord|², radius (dim + 2). */
-  readonly coef: Float64Array;
-  readonly box: Float64Array;
-  readonly cap: Float64Array;
-  /** Per node: its region (2·dim), split axis (−1 for a leaf) and value, and children, or a leaf's refs[a, b). */
-  readonly nodeBox: Float64Array;
-  readonly axis: Int32Array;
-  readonly split: Float64Array;
-  readonly a: Int32Array;
-  readonly b: Int32Array;
+  /**
+   * Per piece, in one run of 5·dim + 4 numbers (what the search reads of a piece, together): first what its
+   * capsule is measured with, A and the chord B + C + D (2·dim), the radius (measured round that chord), then
+   * its segment and parameter range [t0, t1], then B, C, D (3·dim) for its points.
+   */
+  readonly rec: Float64Array;
+  /**
+   * Per node, 16 bytes (small, so that the way down stays in the cache): as a float64 its cut, or a leaf's
+   * end b; as 32-bit integers (at 4i + 2 and 4i + 3) its split axis (−1 for a leaf), and its children a and
+   * a + 1, or a leaf's refs[a, b). Its region (2·dim, shrunk to what it lists) is in `regions`.
+   */
+  readonly tree: Int32Array;
+  readonly cuts: Float64Array;
+  readonly regions: Float64Array;
   readonly refs: Int32Array;
   /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
   readonly seen: Int32Array;
@@ -104,13 +108,13 @@ interface Search {
   /** The quintic's power coefficients and Bernstein coefficients, for the piece being opened. */
   f: Float64Array;
   beta: number[];
-  /** Pieces to open: lower bound, piece, u, for each; and a leaf's pieces by box distance. */
+  /** Pieces to open: lower bound, piece, u, for each (it grows to the most a query needed, and stays); a leaf's pieces by box distance. */
   open: number[];
-  near: number[];
+  near: Float64Array;
 }
 
-function newSearch(dim: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: [] };
+function newSearch(dim: number, leaf: number): Search {
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(3 * leaf) };
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -135,7 +139,7 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   let index = indexes.get(curve);
   if (!index) indexes.set(curve, (index = build(curve)));
   // One search state per index, reused (a stand-in's curve runs your code, which might query again: a new one).
-  const st = index.cubic ? index.st : newSearch(dim), q = st.q;
+  const st = index.cubic ? index.st : newSearch(dim, index.st.near.length / 3), q = st.q;
   let reach = index.reach;
   for (let k = 0; k < dim; k++) {
     const v = (list[k] as number) * index.inv;
@@ -189,9 +193,7 @@ function build(curve: Curve): Index {
         largest = Math.max(largest, Math.abs(box[i * box2 + d]!), Math.abs(box[i * box2 + dim + d]!));
         cap[i * capN + d] = b3 - A;
       }
-      const r = capsule(coef, c, dim, scratch, 0);
-      cap[i * capN + dim] = scratch[0]! > 0 ? 1 / scratch[0]! : 0;
-      cap[i * capN + dim + 1] = r + slack;
+      cap[i * capN + dim + 1] = capsule(coef, c, dim, scratch, 0) + slack;
     }
   }
   // Divided by a power of two at or above the largest coordinate (no lower than 2⁻¹⁰⁰⁰, whose inverse is
@@ -201,7 +203,6 @@ function build(curve: Curve): Index {
   for (let j = 0; j < box.length; j++) box[j]! *= inv;
   for (let i = 0; i < n; i++) {
     for (let d = 0; d < dim; d++) cap[i * capN + d]! *= inv;
-    cap[i * capN + dim]! *= scale * scale;
     cap[i * capN + dim + 1]! *= inv;
   }
 
@@ -223,7 +224,7 @@ function build(curve: Curve): Index {
     }
     return lo <= hi;
   };
-  const nodeBox: number[] = [], axis: number[] = [], split: number[] = [], a: number[] = [], b: number[] = [], refs: number[] = [];
+  const regions: Float64Array[] = [], axis: number[] = [], split: number[] = [], a: number[] = [], b: number[] = [], refs: number[] = [];
   const queue: [number, number[], Float64Array, number][] = [];
   let depth = 0;
   const add = (list: number[], region: Float64Array, level: number): number => {
@@ -239,19 +240,24 @@ function build(curve: Curve): Index {
       region[d] = Math.max(region[d]!, lo);
       region[dim + d] = Math.min(region[dim + d]!, hi);
     }
-    for (let j = 0; j < box2; j++) nodeBox.push(region[j]!);
-    axis.push(-1); split.push(0); a.push(0); b.push(0);
+    axis.push(-1); split.push(0); a.push(0); b.push(0); regions.push(region);
     queue.push([axis.length - 1, list, region, level]);
     return axis.length - 1;
   };
   add(Array.from({ length: n }, (_, i) => i), new Float64Array(box2).map((_, j) => (j < dim ? -Infinity : Infinity)), 0);
-  let listed = n;
+  let listed = n, widest = 0;
+  const order: number[] = [];
   for (let head = 0; head < queue.length; head++) {
     const [node, list, region, level] = queue[head]!;
     queue[head] = undefined as never;
     // Halve across the longest axis that separates: line-like pieces crossing a region drop to about 3/4
     // per halving, while capsules covering all of it do not drop, and copying them on would be waste.
-    const order = Array.from({ length: dim }, (_, d) => d).sort((x, y) => region[dim + y]! - region[y]! - (region[dim + x]! - region[x]!));
+    // (the axes longest first, ties to the lower axis: an insertion sort into `order`)
+    for (let d = 0, i = 0; d < dim && list.length > LEAF; d++, i = d) {
+      const w = region[dim + d]! - region[d]!;
+      for (; i > 0 && region[dim + order[i - 1]!]! - region[order[i - 1]!]! < w; i--) order[i] = order[i - 1]!;
+      order[i] = d;
+    }
     for (let i = 0; i < dim && list.length > LEAF && listed <= 32 * n && axis[node]! < 0; i++) {
       const d = order[i]!, at = 0.5 * (region[d]! + region[dim + d]!);
       if (!(at > region[d]! && at < region[dim + d]!)) continue;
@@ -275,16 +281,45 @@ function build(curve: Curve): Index {
       b[node] = add(above, upper, level + 1);
     }
     if (axis[node]! < 0) {
+      widest = Math.max(widest, list.length);
       a[node] = refs.length;
       for (let j = 0; j < list.length; j++) refs.push(list[j]!);
       b[node] = refs.length;
     }
   }
+  // Pieces renumbered in the order the leaves list them, so that a leaf's pieces lie together in memory.
+  const id = new Int32Array(n).fill(-1);
+  let next = 0;
+  for (const p of refs) if (id[p]! < 0) id[p] = next++;
+  for (let p = 0; p < n; p++) if (id[p]! < 0) id[p] = next++;
+  for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
+  const W = 5 * dim + 4, rec = new Float64Array(n * W);
+  for (let p = 0; p < n; p++) {
+    const o = id[p]! * W, c = p * 4 * dim;
+    for (let k = 0; k < dim; k++) {
+      const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
+      rec[o + k] = coef[c + k]!;
+      rec[o + dim + k] = B + C + D;
+      rec[o + 2 * dim + 4 + k] = B;
+      rec[o + 3 * dim + 4 + k] = C;
+      rec[o + 4 * dim + 4 + k] = D;
+    }
+    rec[o + 2 * dim] = cap[p * capN + dim + 1]!;
+    rec[o + 2 * dim + 1] = seg[p]!;
+    rec[o + 2 * dim + 2] = t0[p]!;
+    rec[o + 2 * dim + 3] = t1[p]!;
+  }
+  const tree = new Int32Array(4 * axis.length), cuts = new Float64Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
+  for (let i = 0; i < axis.length; i++) {
+    nodes.set(regions[i]!, i * box2);
+    cuts[2 * i] = axis[i]! < 0 ? b[i]! : split[i]!;
+    tree[4 * i + 2] = axis[i]!;
+    tree[4 * i + 3] = a[i]!;
+  }
   return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, seg, t0, t1, coef, box, cap,
-    nodeBox: Float64Array.from(nodeBox), axis: Int32Array.from(axis), split: Float64Array.from(split),
-    a: Int32Array.from(a), b: Int32Array.from(b), refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
-    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim),
+    curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, tree, cuts, regions: nodes,
+    refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
+    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
   };
 }
 
@@ -349,18 +384,11 @@ function capsule(coef: Float64Array, c: number, dim: number, out: Float64Array, 
 
 // ——— the search ———
 
-/** Squared distance from q to box i (min corner then max corner) of `boxes`. */
-function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Array): number {
-  if (dim === 2) {
-    // (the common case, unrolled: this runs for every box the search looks at)
-    const o = 4 * i, x = q[0]!, y = q[1]!;
-    const ex = x < boxes[o]! ? boxes[o]! - x : x > boxes[o + 2]! ? x - boxes[o + 2]! : 0;
-    const ey = y < boxes[o + 1]! ? boxes[o + 1]! - y : y > boxes[o + 3]! ? y - boxes[o + 3]! : 0;
-    return ex * ex + ey * ey;
-  }
+/** Squared distance from q to the box (min corner then max corner) at boxes[o]. */
+function boxDistance(boxes: Float64Array, o: number, dim: number, q: Float64Array): number {
   let sum = 0;
   for (let k = 0; k < dim; k++) {
-    const v = q[k]!, lo = boxes[i * 2 * dim + k]!, hi = boxes[i * 2 * dim + dim + k]!;
+    const v = q[k]!, lo = boxes[o + k]!, hi = boxes[o + dim + k]!;
     const e = v < lo ? lo - v : v > hi ? v - hi : 0;
     sum += e * e;
   }
@@ -368,63 +396,105 @@ function boxDistance(boxes: Float64Array, i: number, dim: number, q: Float64Arra
 }
 
 /**
- * Down the tree, q's own side first: every piece listed in a region within reach has its box, then its
- * capsule measured (which offers a point of the piece near q); the pieces still within reach are then
- * opened, nearest capsule first, while they stay within it.
+ * Straight down to q's own leaf first, each side not taken stacked with its distance from the cut (a lower
+ * bound for all it holds), so that the best distance is small before any other region is measured; then
+ * every stacked region within reach, nearest side first. In a leaf, every piece listed has its box, then its
+ * capsule measured (which offers a point of the piece near q); the pieces still within reach are then opened,
+ * nearest capsule first, while they stay within it.
  */
 function search(index: Index, st: Search): void {
-  const { dim, box, nodeBox, refs, seen } = index, q = st.q;
+  const { dim, tree, cuts, regions } = index, q = st.q;
   const query = ++index.query;
-  const open = st.open;
-  open.length = 0;
-  // (the tree is at most a few dozen levels deep: two entries a level)
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
-  let top = 1;
-  stack[0] = 0;
-  bounds[0] = boxDistance(nodeBox, 0, dim, q);
+  let top = 0, node = 0, m = 0;
+  for (let d = tree[2]!; d >= 0; d = tree[4 * node + 2]!) {
+    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
+    stack[top] = e <= 0 ? kid + 1 : kid;
+    bounds[top++] = e * e;
+    node = e <= 0 ? kid : kid + 1;
+  }
+  m = leaf(index, st, node, query, m);
   while (top > 0) {
-    const node = stack[--top]!;
+    node = stack[--top]!;
     if (bounds[top]! > st.bound) continue;
-    const d = index.axis[node]!, l = index.a[node]!, r = index.b[node]!;
+    const lb = boxDistance(regions, node * 2 * dim, dim, q);
+    if (lb > st.bound) continue;
+    const d = tree[4 * node + 2]!;
     if (d < 0) {
-      // The leaf's pieces by box distance, nearest first, so that the bound tightens soonest.
-      const near = st.near;
-      near.length = 0;
-      for (let j = l; j < r; j++) {
-        const p = refs[j]!;
-        if (seen[p] === query) continue;
-        seen[p] = query;
-        const lb = boxDistance(box, p, dim, q);
-        if (lb > st.bound) continue;
-        let i = near.length;
-        near.push(lb, p);
-        for (; i > 0 && near[i - 2]! > lb; i -= 2) { near[i] = near[i - 2]!; near[i + 1] = near[i - 1]!; }
-        near[i] = lb;
-        near[i + 1] = p;
-      }
-      for (let i = 0; i < near.length && near[i]! <= st.bound; i += 2) {
-        const p = near[i + 1]!, lb = capsuleDistance(index, st, p);
-        if (lb <= st.bound) open.push(lb, p, st.u);
-      }
+      m = leaf(index, st, node, query, m);
       continue;
     }
-    // The other side first onto the stack, so that q's own is taken first.
-    const nearL = q[d]! <= index.split[node]!;
-    const far = nearL ? r : l, near = nearL ? l : r, df = boxDistance(nodeBox, far, dim, q), dn = boxDistance(nodeBox, near, dim, q);
-    if (df <= st.bound) { stack[top] = far; bounds[top++] = df; }
-    if (dn <= st.bound) { stack[top] = near; bounds[top++] = dn; }
+    // The far side first onto the stack, so that q's own is taken first.
+    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
+    stack[top] = e <= 0 ? kid + 1 : kid;
+    bounds[top++] = Math.max(lb, e * e);
+    stack[top] = e <= 0 ? kid : kid + 1;
+    bounds[top++] = lb;
   }
   // Nearest capsule first (an insertion sort of the triples: there are few).
-  for (let i = 3; i < open.length; i += 3) {
+  const open = st.open;
+  for (let i = 3; i < m; i += 3) {
     for (let j = i; j > 0 && open[j - 3]! > open[j]!; j -= 3) {
-      for (let k = 0; k < 3; k++) [open[j - 3 + k], open[j + k]] = [open[j + k]!, open[j - 3 + k]!];
+      for (let k = 0; k < 3; k++) {
+        const x = open[j + k]!;
+        open[j + k] = open[j - 3 + k]!;
+        open[j - 3 + k] = x;
+      }
     }
   }
-  for (let i = 0; i < open.length && open[i]! <= st.bound; i += 3) {
+  for (let i = 0; i < m && open[i]! <= st.bound; i += 3) {
     st.u = open[i + 2]!;
     interior(index, st, open[i + 1]!);
   }
+}
+
+/** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
+function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
+  const { dim, rec, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open, W = 5 * dim + 4;
+  // The leaf's capsules within reach, nearest first (an insertion sort: there are at most LEAF or so), so
+  // that the first point offered is near the best and the bound is tight for the rest. A capsule's bound is
+  // (distance from q to its chord − its radius)², 0 inside; u is q's projection on the chord.
+  let count = 0;
+  for (let j = tree[4 * node + 3]!, r = cuts[2 * node]!; j < r; j++) {
+    const p = refs[j]!;
+    if (seen[p] === query) continue;
+    seen[p] = query;
+    const o = p * W;
+    let along = 0, chord2 = 0, d2 = 0;
+    for (let k = 0; k < dim; k++) {
+      const v = rec[o + dim + k]!;
+      along += (q[k]! - rec[o + k]!) * v;
+      chord2 += v * v;
+    }
+    const u = chord2 > 0 ? Math.min(1, Math.max(0, along / chord2)) : 0;
+    for (let k = 0; k < dim; k++) {
+      const e = q[k]! - rec[o + k]! - u * rec[o + dim + k]!;
+      d2 += e * e;
+    }
+    const gap = Math.sqrt(d2) - rec[o + 2 * dim]!, lb = gap > 0 ? gap * gap : 0;
+    if (lb > st.bound) continue;
+    let i = count;
+    for (; i > 0 && near[i - 3]! > lb; i -= 3) {
+      near[i] = near[i - 3]!;
+      near[i + 1] = near[i - 2]!;
+      near[i + 2] = near[i - 1]!;
+    }
+    near[i] = lb;
+    near[i + 1] = p;
+    near[i + 2] = u;
+    count += 3;
+  }
+  // Each offers its point at u (which may tighten the bound, never below its own), and is to be opened.
+  for (let i = 0; i < count && near[i]! <= st.bound; i += 3) {
+    const p = near[i + 1]!, u = near[i + 2]!;
+    candidate(index, st, p, u, false);
+    open[m] = near[i]!;
+    open[m + 1] = p;
+    open[m + 2] = u;
+    m += 3;
+  }
+  return m;
 }
 
 /** Records a candidate at squared distance d2: the earliest (smaller segment, then t) within the tie of the least. */
@@ -443,7 +513,7 @@ function offer(st: Search, d2: number, segment: number, t: number): void {
 
 /** The segment's t at τ of a piece (its ends exactly). */
 function tAt(index: Index, p: number, tau: number): number {
-  const t0 = index.t0[p]!, t1 = index.t1[p]!;
+  const o = p * (5 * index.dim + 4) + 2 * index.dim, t0 = index.rec[o + 2]!, t1 = index.rec[o + 3]!;
   return tau <= 0 ? t0 : tau >= 1 ? t1 : t0 + (t1 - t0) * tau;
 }
 
@@ -451,18 +521,18 @@ function tAt(index: Index, p: number, tau: number): number {
 function candidate(index: Index, st: Search, p: number, tau: number, polish: boolean): void {
   const dim = index.dim, q = st.q;
   if (index.cubic) {
-    const coef = index.coef, c = p * 4 * dim;
+    const rec = index.rec, o = p * (5 * dim + 4), b = o + 2 * dim + 4;
     let d2 = 0;
     for (let k = 0; k < dim; k++) {
-      const e = coef[c + k]! - q[k]! + tau * (coef[c + dim + k]! + tau * (coef[c + 2 * dim + k]! + tau * coef[c + 3 * dim + k]!));
+      const e = rec[o + k]! - q[k]! + tau * (rec[b + k]! + tau * (rec[b + dim + k]! + tau * rec[b + 2 * dim + k]!));
       d2 += e * e;
     }
-    offer(st, d2, index.seg[p]!, tAt(index, p, tau));
+    offer(st, d2, rec[o + 2 * dim + 1]!, tAt(index, p, tau));
     return;
   }
   // Newton's method on F(t) = (C(t) − q)·C′(t), F′ = |C′|² + (C − q)·C″, kept inside the piece and to steps
   // that bring it nearer.
-  const { curve, inv } = index, segment = index.seg[p]!, ta = index.t0[p]!, tb = index.t1[p]!;
+  const { curve, inv, rec } = index, o = p * (5 * dim + 4) + 2 * dim, segment = rec[o + 1]!, ta = rec[o + 2]!, tb = rec[o + 3]!;
   const e = (x: number) => curve.point(segment, x).map((v, k) => v * inv - q[k]!);
   const norm2 = (v: number[]) => v.reduce((s, x) => s + x * x, 0);
   let x = tAt(index, p, tau), g = e(x), d2 = norm2(g);
@@ -477,31 +547,12 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
   offer(st, d2, segment, x);
 }
 
-/**
- * A piece's lower bound, (distance from q to its chord − the capsule's radius)² (0 inside); as an upper
- * bound, the piece's point at q's projection u on the chord (left in st.u) is offered, if within reach.
- */
-function capsuleDistance(index: Index, st: Search, p: number): number {
-  const { dim, coef, cap } = index, q = st.q, c = p * 4 * dim, h = p * (dim + 2);
-  let along = 0, d2 = 0;
-  for (let k = 0; k < dim; k++) along += (q[k]! - coef[c + k]!) * cap[h + k]!;
-  const u = (st.u = Math.min(1, Math.max(0, along * cap[h + dim]!)));
-  for (let k = 0; k < dim; k++) {
-    const e = q[k]! - coef[c + k]! - u * cap[h + k]!;
-    d2 += e * e;
-  }
-  const gap = Math.sqrt(d2) - cap[h + dim + 1]!, lb = gap > 0 ? gap * gap : 0;
-  // (a piece beyond the bound has no point to offer)
-  if (lb <= st.bound) candidate(index, st, p, u, false);
-  return lb;
-}
-
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
 function interior(index: Index, st: Search, p: number): void {
-  const { dim } = index, c = p * 4 * dim, coef = index.coef, q = st.q;
+  const { dim, rec } = index, o = p * (5 * dim + 4), c = o + 2 * dim + 4, q = st.q;
   let f0 = 0, f1 = 0, f2 = 0, f3 = 0, f4 = 0, f5 = 0;
   for (let k = 0; k < dim; k++) {
-    const E = coef[c + k]! - q[k]!, B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
+    const E = rec[o + k]! - q[k]!, B = rec[c + k]!, C = rec[c + dim + k]!, D = rec[c + 2 * dim + k]!;
     f0 += E * B;
     f1 += 2 * E * C + B * B;
     f2 += 3 * (E * D + B * C);
@@ -512,7 +563,9 @@ function interior(index: Index, st: Search, p: number): void {
   const f = st.f, b = st.beta;
   f[0] = f0; f[1] = f1; f[2] = f2; f[3] = f3; f[4] = f4; f[5] = f5;
   // An end is a minimum on the piece only if the distance does not fall going inwards: f(0) ≥ 0, f(1) ≤ 0.
-  if (f0 >= 0) candidate(index, st, p, 0, false);
+  // The start is offered even so: where the whole piece is within the tie (seen from very far), it is the
+  // point the tie rule asks for.
+  candidate(index, st, p, 0, false);
   if (f0 + f1 + f2 + f3 + f4 + f5 <= 0) candidate(index, st, p, 1, false);
   // Bernstein coefficients of f on [0, 1]: β_i = Σ_{j ≤ i} C(i, j) / C(5, j) · f_j.
   b[0] = f0;
@@ -524,11 +577,11 @@ function interior(index: Index, st: Search, p: number): void {
   isolate(index, st, p, b, 0, 1, 0);
 }
 
-/** f(x) (or f′(x)) from its power coefficients. */
+/** f(x) (or f′(x)) from its power coefficients, by Horner's rule (written out: Newton's method runs on it). */
 function horner(f: Float64Array, x: number, slope: boolean): number {
-  let sum = 0;
-  for (let j = 5; j >= (slope ? 1 : 0); j--) sum = sum * x + (slope ? j : 1) * f[j]!;
-  return sum;
+  return slope
+    ? (((5 * f[5]! * x + 4 * f[4]!) * x + 3 * f[3]!) * x + 2 * f[2]!) * x + f[1]!
+    : ((((f[5]! * x + f[4]!) * x + f[3]!) * x + f[2]!) * x + f[1]!) * x + f[0]!;
 }
 
 /**
