@@ -623,9 +623,15 @@ function isolate(index: Index, st: Search, p: number, b: number[], lo: number, h
 function root(f: Float64Array, lo: number, hi: number, guess: number): number {
   let flo = horner(f, lo, false), fhi = horner(f, hi, false);
   if (!(flo < 0 && fhi > 0)) {
+    // Samples 2⁻⁶⁰ … 2⁻⁶ of the way in from each end as well as 1/32 … 31/32: where f is 0 at an end, the
+    // crossing may lie closer to it than 1/32 (a straight segment whose speed falls to 0 at its end, its
+    // foot of the perpendicular 1/500 from there, makes a double root at the end and one just before it).
     let x = lo, fx = flo, found = false;
-    for (let i = 1; i <= 32 && !found; i++) {
-      const y = lo + ((hi - lo) * i) / 32, fy = horner(f, y, false);
+    const w = hi - lo;
+    for (let i = -60; i <= 86 && !found; i++) {
+      const y = i < -5 ? lo + w * 2 ** i : i < 32 ? (i <= 0 ? NaN : lo + (w * i) / 32) : i < 86 ? hi - w * 2 ** (26 - i) : hi;
+      if (!(y > x && y <= hi)) continue;
+      const fy = y === hi ? fhi : horner(f, y, false);
       if (fx < 0 && fy > 0) [lo, hi, flo, fhi, found] = [x, y, fx, fy, true];
       [x, fx] = [y, fy];
     }

@@ -57,6 +57,17 @@ describe('closestPoint', () => {
     const line = arcLengthPath(bezier([[0, 0, -90], [0, -100, 0], [0, -100, 0], [0, -100, 0]]));
     const got = closestPoint(line, [0, 0, 0]);
     expect(Math.abs(got.distance - 9000 / Math.hypot(90, 100))).toBeLessThan(1e-12);
+    // Stopping at both ends (a closed Catmull-Rom through two keyframes: both tangents 0), with the foot
+    // 1/500 of the segment from its end: (C − q)·C′ has a double root at the end and one just before it,
+    // closer than the root finder's 32 samples (fast-check seeds 4 and 316515810 of the property above).
+    const [a, b] = [[-5.570251121852456, -5.005294175759847e-92], [2.6543039189028353e-151, 0.019320900688250224]];
+    const there = arcLengthPath(catmullRom([a, b], { closed: true }));
+    const q = [4.253447320860697e-23, 5.090222965118868e-93];
+    const d = [b[0]! - a[0]!, b[1]! - a[1]!], len = Math.hypot(d[0]!, d[1]!);
+    const perpendicular = Math.abs(d[0]! * (q[1]! - a[1]!) - d[1]! * (q[0]! - a[0]!)) / len;
+    const foot = closestPoint(there, q);
+    expect(Math.abs(foot.distance - perpendicular)).toBeLessThan(1e-15);
+    expect(foot.point[0]).toBeCloseTo(a[0]! + (d[0]! * ((q[0]! - a[0]!) * d[0]! + (q[1]! - a[1]!) * d[1]!)) / (len * len), 9);
   });
 
   it('breaks ties towards the smaller s', () => {
