@@ -8,12 +8,14 @@
  * Segments are grouped 32 to a leaf (fewer when a segment's data is large, as for 'lerp'): their data, the
  * inclusive prefix sums of their lengths, and a bucket index over the leaf's rows (bucket b of nb holds the
  * row where the leaf's arc length b/nb·total falls, as the lecture table's bucket index does for a whole
- * table). Leaves are grouped FAN to a branch, which holds the inclusive prefix sums of its children's totals:
- *   s → segment, row:  descend from the root to the first child whose prefix exceeds s·length (interpolation
- *                      search), then the leaf's bucket and a step or two: O(depth) = O(log N);
+ * table). Leaves are grouped FAN to a branch, and those branches FAN to a branch, until at most ROOT nodes
+ * are left: the root's children. A branch holds its children's totals, the inclusive prefix sums of those, and
+ * a bucket index over them:
+ *   s → segment, row:  descend from the root to the first child whose prefix exceeds s·length (its bucket
+ *                      and a step), then the leaf's bucket and a step or two: O(depth) = O(log N);
  *   segment → s:       the sum of the prefixes to its left on the way down, O(log N).
  * Nodes are never written after they are built: a keyframe drag (updateIndex) copies the leaves of the
- * segments it changes and the branches above them, O(touched segments + log N), and shares everything else
+ * segments it changes and the branches above them, O(touched segments + FAN·log N + ROOT), and shares everything else
  * with the index it came from, which stays valid and unchanged (undo relies on it).
  */
 import { DEFAULTS } from '../defaults.js';
@@ -26,8 +28,15 @@ import { region, slabOffset } from './slab.js';
 
 export type Method = 'lerp' | 'spline' | 'exact';
 
-/** Children per branch; segments per leaf are leafOf's. */
+/** Children per branch below the root; segments per leaf are leafSize's. */
 const FAN = 32;
+/**
+ * Children the root may have: the levels below it are grouped FAN to a branch only until at most this many
+ * nodes remain, and those are the root's children. A wide root saves a level of descent on every query (up to
+ * 65 536 segments for 'spline' and 'exact', 16 384 for 'lerp' at 16 per segment, one branch is all there
+ * is), and a drag pays for it once, with O(ROOT) copies and sums at the root.
+ */
+const ROOT = 2048;
 /** Row flags per word of a segment's flag words (bits of a double that stay exact through >>>). */
 const FLAG_BITS = 32;
 /** Rows per bucket of a leaf's index. */
@@ -42,10 +51,20 @@ class Leaf {
   scale = 0;
   constructor(readonly data: Float64Array, readonly cells: Int32Array, readonly m: number) {}
 }
-interface Branch {
-  /** prefix[i]: the total length of children 0 … i. */
-  readonly prefix: readonly number[];
-  readonly kids: readonly Node[];
+/**
+ * k children: their lengths (totals), the inclusive prefix sums of those (prefix[i]: the total length of
+ * children 0 … i) and a bucket index over them (cells[b]: the first child whose prefix passes b/k·total), in
+ * one region of the slab.
+ */
+class Branch {
+  constructor(
+    readonly kids: readonly Node[],
+    readonly totals: Float64Array,
+    readonly prefix: Float64Array,
+    readonly cells: Int32Array,
+    /** Buckets per unit of arc length. */
+    readonly scale: number,
+  ) {}
 }
 type Node = Leaf | Branch;
 
@@ -100,6 +119,44 @@ function spansOf(leaf: number): number[] {
 function totalOf(node: Node): number {
   if (node instanceof Leaf) return node.data[node.data.length - 1]!;
   return node.prefix[node.prefix.length - 1]!;
+}
+
+/**
+ * The branch over `kids`, whose lengths are `totals` but for the children `changed` (read from them); the
+ * prefix sums of `old` are kept below child `from` (sums of the same lengths in the same order, so the same
+ * numbers a full build adds up).
+ */
+function branch(kids: readonly Node[], totals: ArrayLike<number>, changed: readonly number[], old: Float64Array | null, from: number): Branch {
+  const k = kids.length;
+  const buffer = region(k * 20 + 8);
+  const at = slabOffset;
+  const prefix = new Float64Array(buffer, at, k);
+  const cells = new Int32Array(buffer, at + k * 8, k);
+  const mine = new Float64Array(buffer, at + Math.ceil(k / 2) * 8 + k * 8, k);
+  mine.set(totals);
+  for (const c of changed) mine[c] = totalOf(kids[c]!);
+  let sum = 0;
+  if (old && from > 0) {
+    prefix.set(old.subarray(0, from));
+    sum = old[from - 1]!;
+  } else from = 0;
+  for (let i = from; i < k; i++) {
+    sum += mine[i]!;
+    prefix[i] = sum;
+  }
+  // Bucket b: the first child whose prefix passes b/k·sum (children of no length stepped over).
+  let i = 0;
+  for (let b = 0; b < k; b++) {
+    const x = (b / k) * sum;
+    while (!(prefix[i]! > x) && i < k - 1) i++;
+    cells[b] = i;
+  }
+  return new Branch(kids, mine, prefix, cells, sum > 0 ? k / sum : 0);
+}
+
+/** A new branch over nodes, all built here. */
+function branchOver(kids: readonly Node[]): Branch {
+  return branch(kids, kids.map(totalOf), [], null, 0);
 }
 
 /** Buckets of a leaf of m segments of n rows. */
@@ -189,17 +246,8 @@ function finishLeaf(leaf: Leaf, stride: number, n: number): void {
   }
 }
 
-function branch(kids: Node[]): Branch {
-  const prefix: number[] = [];
-  let sum = 0;
-  for (let i = 0; i < kids.length; i++) {
-    sum += totalOf(kids[i]!);
-    prefix.push(sum);
-  }
-  return { prefix, kids };
-}
-
-export function buildIndex(fn: string, curve: Curve, method: Method, n: number): PathIndex {
+/** The index of `curve`; `rootWidth`, the most children its root may have, is ROOT but in tests of deeper trees. */
+export function buildIndex(fn: string, curve: Curve, method: Method, n: number, rootWidth = ROOT): PathIndex {
   const count = curve.segmentCount;
   const dim = curve.dimension;
   const cubic = curve instanceof CubicCurve ? curve : null;
@@ -221,10 +269,14 @@ export function buildIndex(fn: string, curve: Curve, method: Method, n: number):
     level.push(leaf);
   }
   let depth = 0;
-  while (level.length > 1) {
+  while (level.length > rootWidth) {
     const up: Node[] = [];
-    for (let i = 0; i < level.length; i += FAN) up.push(branch(level.slice(i, i + FAN)));
+    for (let i = 0; i < level.length; i += FAN) up.push(branchOver(level.slice(i, i + FAN)));
     level = up;
+    depth++;
+  }
+  if (level.length > 1) {
+    level = [branchOver(level)];
     depth++;
   }
   const root = level[0]!;
@@ -240,21 +292,38 @@ export function updateIndex(fn: string, ix: PathIndex, curve: Curve, first: numb
   const lengths = ix.method === 'exact' ? integratorFor(curve, fn) : null;
   const fill = fillerOf(fn, ix.method, curve, cubic, ix.n, lengths);
   const { count, stride, n, spans } = ix;
-  // Does [a, b) meet the changed range?
-  const meets = first <= last ? (a: number, b: number) => a <= last && b > first : (a: number, b: number) => a <= last || b > first;
+  // The changed segments as one or two inclusive ranges.
+  const ranges = first <= last ? [first, last] : [0, last, first, count - 1];
+  // A node (at `level`, its first segment `start`) that holds changed segments: its copy with them renewed.
   const renew = (node: Node, level: number, start: number): Node => {
-    if (!meets(start, Math.min(count, start + spans[level + 1]!))) return node;
     if (node instanceof Leaf) {
       const m = node.m;
       const buffer = region(leafDoubles(m, n, stride) * 8);
       const leaf = makeLeaf(buffer, slabOffset, m, n, stride);
       leaf.data.set(node.data);
-      for (let i = 0; i < m; i++) if (meets(start + i, start + i + 1)) fill(leaf.data, i * stride, start + i);
+      for (let r = 0; r < ranges.length; r += 2) {
+        const a = Math.max(ranges[r]!, start), b = Math.min(ranges[r + 1]!, start + m - 1);
+        for (let k = a; k <= b; k++) fill(leaf.data, (k - start) * stride, k);
+      }
       finishLeaf(leaf, stride, n);
       return leaf;
     }
     const span = spans[level]!;
-    return branch(node.kids.map((kid, i) => renew(kid, level - 1, start + i * span)));
+    const kids = node.kids.slice();
+    const totals = node.totals;
+    let from = kids.length;
+    const changed: number[] = [];
+    for (let r = 0; r < ranges.length; r += 2) {
+      if (ranges[r + 1]! < start) continue;
+      const a = Math.max(0, Math.floor((ranges[r]! - start) / span));
+      const b = Math.min(kids.length - 1, Math.floor((ranges[r + 1]! - start) / span));
+      for (let i = a; i <= b; i++) {
+        kids[i] = renew(kids[i]!, level - 1, start + i * span);
+        changed.push(i);
+        if (i < from) from = i;
+      }
+    }
+    return branch(kids, totals, changed, node.prefix, from);
   };
   const root = renew(ix.root, ix.depth, 0);
   return { ...ix, curve, cubic, root, total: totalOf(root), lengths };
@@ -270,19 +339,20 @@ export const HIT = { segment: 0, row: 0, target: 0, span: 0, data: new Float64Ar
 
 /**
  * First i with prefix[i] > x; past the end, the last child with a length of its own (x is then its end).
- * Interpolation search: children of one node have lengths of one order, so the guess from the node's mean is
- * usually right or one off.
+ * The bucket of x gives the first child that can hold it, usually the one; the step back guards against the
+ * bucket's rounding.
  */
-function childAt(prefix: readonly number[], x: number): number {
+function childAt(b: Branch, x: number): number {
+  const { prefix, cells } = b;
   const length = prefix.length;
-  const total = prefix[length - 1]!;
   let i = length - 1;
-  if (!(total > x)) {
+  if (!(prefix[i]! > x)) {
     while (i > 0 && !(prefix[i]! > prefix[i - 1]!)) i--;
     return i;
   }
-  i = ((x / total) * length) | 0;
-  if (i >= length) i = length - 1;
+  let c = (x * b.scale) | 0;
+  if (c >= length) c = length - 1;
+  i = cells[c]!;
   while (i > 0 && prefix[i - 1]! > x) i--;
   while (!(prefix[i]! > x)) i++;
   return i;
@@ -298,7 +368,7 @@ function locate(ix: PathIndex, s: number): void {
   let first = 0;
   for (let level = ix.depth; level > 0; level--) {
     const b = node as Branch;
-    const i = childAt(b.prefix, x);
+    const i = childAt(b, x);
     if (i > 0) x -= b.prefix[i - 1]!;
     first += i * ix.spans[level]!;
     node = b.kids[i]!;
@@ -497,7 +567,7 @@ export function tableOf(ix: PathIndex): SampleTable {
 /** Payload bytes of the index (leaves' data and buckets, and the branches' prefix sums), for the benchmark. */
 export function indexBytes(ix: PathIndex): number {
   const walk = (node: Node): number => (node instanceof Leaf ? node.data.byteLength + node.cells.byteLength
-    : node.prefix.length * 8 + node.kids.reduce((sum, kid) => sum + walk(kid), 0));
+    : node.prefix.byteLength + node.totals.byteLength + node.cells.byteLength + node.kids.reduce((sum, kid) => sum + walk(kid), 0));
   return walk(ix.root);
 }
 

@@ -9,6 +9,8 @@ import {
   polyline, rebuildSegments, sampleTableFromRows, updateArcLengthPath, type ArcLengthPath, type Curve, type SampleTable,
 } from 'arcpace';
 import { randomKeyframes } from '../../reference.js';
+// Internal: the index itself, to build it with a narrow root (several branch levels) on a curve of test size.
+import { buildIndex, HIT, lerpAt, segmentStartsOf, sOf, tableOf, tAt, updateIndex, type PathIndex } from '../../../src/core/arclength/pathIndex.js';
 
 const METHODS = ['lerp', 'spline', 'exact'] as const;
 const grid = (count: number) => Array.from({ length: count + 1 }, (_, i) => i / count);
@@ -47,7 +49,7 @@ function snapshot(path: ArcLengthPath) {
 const curves: [string, Curve][] = [
   ['lecture', catmullRom([[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]])],
   ['coincident keyframes', catmullRom([[0, 0], [1, 1], [1, 1], [1, 1], [3, 0], [3, 0]])],
-  ['3000 random keyframes (several index levels)', catmullRom(randomKeyframes(3000, 11))],
+  ['3000 random keyframes (a root of many leaves)', catmullRom(randomKeyframes(3000, 11))],
   ['closed 3-D', catmullRom([[0, 0, 0], [1, 0, 1], [1, 1, 2], [0, 1, 1]], { closed: true, alpha: 0.5 })],
   ['standing still', polyline([[2, 3], [2, 3], [2, 3]])],
 ];
@@ -217,5 +219,75 @@ describe('a keyframe drag', () => {
     expect(() => updateArcLengthPath(path, catmullRom([[0, 0], [1, 1], [2, 0]]), 0, 2)).toThrow(/last must be an integer from 0 to 1, got 2/);
     expect(() => updateArcLengthPath(path, catmullRom([[0, 0], [1, 1], [2, 0]]), '0' as never, 1)).toThrow(TypeError);
     expect(() => updateArcLengthPath({ ...path }, catmullRom([[0, 0], [1, 1], [2, 0]]), 0, 1)).toThrow(/path must be an ArcLengthPath/);
+  });
+});
+
+describe('an index with several branch levels', () => {
+  // The default root takes up to 2048 children, so a curve of test size has one branch level; a root of at
+  // most 3 children makes the same curve's index 2 or 3 levels deep (branches of 32), with every level's
+  // bucket index and prefix sums in use.
+  const WIDE = undefined, NARROW = 3;
+  const answers = (ix: PathIndex) => {
+    const out: number[] = [];
+    const o = new Array<number>(ix.dim).fill(0);
+    for (const s of [...grid(3001), 1e-300, 1 - 2 ** -53, 0.5 - 2 ** -54]) {
+      out.push(tAt(ix, s), HIT.segment);
+      if (ix.method === 'lerp') { lerpAt(ix, s, o); out.push(...o); }
+    }
+    for (let k = 0; k < ix.count; k += 37) out.push(sOf(ix, k, 0), sOf(ix, k, 0.3), sOf(ix, k, 1));
+    out.push(...segmentStartsOf(ix), ix.total);
+    return out;
+  };
+  /** The points at the same s, by tAt on the curve (and by lerpAt for 'lerp'). */
+  const points = (ix: PathIndex) => {
+    const out: number[] = [];
+    const o = new Array<number>(ix.dim).fill(0);
+    for (const s of grid(3001)) {
+      const t = tAt(ix, s);
+      ix.curve.point(HIT.segment, t, o);
+      out.push(...o);
+      if (ix.method === 'lerp') { lerpAt(ix, s, o); out.push(...o); }
+    }
+    return out;
+  };
+  const curves: [string, (keys: number[][]) => Curve][] = [
+    ['open', (k) => catmullRom(k)],
+    ['closed centripetal', (k) => catmullRom(k, { closed: true, alpha: 0.5 })],
+  ];
+  it.each(curves)('%s: answers as the one-level index does (to 1e-13 of the length), and a drag gives the rebuilt index (bit for bit)', { timeout: 60_000 }, (_name, build) => {
+    let keys: number[][] = randomKeyframes(3000, 11);
+    // Coincident keyframes: segments of no length inside a leaf and across leaf boundaries.
+    for (const k of [100, 101, 102, 255, 256, 257]) keys[k] = keys[99]!;
+    for (const method of METHODS) {
+      for (const n of [3, 16]) {
+        let curve = build(keys);
+        const wide = buildIndex('test', curve, method, n, WIDE);
+        let ix = buildIndex('test', curve, method, n, NARROW);
+        expect(wide.depth, `${method} ${n}`).toBe(1);
+        expect(ix.depth, `${method} ${n}`).toBeGreaterThanOrEqual(2);
+        // Its sums are grouped otherwise (leaves, then branches of them), so its answers are the same to rounding.
+        const near = (x: number[], y: number[], what: string) => {
+          expect(x.length, what).toBe(y.length);
+          let worst = 0;
+          for (let i = 0; i < x.length; i++) worst = Math.max(worst, Math.abs(x[i]! - y[i]!));
+          expect(worst / wide.total, what).toBeLessThan(1e-13);
+        };
+        near(points(ix), points(wide), `${method} ${n}: points`);
+        near(Array.from(segmentStartsOf(ix)), Array.from(segmentStartsOf(wide)), `${method} ${n}: segment starts`);
+        near(Array.from(tableOf(ix).arcLength), Array.from(tableOf(wide).arcLength), `${method} ${n}: table`);
+        const old = ix, before = answers(old);
+        // Drags in the middle, at the start and at the end (which wraps round the closed curve).
+        for (const [k, dx, dy] of [[1500, 31, -12], [0, -5, 9], [2999, 2, 2], [1024, -40, 7]] as const) {
+          keys = keys.map((p, i) => (i === k ? [p[0]! + dx, p[1]! + dy] : p));
+          curve = build(keys);
+          const [first, last] = curve.segmentsAffectedBy(k);
+          ix = updateIndex('test', ix, curve, first, last);
+          const fresh = buildIndex('test', curve, method, n, NARROW);
+          expect(ix.total, `${method} ${n} key ${k}`).toBe(fresh.total);
+          expect(answers(ix), `${method} ${n} key ${k}`).toEqual(answers(fresh));
+        }
+        expect(answers(old), `${method} ${n}: the old index`).toEqual(before);
+      }
+    }
   });
 });
