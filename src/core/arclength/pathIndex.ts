@@ -20,7 +20,7 @@
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
-import { CubicCurve, cubicPoint } from '../curves/cubicCurve.js';
+import { CubicCurve, cubicPoint, norm } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { checkPoint, lerpRows } from './lookup.js';
 import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
@@ -198,6 +198,7 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
     };
   }
   const lerp = method === 'lerp';
+  if (cubic) return (leaf, o, k) => cubicRows(cubic, k, n, leaf, o, lerp);
   let prev = new Array<number>(dim).fill(0);
   let next = prev.slice();
   const diff = prev.slice();
@@ -217,6 +218,42 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
       next = swap;
     }
   };
+}
+
+/** Scratch of cubicRows: the last sample, and a chord's coordinates for norm's rescaled fallback. */
+const PREV = [0, 0, 0, 0];
+const DIFF = [0, 0, 0, 0];
+
+/**
+ * The table methods' rows of a cubic segment k: the same numbers as cubicPoint and chord give (the same Horner
+ * sums, and norm's sum of squares), in one loop over the coefficients without a call per sample.
+ */
+function cubicRows(cubic: CubicCurve, k: number, n: number, leaf: Float64Array, o: number, lerp: boolean): void {
+  const dim = cubic.dimension;
+  const c = cubic.coefficients, ends = cubic.ends;
+  const base = k * 4 * dim;
+  const prev = dim <= 4 ? PREV : new Array<number>(dim).fill(0);
+  const diff = dim <= 4 ? DIFF : prev.slice();
+  for (let d = 0; d < dim; d++) {
+    prev[d] = c[base + d]!;
+    if (lerp) leaf[o + n + d] = prev[d]!;
+  }
+  let local = 0;
+  for (let j = 1; j <= n; j++) {
+    const t = j / n;
+    let sum = 0;
+    for (let d = 0; d < dim; d++) {
+      const i = base + d;
+      const x = j === n ? ends[k * dim + d]! : c[i]! + t * (c[i + dim]! + t * (c[i + 2 * dim]! + t * c[i + 3 * dim]!));
+      const step = x - prev[d]!;
+      diff[d] = step;
+      sum += step * step;
+      prev[d] = x;
+      if (lerp) leaf[o + n + j * dim + d] = x;
+    }
+    local += sum >= 1e-290 && sum <= 1e290 ? Math.sqrt(sum) : norm(diff, dim);
+    leaf[o + j - 1] = local;
+  }
 }
 
 /** The leaf's prefix sums of its segments' lengths, after their data, and its bucket index. */
