@@ -24,6 +24,7 @@ import { DEFAULTS } from '../defaults.js';
 import { checkBetween, checkBoolean, checkChoice, checkOptions, flattenPoints } from '../validate.js';
 import type { PointLike } from '../types.js';
 import { CubicCurve, putHermite } from './cubicCurve.js';
+import { float64s } from '../arclength/slab.js';
 
 export interface CatmullRomOptions {
   /** 'duplicate' (default, the lecture's) or 'reflect' (three.js's) for the missing end neighbours. */
@@ -43,7 +44,7 @@ export function catmullRom(points: ArrayLike<PointLike>, options?: CatmullRomOpt
 
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
   // Keyframes with one virtual neighbour on each side: ext[j + 1] = p(j) for j = −1 … n.
-  const ext = new Float64Array((n + 3) * dim);
+  const ext = float64s((n + 3) * dim);
   ext.set(flat, dim);
   const after = (n + 1) * dim;
   for (let k = 0; k < dim; k++) {
