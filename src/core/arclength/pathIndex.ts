@@ -20,7 +20,7 @@
  */
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
-import { CubicCurve, cubicPoint, norm } from '../curves/cubicCurve.js';
+import { CubicCurve, norm } from '../curves/cubicCurve.js';
 import { integratorFor, type Integrator } from './quadrature.js';
 import { checkPoint, lerpRows } from './lookup.js';
 import { chord, emptyTable, finishTable, type SampleTable } from './sampleTable.js';
@@ -198,61 +198,40 @@ function fillerOf(fn: string, method: Method, curve: Curve, cubic: CubicCurve | 
     };
   }
   const lerp = method === 'lerp';
-  if (cubic) return (leaf, o, k) => cubicRows(cubic, k, n, leaf, o, lerp);
-  let prev = new Array<number>(dim).fill(0);
-  let next = prev.slice();
-  const diff = prev.slice();
-  return (leaf, o, k) => {
-    let local = 0;
-    for (let j = 0; j <= n; j++) {
-      const t = j === n ? 1 : j / n;
-      if (cubic) cubicPoint(cubic, k, t, next);
-      else checkPoint(fn, curve.point(k, t, next), dim, k, t);
-      if (j > 0) {
-        local += chord(prev, 0, next, 0, dim, diff);
-        leaf[o + j - 1] = local;
-      }
-      if (lerp) for (let d = 0; d < dim; d++) leaf[o + n + j * dim + d] = next[d]!;
-      const swap = prev;
-      prev = next;
-      next = swap;
-    }
-  };
+  // Scratch of this build: a custom curve's sample, the one before, the chord between them.
+  const next = new Array<number>(dim).fill(0), prev = next.slice(), diff = next.slice();
+  return (leaf, o, k) => chordRows(fn, curve, cubic, k, n, leaf, o, lerp, next, prev, diff);
 }
 
-/** Scratch of cubicRows: the last sample, and a chord's coordinates for norm's rescaled fallback. */
-const PREV = [0, 0, 0, 0];
-const DIFF = [0, 0, 0, 0];
-
 /**
- * The table methods' rows of a cubic segment k: the same numbers as cubicPoint and chord give (the same Horner
- * sums, and norm's sum of squares), in one loop over the coefficients without a call per sample.
+ * The table methods' rows of segment k: summed chords between the samples at t = j/n, and the samples for
+ * 'lerp'. A cubic chain's samples are cubicPoint's numbers (the same Horner sums), computed here without a
+ * call per sample; the chord is norm's (its sum of squares, or its rescaled fallback).
  */
-function cubicRows(cubic: CubicCurve, k: number, n: number, leaf: Float64Array, o: number, lerp: boolean): void {
-  const dim = cubic.dimension;
-  const c = cubic.coefficients, ends = cubic.ends;
+function chordRows(fn: string, curve: Curve, cubic: CubicCurve | null, k: number, n: number, leaf: Float64Array, o: number,
+  lerp: boolean, next: number[], prev: number[], diff: number[]): void {
+  const dim = curve.dimension;
+  const c = cubic?.coefficients, ends = cubic?.ends;
   const base = k * 4 * dim;
-  const prev = dim <= 4 ? PREV : new Array<number>(dim).fill(0);
-  const diff = dim <= 4 ? DIFF : prev.slice();
-  for (let d = 0; d < dim; d++) {
-    prev[d] = c[base + d]!;
-    if (lerp) leaf[o + n + d] = prev[d]!;
-  }
   let local = 0;
-  for (let j = 1; j <= n; j++) {
-    const t = j / n;
+  for (let j = 0; j <= n; j++) {
+    const t = j === n ? 1 : j / n;
+    if (!c) checkPoint(fn, curve.point(k, t, next), dim, k, t);
     let sum = 0;
     for (let d = 0; d < dim; d++) {
       const i = base + d;
-      const x = j === n ? ends[k * dim + d]! : c[i]! + t * (c[i + dim]! + t * (c[i + 2 * dim]! + t * c[i + 3 * dim]!));
+      const x = !c ? next[d]! : j === n ? ends![k * dim + d]! : j === 0 ? c[i]!
+        : c[i]! + t * (c[i + dim]! + t * (c[i + 2 * dim]! + t * c[i + 3 * dim]!));
       const step = x - prev[d]!;
       diff[d] = step;
       sum += step * step;
       prev[d] = x;
       if (lerp) leaf[o + n + j * dim + d] = x;
     }
-    local += sum >= 1e-290 && sum <= 1e290 ? Math.sqrt(sum) : norm(diff, dim);
-    leaf[o + j - 1] = local;
+    if (j > 0) {
+      local += sum >= 1e-290 && sum <= 1e290 ? Math.sqrt(sum) : norm(diff, dim);
+      leaf[o + j - 1] = local;
+    }
   }
 }
 
@@ -567,7 +546,7 @@ export function segmentStartsOf(ix: PathIndex): Float64Array {
  * curve and settings (the same lengths, summed in the same order): a new table at every call.
  */
 export function tableOf(ix: PathIndex): SampleTable {
-  const { n, dim, count, stride, curve, cubic } = ix;
+  const { n, dim, count, stride, curve } = ix;
   const per = n + 1;
   const table = emptyTable(count * per, dim, count, n, true, ix.method === 'exact' ? 'exact' : 'chords');
   const { segment: seg, t: ts, arcLength: arc, samples } = table;
@@ -590,7 +569,7 @@ export function tableOf(ix: PathIndex): SampleTable {
         arc[r] = (j > 0 ? data[o + j - 1]! : 0) + base;
         if (ix.method === 'lerp') for (let d = 0; d < dim; d++) samples[r * dim + d] = data[o + n + j * dim + d]!;
         else {
-          if (cubic) cubicPoint(cubic, k, t, point); else curve.point(k, t, point);
+          curve.point(k, t, point);
           for (let d = 0; d < dim; d++) samples[r * dim + d] = point[d]!;
         }
       }
