@@ -429,18 +429,19 @@ const NOTES: [string, (r: Results, t: Target) => string][] = [
     + "error bound for the 7-point rule alone (Trefethen 2008, Thm 4.5, from the roots of C'(t) read as a complex "
     + 'quadratic) certified 72% of the rows with 8 square roots instead of 15, but measured no faster (4.7 against 3.6 ms '
     + 'on curve C) and was dropped.'],
-  ['The same, 100 to 10', () => 'Method 2 build at 100 keyframes: most of the time is memory from the system '
-    + "allocator, not arithmetic: perf (cpu-clock) shows 16% of the build in the kernel's page-fault handler, 5% in memset "
-    + 'and 4% in malloc, for the fresh ArrayBuffers of the curve (7.9 kB), of catmullRom\'s extended keyframes '
-    + '(1.6 kB, src/core/curves/catmullRom.ts) and of the index (17 kB); three.js keeps its chord lengths in a JS array '
-    + "on V8's heap, whose pages are reused. Small curves' arrays come from a shared slab (the lecture curve meets its "
-    + 'target); larger ones are their own buffers so as not to pin a slab.'],
+  ['The same, 100 to 10', () => 'Method 2 build at 100 keyframes: the rows are one loop over the cubic\'s coefficients '
+    + '(src/core/arclength/pathIndex.ts, chordRows); in a loop of builds on curve B it takes 30-33 µs against three.js\'s '
+    + 'about 125 µs. Profile (node --cpu-prof, that loop, commit 3745b95): the index fill 50%, catmullRom 17%, the slab\'s '
+    + 'regions 10%, the curve\'s own buffer (CubicCurve, 7.9 kB) 7%, the collector 6%. A run that misses is one where '
+    + 'the fresh ArrayBuffers (the curve\'s, and the 17 kB index, above the slab\'s 16 kB limit) were faulted in: a '
+    + 'larger slab (256 or 512 kB, requests to 32 or 64 kB) measured no different above the noise.'],
   ['Drag on', (r, t) => `Drag (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): the update itself `
     + 'touches 4 segments and about 3 leaves and branches (a few µs; see the table below); where a run missed, its '
     + "update samples include the collector's pauses, which copy-on-write garbage triggers on a large heap, and the "
     + 'load of this shared machine (see the load averages above and the range of the runs).'],
   ['Spline and lerp', (r, t) => `Spline and lerp queries (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): `
-    + "the index's lookup costs about 1.5 times the old table's (two levels of prefix sums and a per-leaf bucket instead of "
-    + "one bucket over the whole table, the price of O(log N) drags); in isolation 24-29 ns against 17 ns per lookup on "
-    + 'curve A.'],
+    + 'a lookup descends from the root (up to 2048 children, each branch a bucket index over its prefix sums) to a leaf, '
+    + "then the leaf's bucket and a walk of a row or two. In isolation on curve D (lerp, 1250 leaves): the descent "
+    + '20-35 ns, the leaf 40-60 ns (dependent cache misses in a 4.3 MB index), against 50 ns for the descent through '
+    + 'three levels of 32 before.'],
 ];
