@@ -429,12 +429,17 @@ const NOTES: [string, (r: Results, t: Target) => string][] = [
     + "error bound for the 7-point rule alone (Trefethen 2008, Thm 4.5, from the roots of C'(t) read as a complex "
     + 'quadratic) certified 72% of the rows with 8 square roots instead of 15, but measured no faster (4.7 against 3.6 ms '
     + 'on curve C) and was dropped.'],
-  ['The same, 100 to 10', () => 'Method 2 build at 100 keyframes: the rows are one loop over the cubic\'s coefficients '
-    + '(src/core/arclength/pathIndex.ts, chordRows); in a loop of builds on curve B it takes 30-33 µs against three.js\'s '
-    + 'about 125 µs. Profile (node --cpu-prof, that loop, commit 3745b95): the index fill 50%, catmullRom 17%, the slab\'s '
-    + 'regions 10%, the curve\'s own buffer (CubicCurve, 7.9 kB) 7%, the collector 6%. A run that misses is one where '
-    + 'the fresh ArrayBuffers (the curve\'s, and the 17 kB index, above the slab\'s 16 kB limit) were faulted in: a '
-    + 'larger slab (256 or 512 kB, requests to 32 or 64 kB) measured no different above the noise.'],
+  ['The same, 100 to 10', (r, t) => `Method 2 build (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): the rows are `
+    + "one loop over the cubic's coefficients (src/core/arclength/pathIndex.ts, chordRows). Alone in a loop of builds "
+    + "on curve B it takes 30-33 µs against three.js's about 125 µs (0.24-0.26×), and a same-process A/B against the "
+    + 'index before issue 13\'s last round (two bundles of the core, alternated, best of 8) puts it at 0.77-0.79× of that '
+    + "build's time on B and on C (commit 31f0869). In this benchmark's rounds, where every library's builds "
+    + "interleave, single samples spread by 2-3× for every library (see the ranges in the curve tables, and the load "
+    + 'averages above): the ratio is the median of three such samples. Profile of the loop (node --cpu-prof, B, commit '
+    + "3745b95): the index fill 50%, catmullRom 17%, the slab's regions 10%, the curve's own buffer (CubicCurve, "
+    + '7.9 kB) 7%, the collector 6%. Each build still allocates two ArrayBuffers of its own (the curve\'s, and the 17 kB '
+    + "index, above the slab's 16 kB limit); a larger slab (256 or 512 kB, requests to 32 or 64 kB) measured the same "
+    + '(30-32 µs both ways in the same-process A/B).'],
   ['Drag on', (r, t) => `Drag (${t.figures.filter((f) => !f.ok).map((f) => f.where).join(', ')}): the update itself `
     + 'touches 4 segments and about 3 leaves and branches (a few µs; see the table below); where a run missed, its '
     + "update samples include the collector's pauses, which copy-on-write garbage triggers on a large heap, and the "
