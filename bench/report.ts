@@ -448,5 +448,9 @@ const NOTES: [string, (r: Results, t: Target) => string][] = [
     + 'a lookup descends from the root (up to 2048 children, each branch a bucket index over its prefix sums) to a leaf, '
     + "then the leaf's bucket and a walk of a row or two. In isolation on curve D (lerp, 1250 leaves): the descent "
     + '20-35 ns, the leaf 40-60 ns (dependent cache misses in a 4.3 MB index), against 50 ns for the descent through '
-    + 'three levels of 32 before.'],
+    + "three levels of 32 before. A run that misses has bimodal samples: in this report's runs (commit 274e1f3) arcpace's rounds on D took "
+    + 'about 125 or about 230 ns a query (lerp and spline alike) while three.js\'s stayed at 450-500 ns, so that the '
+    + 'ratio is 3.5-3.8× in a quiet round and 2× in a loaded one; an earlier full run of the same code measured 2.88× '
+    + '(2.79×–2.91×). The index (4.3 MB for lerp, 1.7 MB for spline, against three.js\'s 1.3 MB) is what a neighbour\'s '
+    + 'load on this shared machine evicts.'],
 ];
