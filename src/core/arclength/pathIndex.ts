@@ -517,7 +517,13 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
   const la = j > 0 ? data[o + j - 1]! : 0;
   const span = data[o + j]! - la;
   const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
-  const within = ix.lengths ? ix.lengths.length(segment, ta, t, span * DEFAULTS.tolerance) : span * ((t - ta) / (tb - ta));
+  const L = ix.lengths;
+  let within: number;
+  if (!L) within = span * ((t - ta) / (tb - ta));
+  else if (((data[o + n + ((j / FLAG_BITS) | 0)]! >>> (j % FLAG_BITS)) & 1) === 1) {
+    // A smooth row (as in solveRow): the 7-point rule from the nearer end, without the turning points.
+    within = t - ta <= tb - t ? L.gauss7(segment, ta, t) : span - L.gauss7(segment, t, tb);
+  } else within = L.length(segment, ta, t, span * DEFAULTS.tolerance);
   return Math.min(1, (BASE[0]! + la + within) / ix.total);
 }
 
