@@ -8,7 +8,7 @@
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
 //   4. sizes: the whole core ≤ 32 kB min+gz; a typical import (catmullRom, arcLengthPath, motion,
-//      parabolicEase) ≤ 11.5 kB; `parabolicEase`
+//      parabolicEase) ≤ 12 kB; `parabolicEase`
 //      alone ≤ 1 kB; and each optional function (closestPoint, frames, bounds, spacedPoints, svgPath,
 //      svgPaths) tree-shakes away: its module is not in the typical import's bundle, and importing it as
 //      well is what adds its size (printed per function). The core with every string literal emptied is
@@ -32,11 +32,12 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // typical import (7.2 kB then) counting its own additions only; issue 11 alone took them to 20.7 / 7.92 kB.
 // Issues 12 and 13 came after and added to both: the path index behind O(log N) drags, compact tables and
 // fast exact queries (typical import 7.2 → 10.0 kB on its own), and motion by speed and by plan, ping-pong,
-// distanceProfile and curvatureLimited (typical 7.2 → 8.4 kB on its own); together 30.1 / 11.1 kB, of which
-// error messages are 3.9 kB of the core. These budgets are those figures with a little headroom, so that
-// the check catches growth from here on; they are not the 16 / 8 kB that issue 11 asked for.
+// distanceProfile and curvatureLimited (typical 7.2 → 8.4 kB on its own); together 30.1 / 11.1 kB, and
+// 31.0 / 11.5 kB after the index's wide root and faster builds, of which error messages are about 4 kB of the
+// core. These budgets are those figures with a little headroom, so that the check catches growth from here
+// on; they are not the 16 / 8 kB that issue 11 asked for.
 const BUDGET_CORE = 32000; // the whole core
-const BUDGET_TYPICAL = 11500; // the typical import below
+const BUDGET_TYPICAL = 12000; // the typical import below
 const BUDGET_EASE = 1000;
 const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
 /** Functions that must cost nothing unless imported, and the module each lives in. */
