@@ -9,28 +9,14 @@
 // what a build costs in an app. BENCH_MALLOC=tuned runs with MALLOC_MMAP_THRESHOLD_ / MALLOC_TRIM_THRESHOLD_
 // raised (freed blocks kept and reused) instead; its report says so in its title and on every page, and is
 // written to BENCHMARKS-tuned.md / .json, never over the default report.
-import { build } from 'esbuild';
 import { spawnSync } from 'node:child_process';
 import { mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
+import { bundle, root } from './bundle.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
-const outdir = path.join(root, 'node_modules', '.cache', 'arcpace-bench');
-mkdirSync(outdir, { recursive: true });
-const outfile = path.join(outdir, 'run.mjs');
-
-await build({
-  entryPoints: [path.join(root, 'bench', 'run.ts')],
-  outfile,
-  bundle: true,
-  platform: 'node',
-  format: 'esm',
-  target: 'node20',
-  packages: 'external',
-  tsconfig: path.join(root, 'tsconfig.json'),
-  logLevel: 'warning',
-});
+const outfile = await bundle('run');
+const outdir = path.dirname(outfile);
 
 const tuned = process.env.BENCH_MALLOC === 'tuned';
 const runs = Math.max(1, Number(process.env.BENCH_RUNS ?? 3));
