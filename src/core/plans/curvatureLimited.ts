@@ -65,6 +65,8 @@ export interface CurvatureLimitedPlan extends TimedProfile {
   speedAt(distance: number): number;
   /** The speed limit at `distance` units: min(maxSpeed, √(maxLateralAcceleration / κ)), 0 at a corner. */
   limitAt(distance: number): number;
+  /** The distances, in the curve's units and in order, of the corners and cusps, where the plan stops. */
+  readonly corners: readonly number[];
 }
 
 /** How close the plan's duration is brought to the optimum's lower bound, relative. */
@@ -120,6 +122,7 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
       velocity: (time) => (clampUnit(`${fn}.velocity`, 'time', time), 1),
       speedAt: (d) => (checkDistance('speedAt', d), 0),
       limitAt: (d) => limitOf(path.curvatureAt(checkDistance('limitAt', d))),
+      corners: Object.freeze([]),
     };
   }
 
@@ -130,6 +133,7 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
     kind: 'curvatureLimited',
     path,
     limits,
+    corners: Object.freeze(corners.map((c) => c * length)),
     duration: (T * length) / vmax,
     distance(time: number): number {
       const t = clampUnit(`${fn}.distance`, 'time', time);

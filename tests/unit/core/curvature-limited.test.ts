@@ -152,6 +152,8 @@ describe('curvatureLimited on closed forms', () => {
       expect(plan.speedAt(d)).toBe(0);
       expect(plan.limitAt(d)).toBe(0);
     }
+    expect(plan.corners).toEqual([10, 20]);
+    expect(Object.isFrozen(plan.corners)).toBe(true);
     expect(plan.speedAt(5)).toBeCloseTo(Math.sqrt(10), 12); // the top of a triangle on each 10-unit side: √(2 · 1 · 5)
     expect(plan.duration).toBeCloseTo(3 * 2 * Math.sqrt(10), 10);
     // A zigzag of 60 corners: 0 at each, and the straight limit just beside it.
@@ -247,6 +249,8 @@ describe('curvatureLimited errors', () => {
     const plan = curvatureLimited(back, { maxSpeed: 5, maxLateralAcceleration: 1, maxAcceleration: 1 });
     expect(plan.speedAt(back.length / 2)).toBeLessThan(1e-6);
     expect(plan.limitAt(back.length / 2)).toBe(0);
+    expect(plan.corners).toHaveLength(1);
+    expect(plan.corners[0]).toBeCloseTo(back.length / 2, 9);
     // Each half is a triangle from rest to rest over back.length / 2 at 1 unit/s².
     expect(plan.duration).toBeCloseTo(2 * 2 * Math.sqrt(back.length / 2), 9);
   });
