@@ -5,6 +5,7 @@
  * is true for whatever curve is shown.
  */
 import type { Derived } from './derive.js';
+import { maxErrorOf } from './lens.js';
 import { controlledSpeed, speedSeries } from './speed.js';
 
 export interface SegmentWiseFacts {
@@ -135,4 +136,13 @@ export function tightestBend(d: Derived): Bend {
   const bend = { kappa: best, s: at };
   bends.set(d.path, bend);
   return bend;
+}
+
+/**
+ * Method 1's Watson runs on the chords between samples: how far that puts him from the exact position, and
+ * whether the chords leave the curve at all (a polyline's chords are the curve).
+ */
+export function chordFacts(d: Derived): { error: number; offCurve: boolean } {
+  const error = maxErrorOf(d.path);
+  return { error, offCurve: error > 1e-9 * d.path.length };
 }

@@ -10,8 +10,8 @@ import type { LessonView } from './lessonView.js';
 import type { Derived } from './derive.js';
 import { count, fmt, fmtPoint, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
-import { lens, maxErrorOf, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
-import { controlledFacts, segmentWiseFacts } from './facts.js';
+import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
+import { chordFacts, controlledFacts, segmentWiseFacts } from './facts.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -224,7 +224,10 @@ export function speedCaption(d: Derived): { segmentWise: string; controlled: str
   let spd: string;
   const profile = d.doc.profile.kind;
   if (c.ripple < 1e-6 && d.path.method === 'lerp') {
-    spd = `a steady ${fmt(c.mean, 3)} units/s, but along the chords between samples (Method 1), not the curve: up to ${fmt(maxErrorOf(d.path), 3)} from where the exact method puts him.`;
+    const chords = chordFacts(d);
+    spd = chords.offCurve
+      ? `a steady ${fmt(c.mean, 3)} units/s, but along the chords between samples (Method 1), not the curve: up to ${fmt(chords.error, 3)} from where the exact method puts him.`
+      : `a steady ${fmt(c.mean, 3)} units/s along the chords between samples (Method 1), which here are the curve itself.`;
   } else if (c.ripple < 1e-6) spd = `a steady ${fmt(c.mean, 3)} units/s (${METHOD_LABEL[d.path.method]}).`;
   else if (profile === 'uniform') {
     const why = d.path.method === 'spline'

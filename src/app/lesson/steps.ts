@@ -8,9 +8,8 @@ import {
   locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
-import { controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
+import { chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
 import { fmt, fmtPoint, sci } from '../derive/format.js';
-import { maxErrorOf } from '../derive/lens.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
 import { K, type Block, type Part } from '../derive/text.js';
@@ -198,16 +197,24 @@ function bendSentence(d: Derived, bend: { kappa: number; s: number }, bendLimit:
   const p = d.doc.profile;
   const plan = d.plan!;
   const L = d.path.length;
-  // Corners are at keyframes (a polyline's, or where a curve doubles back): the plan's limit there is 0.
-  const corner = d.segmentStarts.find((s) => plan.limitAt(Math.min(L, s * L)) === 0);
-  if (corner !== undefined) {
-    return { p: ['This curve has a corner at s = ', K('corner-s', fmt(corner, 3)), ': no speed can take it, so the plan stops there (its limit is ', K('limit-at-bend', '0'), ' units/s).'] };
+  // Corners (a polyline's keyframes, a curve turning back inside a segment) and cusps: the plan stops there.
+  if (plan.corners.length > 0) {
+    const corner = plan.corners[0]! / L;
+    const more = plan.corners.length > 1 ? [' (and ', String(plan.corners.length - 1), ' more)'] : [];
+    return { p: ['This curve has a corner at s = ', K('corner-s', fmt(corner, 3)), ...more, ': no speed can take it, so the plan stops there (its limit is ', K('limit-at-bend', '0'), ' units/s).'] };
   }
   if (!(bend.kappa > 0)) return { p: ['This curve does not bend, so the top speed ', K('limit-at-bend', fmt(p.speed, 4)), ' units/s is its only limit.'] };
   const where = ['The tightest bend of this curve has κ = ', K('kappa-max', fmt(bend.kappa, 4)), ' (radius ', fmt(1 / bend.kappa, 4), ') at s = ', fmt(bend.s, 3), ': there √(a_lat / κ) = √(', fmt(p.maxLateral, 3), ' / ', fmt(bend.kappa, 4), ') = '];
   return bendLimit < p.speed
     ? { p: [...where, K('limit-at-bend', fmt(bendLimit, 4)), ' units/s, under the top speed ', fmt(p.speed, 3), ': the bend sets the limit.'] }
     : { p: [...where, K('bend-allows', fmt(bendLimit, 4)), ' units/s, more than the top speed ', K('limit-at-bend', fmt(p.speed, 3)), ': even there the top speed is the limit, and Watson slows only to start and stop.'] };
+}
+
+/** What Watson does where the curve limits him, for step 10's note. */
+function stopsOrBrakes(d: Derived, bend: { kappa: number }, bendLimit: number): string {
+  if (d.plan!.corners.length > 0) return 'stops at each corner and speeds up after it';
+  if (bend.kappa > 0 && bendLimit < d.doc.profile.speed) return 'brakes before each tight bend and speeds up after it';
+  return 'speeds up to at most the top speed and brakes only to stop at the end';
 }
 
 export const STEPS: readonly LessonStep[] = [
@@ -411,10 +418,11 @@ export const STEPS: readonly LessonStep[] = [
       const v = c.mean;
       const method = d.doc.method;
       const n = d.doc.samplesPerSegment;
+      const chords = chordFacts(d);
       const controlled: Block = method === 'spline'
         ? { p: ['Speed-controlled, by Method 2 on the table of ', String(n), ' samples per segment: from ', K('controlled-min', fmt(c.min, 2)), ' to ', K('controlled-max', fmt(c.max, 2)), ' units/s, a ', K('controlled-ripple-pct', fmt(100 * c.ripple, 1)), ' % wobble. Method 2 finds t′ by a straight line between two rows, but inside a row arc length does not grow in a straight line with t: equal times give unequal distances, and Watson wobbles. The exact method solves for t instead. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
         : method === 'lerp'
-          ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(maxErrorOf(d.path), 4)), ' from where the exact method puts him. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
+          ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, ', ...(chords.offCurve ? ['but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(chords.error, 4)), ' from where the exact method puts him.'] : ['along the chords between samples, which here are the curve itself (', K('lerp-error', fmt(chords.error, 4)), ' from the exact position).']), ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
           : { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] };
       const flat = method === 'spline' ? 'one that wobbles from row to row (speed-controlled, Method 2)' : 'one flat line (speed-controlled)';
       return [
@@ -532,7 +540,7 @@ export const STEPS: readonly LessonStep[] = [
         ...blocks,
         bendSentence(d, bend, bendLimit),
         { p: ['Planned so, from rest to rest, the curve takes ', K('plan-duration', fmt(d.duration, 3)), ' s; at the top speed all the way it would take ', K('constant-duration', fmt(atTop, 3)), ' s.'] },
-        { note: ['The curve is coloured by its speed limit (dark: slow). In the speed plot the dashed line is the limit where Watson is: his speed stays under it, so he brakes before the bend and speeds up after it. Move the slider to change a_lat.'] },
+        { note: ['The curve is coloured by its speed limit (dark: slow). In the speed plot the dashed line is the limit where Watson is: his speed stays under it, so he ', stopsOrBrakes(d, bend, bendLimit), '. Move the slider to change a_lat.'] },
       ];
     },
   },

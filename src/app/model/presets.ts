@@ -136,7 +136,25 @@ export function presetOf(doc: Doc): PresetName | null {
   return found;
 }
 
-/** A document that still has a preset's title but whose curve or table has since been edited. */
+const shapeKey = (d: Doc) => JSON.stringify([d.keyframes, d.tangents, d.curve]);
+const presetShapes = new Map<PresetName, string>();
+
+/**
+ * A document that still has a preset's title but whose curve (keyframes, tangents, type) has since been
+ * edited: its exports say "edited". (Another method or table is not an edit of the curve: the file name
+ * names those itself.)
+ */
+const editedCache = new WeakMap<Doc, boolean>();
 export function editedPreset(doc: Doc): boolean {
-  return presetOf(doc) === null && PRESET_NAMES.some((name) => PRESETS[name].label === doc.title);
+  const known = editedCache.get(doc);
+  if (known !== undefined) return known;
+  const name = PRESET_NAMES.find((n) => PRESETS[n].label === doc.title);
+  let edited = false;
+  if (name !== undefined) {
+    let key = presetShapes.get(name);
+    if (key === undefined) presetShapes.set(name, (key = shapeKey(PRESETS[name].make())));
+    edited = key !== shapeKey(doc);
+  }
+  editedCache.set(doc, edited);
+  return edited;
 }

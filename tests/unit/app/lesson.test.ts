@@ -191,6 +191,8 @@ describe('step 7 and the speed plot\'s caption', () => {
     expect(speedCaption(lecture).controlled).toBe(`from ${c.min.toFixed(2)} to ${c.max.toFixed(2)} units/s under the uniform profile, a ${(100 * c.ripple).toFixed(1)} % wobble: Method 2 lerps t′ between the table's rows, so his speed changes from row to row; more samples per segment, or the exact method, make it steady.`);
     const lerp = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), method: 'lerp' }));
     expect(speedCaption(lerp).controlled).toMatch(/^a steady 0\.7\d\d units\/s, but along the chords between samples \(Method 1\), not the curve: up to 0\.0\d\d from where the exact method puts him\.$/);
+    const chordsAreCurve = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), method: 'lerp', curve: { ...PRESETS.lectureExact.make().curve, type: 'polyline' } }));
+    expect(speedCaption(chordsAreCurve).controlled).toMatch(/along the chords between samples \(Method 1\), which here are the curve itself\.$/);
     const poly = createDerive()(withFittedView({ ...PRESETS.lectureExact.make(), curve: { ...PRESETS.lectureExact.make().curve, type: 'polyline' } }));
     expect(speedCaption(poly).segmentWise).toMatch(/jumping at the keyframes/);
   });
@@ -241,6 +243,19 @@ describe('step 10: speed limits from curvature', () => {
     expect(num(poly.blocks, 'corner-s')).toBeCloseTo(poly.d.path.segmentStarts[1]!, 3);
     expect(num(poly.blocks, 'limit-at-bend')).toBe(0);
     expect(() => num(poly.blocks, 'kappa-max')).toThrow();
+    expect(text(poly.blocks)).toMatch(/stops at each corner/);
+    // A curve that turns back inside a segment, on a straight line: no bend anywhere, but a stop.
+    const back = stepState(10, (doc) => { doc.keyframes = [[1, 1], [3, 1], [2, 1]]; });
+    const corners = back.d.plan!.corners;
+    expect(corners.length).toBeGreaterThan(0);
+    expect(num(back.blocks, 'corner-s')).toBeCloseTo(corners[0]! / back.d.path.length, 3);
+    expect(text(back.blocks)).not.toMatch(/does not bend/);
+    // A straight line: only the top speed and the acceleration limit him.
+    const line = stepState(10, (doc) => { doc.keyframes = [[1, 1], [3, 1], [5, 1]]; });
+    expect(line.d.plan!.corners).toEqual([]);
+    expect(num(line.blocks, 'limit-at-bend')).toBe(line.d.doc.profile.speed);
+    expect(text(line.blocks)).toMatch(/does not bend/);
+    expect(text(line.blocks)).toMatch(/brakes only to stop at the end/);
   });
 
   it('says why there is no plan when the method is not exact, instead of numbers', () => {

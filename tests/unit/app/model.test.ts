@@ -206,7 +206,9 @@ describe('the document\'s rules', () => {
     expect(editedPreset(moved)).toBe(true);
     expect(fileName(moved, 'png')).toBe('arcpace-lecture-example-edited-catmullrom-method-2-spline-4-per-segment.png');
     expect(fileName(lecture(), 'png')).toBe('arcpace-lecture-example-catmullrom-method-2-spline-4-per-segment.png');
+    // Another method (as "Slow in bends" chooses) leaves the Preset list, but is not an edit of the curve.
     expect(presetOf({ ...lecture(), method: 'exact' })).toBe(null);
+    expect(editedPreset({ ...lecture(), method: 'exact' })).toBe(false);
   });
 });
 
