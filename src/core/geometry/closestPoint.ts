@@ -618,7 +618,8 @@ function isolate(index: Index, st: Search, p: number, b: number[], lo: number, h
 /**
  * A root of f in [lo, hi] where it turns from − to +, by Newton's method kept in the bracket, from `guess`
  * when it lies inside. An end where f is 0 (a root there as well, as where a straight piece stops, P′ = 0)
- * or on the wrong side by rounding: the crossing is first bracketed between 32 samples.
+ * or on the wrong side by rounding: the crossing is first bracketed between samples (1/32 apart, and 2⁻⁶⁰ …
+ * 2⁻⁶ of the way in from either end).
  */
 function root(f: Float64Array, lo: number, hi: number, guess: number): number {
   let flo = horner(f, lo, false), fhi = horner(f, hi, false);
@@ -628,8 +629,8 @@ function root(f: Float64Array, lo: number, hi: number, guess: number): number {
     // foot of the perpendicular 1/500 from there, makes a double root at the end and one just before it).
     let x = lo, fx = flo, found = false;
     const w = hi - lo;
-    for (let i = -60; i <= 86 && !found; i++) {
-      const y = i < -5 ? lo + w * 2 ** i : i < 32 ? (i <= 0 ? NaN : lo + (w * i) / 32) : i < 86 ? hi - w * 2 ** (26 - i) : hi;
+    for (let i = -60; i <= 87 && !found; i++) {
+      const y = i < -5 ? lo + w * 2 ** i : i < 32 ? (i <= 0 ? NaN : lo + (w * i) / 32) : i < 87 ? hi - w * 2 ** (26 - i) : hi;
       if (!(y > x && y <= hi)) continue;
       const fy = y === hi ? fhi : horner(f, y, false);
       if (fx < 0 && fy > 0) [lo, hi, flo, fhi, found] = [x, y, fx, fy, true];
