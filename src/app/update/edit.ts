@@ -49,6 +49,9 @@ function splitCubic(b0: Point, b1: Point, b2: Point, b3: Point, t: number, to: P
   return [p01, shift(p012), to, shift(p123), p23];
 }
 
+/** A point (or tangent) with both coordinates held within the document's coordinate limit. */
+const withinLimits = (p: Point): Point => [clamp(p[0], -LIMITS.coordinate, LIMITS.coordinate), clamp(p[1], -LIMITS.coordinate, LIMITS.coordinate)];
+
 /** One step of `grid` from v in direction `dir`, landing on the grid (2.9715 → 2.98 going up by 0.01). */
 export function gridStep(v: number, dir: -1 | 1, grid: number): number {
   const cells = v / grid;
@@ -104,7 +107,7 @@ export function edit(doc: Doc, e: Edit): EditResult {
   switch (e.type) {
     case 'moveKeyframe': {
       if (doc.curve.type === 'graph' || !doc.keyframes[e.index] || !e.point.every(finite)) return same(doc);
-      const p: Point = [clamp(e.point[0], -LIMITS.coordinate, LIMITS.coordinate), clamp(e.point[1], -LIMITS.coordinate, LIMITS.coordinate)];
+      const p = withinLimits(e.point);
       const old = doc.keyframes[e.index]!;
       if (old[0] === p[0] && old[1] === p[1]) return same(doc);
       const keyframes = doc.keyframes.slice();
@@ -164,7 +167,7 @@ export function edit(doc: Doc, e: Edit): EditResult {
     }
     case 'setTangent': {
       if (!doc.tangents[e.index] || !e.vector.every(finite)) return same(doc);
-      const v: Point = [clamp(e.vector[0], -LIMITS.coordinate, LIMITS.coordinate), clamp(e.vector[1], -LIMITS.coordinate, LIMITS.coordinate)];
+      const v = withinLimits(e.vector);
       const old = doc.tangents[e.index]!;
       if (old[0] === v[0] && old[1] === v[1]) return same(doc);
       const tangents = doc.tangents.slice();
