@@ -7,12 +7,11 @@ import {
   sampleTableFromRows,
 } from '../../src/core/index.js';
 import { LECTURE_KEYFRAMES, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from '../fixtures/lecture.js';
-import { appState, expect, ready, shots, test } from './support.js';
+import { appState, clearStorage, expect, ready, shots, test } from './support.js';
 
 
 test.beforeEach(async ({ page }) => {
-  await page.goto('/');
-  await page.evaluate(() => { localStorage.clear(); sessionStorage.clear(); });
+  await clearStorage(page);
 });
 
 const val = (page: Page, k: string) => page.locator(`#lesson-text output[data-k="${k}"]`).first();

@@ -25,10 +25,20 @@ export async function ready(page: Page): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.__arcpace?.vm() != null)).toBe(true);
 }
 
+/**
+ * Empties the origin's storage. The app's start-up save finishes a moment after the page loads (once the
+ * address holds the document); the clear waits for it, or that save would write the work back after it.
+ */
+export async function clearStorage(page: Page): Promise<void> {
+  await page.goto('/');
+  await ready(page);
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.search).has('doc'))).toBe(true);
+  await page.evaluate(() => { localStorage.clear(); sessionStorage.clear(); });
+}
+
 /** Opens the app with no saved work. */
 export async function openFresh(page: Page, path = '/'): Promise<void> {
-  await page.goto('/');
-  await page.evaluate(() => { localStorage.clear(); sessionStorage.clear(); });
+  await clearStorage(page);
   await page.goto(path);
   await ready(page);
 }

@@ -9,6 +9,12 @@ export const URL_DOC_LIMIT = 6000;
 
 export const docParam = (): string | null => new URLSearchParams(location.search).get('doc');
 
+/** Whether this page was reloaded or reached by Back/Forward (its address may be one the app put there). */
+export function cameBack(): boolean {
+  const nav = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
+  return nav?.type === 'reload' || nav?.type === 'back_forward';
+}
+
 /**
  * The address with `encoded` as its ?doc= (or without one when the document is too large for an address),
  * replacing the current entry. Returns the value put there, or null.

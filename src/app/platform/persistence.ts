@@ -28,7 +28,12 @@ function keptDocs(storage: TabStorage, kept: readonly string[], current: Doc): D
   return kept.filter((t) => t !== now).map((t) => storage.parse(t)).filter((d): d is Doc => d !== null);
 }
 
-export async function startState(storage: TabStorage, param: string | null): Promise<Start> {
+/**
+ * `reload`: the page was reloaded (or reached by Back/Forward), so its address is one this tab may have put
+ * there. On a plain navigation (a link opened, an address typed) the ?doc= is a link, even when it equals an
+ * earlier address of this tab's: its document opens, and this tab's work, if it differs, is kept in Undo.
+ */
+export async function startState(storage: TabStorage, param: string | null, reload = false): Promise<Start> {
   const own = storage.own();
   const messages: Action[] = [];
   const ownDoc = own ? storage.parse(own.doc) : null;
@@ -42,8 +47,9 @@ export async function startState(storage: TabStorage, param: string | null): Pro
     return (latest && storage.parse(latest.doc)) ?? defaultDoc();
   };
 
-  // The address holds a copy this tab put there (a reload): the saved work is as new or newer.
-  if (param && own && own.urls.includes(param) && ownDoc) {
+  // A reload of an address this tab put there: the saved work is as new or newer (the browser may reload the
+  // address from before its last update, a moment after an edit).
+  if (reload && param && own && own.urls.includes(param) && ownDoc) {
     return { state: initialState(withFittedView(ownDoc), keptDocs(storage, own.kept, ownDoc)), messages };
   }
   if (param) {
@@ -57,9 +63,11 @@ export async function startState(storage: TabStorage, param: string | null): Pro
     // This tab's own work, if the link replaces it (and it is not just an earlier link, unedited), is kept
     // aside in storage and in Undo, after reloads too.
     let kept = own?.kept ?? [];
-    const displaced = !!own && !!ownDoc && !own.fromLink && serialize(ownDoc) !== serialize(doc);
+    const same = !!ownDoc && serialize(withFittedView(ownDoc)) === serialize(doc);
+    const displaced = !!own && !!ownDoc && !own.fromLink && !same;
     if (displaced) kept = capKept([...kept.filter((t) => t !== own.doc), own.doc]);
-    const saved = storage.save(doc, { kept, url: param, fromLink: true });
+    // A link to this tab's own document (its address, opened again) leaves it this tab's work.
+    const saved = storage.save(doc, { kept, url: param, fromLink: same ? own!.fromLink : true });
     // Said until dismissed (not a confirmation that fades): it tells where the user's own work went.
     if (displaced) messages.push({ type: 'message', tone: 'info', text: 'Opened the document in the link. Undo brings back the work this tab had (after a reload too).' });
     if (!saved.ok) messages.push({ type: 'saveFailed', error: saved.error });

@@ -112,15 +112,41 @@ describe('the start state', () => {
     // After an edit and a reload (the address holds the edited copy, noted as this tab's own): still one Undo away.
     const editedLink = await encodeForUrl(edited(cos(), 0.5));
     a.save(edited(s.state.doc, 0.5), { url: editedLink });
-    const again = await startState(a, editedLink);
+    const again = await startState(a, editedLink, true);
     expect(again.state.doc.keyframes[0]![1]).toBe(0.5);
     expect(again.state.past[0]!.keyframes[0]).toEqual([1, 2]);
     // The browser may reload the address from before its last update: an earlier copy of this tab's is its own too.
     const newer = await encodeForUrl(edited(cos(), 0.25));
     a.save(edited(s.state.doc, 0.25), { url: newer });
-    const early = await startState(a, editedLink);
+    const early = await startState(a, editedLink, true);
     expect(early.state.doc.keyframes[0]![1]).toBe(0.25);
     expect(early.messages).toEqual([]);
+  });
+
+  it('a link equal to an earlier address of this tab, opened (not reloaded), opens its document and keeps the newer work in Undo', async () => {
+    const a = tabStorage(memoryKV(), 'A');
+    const older = await encodeForUrl(cos());
+    a.save(cos(), { url: older });
+    a.save(edited(cos(), 0.25), { url: await encodeForUrl(edited(cos(), 0.25)) });
+    const s = await startState(a, older);
+    expect(s.state.doc.keyframes[0]![1]).toBe(cos().keyframes[0]![1]);
+    expect(s.state.past.map((d) => d.keyframes[0]![1])).toEqual([0.25]);
+    expect(s.messages[0]).toMatchObject({ text: expect.stringMatching(/Undo brings back the work this tab had/) });
+    // Reloaded, the same address is this tab's own: the newer work stays open.
+    a.save(edited(cos(), 0.25), { url: await encodeForUrl(edited(cos(), 0.25)), kept: [] });
+    expect((await startState(a, older, true)).state.doc.keyframes[0]![1]).toBe(0.25);
+  });
+
+  it('opening this tab\'s own address again leaves its work its own: a later link still keeps it in Undo', async () => {
+    const a = tabStorage(memoryKV(), 'A');
+    const mine = edited(lecture(), 2);
+    const address = await encodeForUrl(mine);
+    a.save(mine, { url: address });
+    const same = await startState(a, address);
+    expect(same.messages).toEqual([]);
+    expect(same.state.doc.keyframes[0]).toEqual([1, 2]);
+    const other = await startState(a, await encodeForUrl(cos()));
+    expect(other.state.past.map((d) => d.keyframes[0])).toEqual([[1, 2]]);
   });
 
   it('an unedited earlier link is not kept as work when another link replaces it', async () => {
