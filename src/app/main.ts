@@ -12,7 +12,7 @@ import { mountLesson } from './input/lessonControls.js';
 import { mountProfileHandles } from './input/profileHandles.js';
 import { focusKeeper, mountShortcuts } from './input/shortcuts.js';
 import { decodeFromUrl } from './model/parse.js';
-import { cameBack, docParam } from './platform/address.js';
+import { docParam, reloaded } from './platform/address.js';
 import { fadeMessages, startClock } from './platform/clock.js';
 import { followFullscreen, wasPresenting } from './platform/fullscreen.js';
 import { persist, startState } from './platform/persistence.js';
@@ -43,7 +43,7 @@ async function boot(): Promise<void> {
   };
   const storage = tabStorage(browserStorage(), tabId());
   const [start, segment, speed, outline] = await Promise.all([
-    startState(storage, docParam(), cameBack()),
+    startState(storage, docParam(), reloaded()),
     loadImage('/watson-segment.svg'), loadImage('/watson-speed.svg'), loadImage('/watson-segment-outline.svg'),
   ]);
   const sprites: Sprites = { segment, speed, outline };

@@ -81,6 +81,25 @@ test('a shared link opens its document, and Undo brings back this tab\'s work, a
   await expect(page.getByLabel('Method')).toHaveValue('lerp');
 });
 
+test('Back after opening a link shows the document its address holds, and the link is one Forward away', async ({ page }) => {
+  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
+  await addressHolds(page, (d) => d.curve.type === 'graph');
+  const link = page.url();
+  await openFresh(page);
+  await page.getByLabel('Method').selectOption('lerp');
+  await addressHolds(page, (d) => d.method === 'lerp');
+  await page.goto(link);
+  await ready(page);
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+  await page.goBack();
+  await ready(page);
+  await expect(page.getByLabel('Curve type')).not.toHaveValue('graph');
+  await expect(page.getByLabel('Method')).toHaveValue('lerp');
+  await page.goForward();
+  await ready(page);
+  await expect(page.getByLabel('Curve type')).toHaveValue('graph');
+});
+
 test('a reload straight after an edit keeps the edit (the address still held the copy before it)', async ({ page }) => {
   const p1 = page.getByRole('button', { name: 'Keyframe p1' });
   await p1.focus();

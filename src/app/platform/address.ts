@@ -9,10 +9,13 @@ export const URL_DOC_LIMIT = 6000;
 
 export const docParam = (): string | null => new URLSearchParams(location.search).get('doc');
 
-/** Whether this page was reloaded or reached by Back/Forward (its address may be one the app put there). */
-export function cameBack(): boolean {
+/**
+ * Whether this page was reloaded (its address is then one the app put there). Back/Forward is not: that
+ * address is another document's, and it opens as a link, like any other.
+ */
+export function reloaded(): boolean {
   const nav = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
-  return nav?.type === 'reload' || nav?.type === 'back_forward';
+  return nav?.type === 'reload';
 }
 
 /**

@@ -29,9 +29,9 @@ function keptDocs(storage: TabStorage, kept: readonly string[], current: Doc): D
 }
 
 /**
- * `reload`: the page was reloaded (or reached by Back/Forward), so its address is one this tab may have put
- * there. On a plain navigation (a link opened, an address typed) the ?doc= is a link, even when it equals an
- * earlier address of this tab's: its document opens, and this tab's work, if it differs, is kept in Undo.
+ * `reload`: the page was reloaded, so its address is one this tab put there. Otherwise (a link opened, an
+ * address typed, Back or Forward) the ?doc= is a link, even when it equals an earlier address of this tab's:
+ * its document opens, and this tab's work, if it differs, is kept in Undo.
  */
 export async function startState(storage: TabStorage, param: string | null, reload = false): Promise<Start> {
   const own = storage.own();
