@@ -10,8 +10,8 @@ export function fmtPoint(p: ArrayLike<number>, digits = 4): string {
   return `(${fmt(p[0]!, digits)}, ${fmt(p[1]!, digits)})`;
 }
 
-/** Scientific notation with two decimals, for errors: 1.98e-13. */
-export const sci = (v: number): string => v.toExponential(2);
+/** Scientific notation with two decimals, for errors: 1.98e-13; an error of exactly zero is "0", not "0.00e+0". */
+export const sci = (v: number): string => (v === 0 ? '0' : v.toExponential(2));
 
 /** A plain number without trailing zeros, at most `digits` decimals: 0.1875, 3, 1.25. */
 export const plain = (v: number, digits = 4): string => {

@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { arcLengthBetween, arcLengthPath, catmullRom } from 'arcpace';
 import { createDerive } from '../../../src/app/derive/derive.js';
+import { fmt, sci } from '../../../src/app/derive/format.js';
 import { curveFrame } from '../../../src/app/derive/frame.js';
 import { curveScene, spriteTurn } from '../../../src/app/derive/scene.js';
 import { controlledSpeed, positionRate, segmentWiseSpeed, speedSeries } from '../../../src/app/derive/speed.js';
@@ -134,5 +135,14 @@ describe('the scene', () => {
       expect(vm.table.countText).toBe(`${d.table.rows} rows`);
       expect(vm.controls.stats).toContain(`${d.table.rows} rows`);
     }
+  });
+});
+
+describe('numbers on screen', () => {
+  it('writes an error of exactly zero as 0, and others in two-decimal scientific notation', () => {
+    expect(sci(0)).toBe('0');
+    expect(sci(1.984e-13)).toBe('1.98e-13');
+    expect(sci(-3e-5)).toBe('-3.00e-5');
+    expect(fmt(-1e-9, 4)).toBe('0.0000');
   });
 });
