@@ -278,3 +278,21 @@ test('on a 1280×720 or 1366×768 projector no step scrolls, and at 1024×768 no
     expect(sideways, `step ${n} at 1024×768 scrolls sideways`).toBeLessThanOrEqual(0);
   }
 });
+
+test('in the table steps at 1280×720 the curve stands above the table, wide enough to read: p1 to p4 (0.45 units) is at least 50 px tall', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  const centre = async (name: string) => {
+    const b = (await page.getByRole('button', { name, exact: true }).boundingBox())!;
+    return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
+  };
+  for (const n of [3, 4, 5, 6]) {
+    await open(page, n);
+    const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
+    const table = (await page.getByRole('table', { name: 'Sample table' }).boundingBox())!;
+    // Read once the fitted view has been drawn at this step's layout.
+    await expect.poll(async () => (await centre('Keyframe p1')).y - (await centre('Keyframe p4')).y, `step ${n}`).toBeGreaterThan(50);
+    expect(canvas.y + canvas.height, `step ${n}: the curve is above the table`).toBeLessThanOrEqual(table.y);
+    expect(((await centre('Keyframe p4')).x - (await centre('Keyframe p0')).x) / canvas.width, `step ${n}`).toBeGreaterThan(0.6);
+  }
+  await page.screenshot({ path: `${shots}/lesson-5-table-layout.png` });
+});
