@@ -25,7 +25,8 @@ test('the lens: error column, colour legend, ripple, and samples needed that mee
   // All seven columns, the Error column included, fit the side panel at 1280×720.
   await expect.poll(() => page.locator('.side-table .table-scroll').evaluate((el) => el.scrollWidth - el.clientWidth)).toBe(0);
   await expect(page.locator('#err-col')).toBeVisible();
-  await expect(page.locator('#sample-table tr[data-row="2"] td.error')).toHaveText(/^\d\.\d\de[-+]\d+$/);
+  // An error in scientific notation, or 0 where the two solves agree to the last bit.
+  await expect(page.locator('#sample-table tr[data-row="2"] td.error')).toHaveText(/^(\d\.\d\de[-+]\d+|0)$/);
   const figures: Record<string, unknown> = {};
   for (const method of ['lerp', 'spline', 'exact'] as const) {
     await page.getByLabel('Method').selectOption(method);

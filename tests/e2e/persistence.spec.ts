@@ -49,15 +49,23 @@ test('a dragged keyframe is saved when the drag ends, and survives a reload', as
   await expect(page.getByLabel('p2 y')).toHaveValue(y);
 });
 
-test('a shared link opens its document, and Undo brings back this tab\'s work, after a reload too', async ({ page }) => {
-  // A link to another document, made here by choosing a preset and reading the address.
+/**
+ * A link to another document (made here by choosing the cos preset and reading the address), and then, in a
+ * fresh tab, this tab's own work: the lecture example with Method 1, saved and in the address.
+ */
+async function linkAndOwnWork(page: Page): Promise<string> {
   await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
   await addressHolds(page, (d) => d.curve.type === 'graph');
   const link = page.url();
-  // This tab's own work: the lecture example with Method 1.
   await openFresh(page);
   await page.getByLabel('Method').selectOption('lerp');
   await expect.poll(async () => (await savedDoc(page))?.method).toBe('lerp');
+  await addressHolds(page, (d) => d.method === 'lerp');
+  return link;
+}
+
+test('a shared link opens its document, and Undo brings back this tab\'s work, after a reload too', async ({ page }) => {
+  const link = await linkAndOwnWork(page);
   await page.goto(link);
   await ready(page);
   await expect(page.locator('#message')).toContainText('Undo brings back the work this tab had');
@@ -82,12 +90,7 @@ test('a shared link opens its document, and Undo brings back this tab\'s work, a
 });
 
 test('Back after opening a link shows the document its address holds, and the link is one Forward away', async ({ page }) => {
-  await page.getByRole('combobox', { name: 'Preset' }).selectOption('cos');
-  await addressHolds(page, (d) => d.curve.type === 'graph');
-  const link = page.url();
-  await openFresh(page);
-  await page.getByLabel('Method').selectOption('lerp');
-  await addressHolds(page, (d) => d.method === 'lerp');
+  const link = await linkAndOwnWork(page);
   await page.goto(link);
   await ready(page);
   await expect(page.getByLabel('Curve type')).toHaveValue('graph');
