@@ -296,3 +296,16 @@ test('in the table steps at 1280×720 the curve stands above the table, wide eno
   }
   await page.screenshot({ path: `${shots}/lesson-5-table-layout.png` });
 });
+
+test('step 6 keeps working when a keyframe is deleted: the printed table is read on the lecture\'s curve', async ({ page }) => {
+  await open(page, 6);
+  await page.getByRole('button', { name: 'Keyframe p4', exact: true }).focus();
+  await page.keyboard.press('Delete');
+  await expect(page.getByRole('button', { name: 'Keyframe p4', exact: true })).toHaveCount(0);
+  await page.getByRole('button', { name: 'Keyframe p3', exact: true }).focus();
+  await page.keyboard.press('Delete');
+  await expect(page.getByRole('button', { name: 'Keyframe p3', exact: true })).toHaveCount(0);
+  // The lecture's part is unchanged; the real table's row follows the 2-segment curve on screen.
+  await expect(page.locator('#lesson-text')).toContainText('the lecture\'s Catmull-Rom curve on segment 2');
+  await expect(page.locator('#lesson-text')).toContainText('(4.2233, 1.2510)');
+});

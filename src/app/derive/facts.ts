@@ -8,6 +8,9 @@ import type { Derived } from './derive.js';
 import { maxErrorOf } from './lens.js';
 import { controlledSpeed, speedSeries } from './speed.js';
 
+/** Two figures the same to a relative 1e-6: "the same length", "one speed", as a sentence says it. */
+export const alike = (a: number, b: number): boolean => Math.abs(a - b) <= 1e-6 * Math.max(Math.abs(a), Math.abs(b));
+
 export interface SegmentWiseFacts {
   /** Seconds each segment takes: duration / N. */
   perSegment: number;

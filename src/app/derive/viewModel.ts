@@ -11,7 +11,7 @@ import type { Derived } from './derive.js';
 import { count, fmt, fmtPoint, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
-import { chordFacts, controlledFacts, segmentWiseFacts } from './facts.js';
+import { alike, chordFacts, controlledFacts, segmentWiseFacts } from './facts.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -220,7 +220,12 @@ const PROFILE_LABEL = {
 export function speedCaption(d: Derived): { segmentWise: string; controlled: string } {
   const f = segmentWiseFacts(d);
   const c = controlledFacts(d);
-  const seg = `from ${fmt(f.min, 2)} to ${fmt(f.max, 2)} units/s${f.jumps ? ', jumping at the keyframes' : ': no jump at the keyframes, but every segment takes the same time, long or short'}.`;
+  const how = f.jumps ? ', jumping at the keyframes'
+    : alike(f.min, f.max) ? ': one speed all along this curve'
+      : f.atKeyframes.length === 0 ? ': one segment, so no keyframe in between'
+        : alike(f.longest, f.shortest) ? ': no jump at the keyframes, and the segments are the same length here'
+          : ': no jump at the keyframes, but every segment takes the same time, long or short';
+  const seg = `from ${fmt(f.min, 2)} to ${fmt(f.max, 2)} units/s${how}.`;
   let spd: string;
   const profile = d.doc.profile.kind;
   if (c.ripple < 1e-6 && d.path.method === 'lerp') {

@@ -5,7 +5,21 @@
 import type { Derived } from '../derive/derive.js';
 import type { ControlLook, LessonView } from '../derive/lessonView.js';
 import type { AppState } from '../model/session.js';
-import { STEPS, STEP_COUNT, type LessonControl } from './steps.js';
+import type { Block } from '../derive/text.js';
+import { STEPS, STEP_COUNT, type LessonContext, type LessonControl, type LessonStep } from './steps.js';
+
+/**
+ * The step's text for this curve. A sentence that cannot be computed for it (a step written for the
+ * lecture's curve, met with one it did not foresee) is said, instead of leaving the page drawn from a
+ * curve that is gone.
+ */
+export function stepText(step: LessonStep, d: Derived, ctx: LessonContext): Block[] {
+  try {
+    return step.text(d, ctx);
+  } catch (e) {
+    return [{ note: [`This step's explanation cannot be computed for the curve on screen (${e instanceof Error ? e.message : String(e)}). Undo goes back; Previous and Next open the steps with the lecture's curve.`] }];
+  }
+}
 
 /** The current step's controls, with what they do (the input handler dispatches their Actions). */
 export function lessonControls(state: AppState, d: Derived): LessonControl[] {
@@ -33,7 +47,7 @@ export function lessonView(state: AppState, d: Derived): LessonView | null {
     show: step.show,
     overlay: { ...step.overlay, rows: step.rowByRow ? rows : step.overlay.rows },
     controls: (step.controls?.(d, ctx) ?? []).map(look),
-    blocks: step.text(d, ctx),
+    blocks: stepText(step, d, ctx),
     table: step.table ? step.table() : null,
     normalized: step.normalized ? step.normalized() : null,
     rowLimit: step.rowByRow ? rows : null,

@@ -8,11 +8,12 @@ import {
   locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
-import { chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
+import { alike, chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
 import { fmt, fmtPoint, sci } from '../derive/format.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
 import { K, type Block, type Part } from '../derive/text.js';
+import { buildCurve } from '../model/curve.js';
 import { fitView, type Doc, type Point } from '../model/doc.js';
 import { PRESETS } from '../model/presets.js';
 import type { Action } from '../update/actions.js';
@@ -57,6 +58,13 @@ const memo = <T>(make: () => T): (() => T) => {
 };
 export const printedTable = memo(() => sampleTableFromRows(LECTURE_ROWS));
 export const printedTableWithEnds = memo(() => sampleTableFromRows(LECTURE_ROWS_WITH_ENDS));
+/** The lecture's own curve, on which its printed tables are read (whatever curve is on screen now). */
+const lectureCurve = memo(() => buildCurve(PRESETS.lecture.make()).curve);
+const LECTURE_KEYS = PRESETS.lecture.make().keyframes.length;
+
+/** Whether the curve is the lecture's kind: uniform Catmull-Rom, open, with duplicated ends (the matrix form's). */
+const lectureKind = (doc: Doc) => doc.curve.type === 'catmullRom' && doc.curve.ends === 'duplicate' && !doc.curve.closed;
+
 
 const sample = (t: SampleTable, r: number) => t.samples.subarray(r * t.dimension, r * t.dimension + 2);
 
@@ -135,12 +143,16 @@ export function continuity(d: Derived, f: SegmentWiseFacts): Block {
   if (f.atKeyframes.length === 0) return { note: ['With one segment there is no keyframe in between: the speed changes inside the segment only.'] };
   if (f.jumps) {
     const [k, [a, b]] = f.atKeyframes.map((v, i) => [i, v] as const).reduce((x, y) => (Math.abs(y[1][0] - y[1][1]) > Math.abs(x[1][0] - x[1][1]) ? y : x));
-    return { p: ['On this curve his speed jumps at the keyframes: at p', String(k + 1), ' from ', K('jump-before', fmt(a, 2)), ' to ', K('jump-after', fmt(b, 2)), ' units/s at once.'] };
+    return { p: ['On this curve his speed jumps at the keyframes: at p', String(d.curve.closed ? (k + 1) % d.curve.segmentCount : k + 1), ' from ', K('jump-before', fmt(a, 2)), ' to ', K('jump-after', fmt(b, 2)), ' units/s at once.'] };
   }
   const cr = d.doc.curve.type === 'catmullRom' || d.doc.curve.type === 'centripetal' || d.doc.curve.type === 'chordal';
   const [a] = f.atKeyframes[0]!;
+  const averagesDiffer = !alike(f.longest, f.shortest);
+  const after = alike(f.min, f.max) ? ' It is the same everywhere on this curve.'
+    : averagesDiffer ? ' It changes inside the segments, and from one segment\'s average to the next.'
+      : ' It changes inside the segments, though their averages are the same.';
   return {
-    p: ['His speed does not jump at the keyframes: ', cr ? 'a Catmull-Rom curve is C¹, so' : 'this curve is smooth there, so', ' the speed is the same on both sides of each one (', K('speed-at-p1', fmt(a, 4)), ' units/s at p1). It changes inside each segment, and from one segment\'s average to the next.'],
+    p: ['His speed does not jump at the keyframes: ', cr ? 'a Catmull-Rom curve is C¹, so' : 'this curve is smooth there, so', ' the speed is the same on both sides of each one (', K('speed-at-p1', fmt(a, 4)), ' units/s at p1).', after],
   };
 }
 
@@ -253,10 +265,21 @@ export const STEPS: readonly LessonStep[] = [
     text(d) {
       const f = segmentWiseFacts(d);
       const rows: Part[][] = f.lengths.map((len, k) => [String(k), fmt(len, 4), fmt(f.perSegment, 3), K(`seg-avg-${k}`, fmt(f.averages[k]!, 4))]);
+      const N = d.curve.segmentCount;
+      const equal = alike(f.longest, f.shortest);
+      const type = d.doc.curve.type;
+      const formula = type === 'catmullRom' || type === 'centripetal' || type === 'chordal' ? 'p = CatmullRom(pc−1, pc, pc+1, pc+2, t)' : 'p = segment c of the curve at t';
+      const lengths = N === 1 ? ' Here there is one segment, so it takes the whole playback.'
+        : equal ? ' Here the segments happen to be the same length: drag a keyframe to change that.'
+          : ' But the segments are not the same length.';
+      const range: Part[] = ['His speed ranges from ', K('min-speed', fmt(f.min, 2)), ' to ', K('max-speed', fmt(f.max, 2)), ' units/s.'];
+      const ratio: Part[] = N === 1 || equal ? []
+        : f.shortest === 0 ? [' One segment has no length at all: he stands still there for ', fmt(f.perSegment, 2), ' s, as long as the longest segment takes.']
+          : [' The longest segment takes as long as the shortest, though it is ', K('length-ratio', fmt(f.lengthRatio, 2)), ' times as long: its average speed is ', K('speed-ratio', fmt(f.lengthRatio, 2)), ' times as high.'];
       return [
-        { p: ['Played segment by segment, Watson spends the same time on every segment: p = CatmullRom(pc−1, pc, pc+1, pc+2, t), with c = floor(u·N) and t the rest. But the segments are not the same length.'] },
+        { p: ['Played segment by segment, Watson spends the same time on every segment: ', formula, ', with c = floor(u·N) and t the rest.', lengths] },
         { caption: 'Segment-wise playback, from the core', head: ['segment', 'length', 'time (s)', 'average speed'], rows },
-        { p: ['His speed ranges from ', K('min-speed', fmt(f.min, 2)), ' to ', K('max-speed', fmt(f.max, 2)), ' units/s. The longest segment takes as long as the shortest, though it is ', K('length-ratio', fmt(f.lengthRatio, 2)), ' times as long: its average speed is ', K('speed-ratio', fmt(f.lengthRatio, 2)), ' times as high.'] },
+        { p: [...range, ...ratio] },
         continuity(d, f),
         { note: ['Press Play. The ghost trail marks where he is at equal steps of time: far apart where he runs, close together where he crawls. The plot below the canvas is his true speed.'] },
       ];
@@ -285,8 +308,11 @@ export const STEPS: readonly LessonStep[] = [
       const c = t.segment[r]!;
       const blocks: Block[] = [
         { p: ['4 samples per segment, so dt = 1/4 = 0.25. For each segment, for each sample: evaluate the curve, measure the chord from the previous sample, and add it to the arc length so far.'] },
-        { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = ', K('sample', fmtPoint(sample(t, r), 4)), '.'] },
-        matrixForm(d, c, t.t[r]!),
+        lectureKind(d.doc)
+          ? { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = ', K('sample', fmtPoint(sample(t, r), 4)), '.'] }
+          : { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = the curve\'s segment ', String(c), ' at t = ', fmt(t.t[r]!, 2), ': ', K('sample', fmtPoint(sample(t, r), 4)), '.'] },
+        lectureKind(d.doc) ? matrixForm(d, c, t.t[r]!)
+          : { note: ['The matrix form of the lecture holds for uniform Catmull-Rom, open, with duplicated ends; this curve is not that kind, so the sample comes from its own formula.'] },
       ];
       if (r === 0) blocks.push({ p: ['The first sample is p0 itself, and its arc length is 0.'] });
       else {
@@ -335,6 +361,11 @@ export const STEPS: readonly LessonStep[] = [
       const real = locate(R, s);
       const rl = pointAtLerp(R, s);
       const exact = exactPath(d.curve).pointAt(s);
+      const miss = Math.hypot(rl[0]! - exact[0]!, rl[1]! - exact[1]!);
+      const chords = chordFacts(d);
+      const missSays: Part[] = miss < 5e-5
+        ? ['; Method 1 lands on the same point to four decimals', chords.offCurve ? '.' : ': on this curve the chords between samples lie on the curve.']
+        : ['; Method 1 misses it by ', fmt(miss, 4), chords.offCurve ? ', because it cuts the corners between samples.' : '.'];
       return [
         { p: ['Look s = 0.7 up in the lecture\'s printed table: it lies between rows ', K('printed-rows', `${i} and ${i + 1}`), ' (normalized ', fmt(v0, 4), ' and ', fmt(v1, 4), ').'] },
         printedRule(),
@@ -351,7 +382,7 @@ export const STEPS: readonly LessonStep[] = [
             ['point', fmtPoint(pRounded, 4), K('real-point', fmtPoint(rl, 4))],
           ],
         },
-        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pRounded[0]! - rl[0]!, pRounded[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), '; Method 1 misses it by ', fmt(Math.hypot(rl[0]! - exact[0]!, rl[1]! - exact[1]!), 4), ', because it cuts the corners between samples.'] },
+        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pRounded[0]! - rl[0]!, pRounded[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), ...missSays] },
       ];
     },
   },
@@ -367,33 +398,38 @@ export const STEPS: readonly LessonStep[] = [
       const P = printedTableWithEnds();
       const { index: i, fraction: f } = locate(P, s);
       const tp = paramAt(P, s);
-      const v0 = P.arcLength[i]!, v1 = P.arcLength[i + 1]!;
-      const fRounded = Number(((s - v0) / (v1 - v0)).toFixed(4));
-      const t0 = P.t[i]!, t1 = P.t[i + 1]!;
-      const tLecture = (1 - fRounded) * t0 + fRounded * t1;
-      const onCurve = d.curve.point(tp.segment, tp.t);
-      const spline = pointAtSpline(d.curve, P, s);
       const R = d.pathTable;
       const rp = paramAt(R, s);
       const rs = pointAtSpline(d.curve, R, s);
       const ex = exactPath(d.curve);
       const ep = ex.paramAt(s);
+      const v0 = P.arcLength[i]!, v1 = P.arcLength[i + 1]!;
+      const fRounded = Number(((s - v0) / (v1 - v0)).toFixed(4));
+      const t0 = P.t[i]!, t1 = P.t[i + 1]!;
+      const tLecture = (1 - fRounded) * t0 + fRounded * t1;
+      // The printed table belongs to the lecture's curve: it is read there, whatever curve is on screen.
+      const lecture = lectureCurve();
+      const onCurve = lecture.point(tp.segment, tp.t);
+      const spline = pointAtSpline(lecture, P, s);
+      const off = Math.abs(rp.t - ep.t);
       return [
         { p: ['Method 2 keeps the curve: the table also stores each segment\'s end (its t = 1 row repeats the next segment\'s first sample), ', String(P.rows), ' rows in all.'] },
         { note: ['The lecture prints this table with its arc lengths already divided by the total, so here the Arc length column runs from 0 to 1, like Normalized.'] },
         { p: ['The lookup is the same: 0.7 lies between rows ', K('rows', `${i} and ${i + 1}`), ', fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
         { note: ['The lecture prints t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), ', from the fraction rounded to ', fmt(fRounded, 4), ' first.'] },
-        { p: ['Then evaluate Catmull-Rom on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, d.keyframes.length), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (pointAtSpline: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
+        { p: ['Then evaluate the lecture\'s Catmull-Rom curve on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, LECTURE_KEYS), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (pointAtSpline: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
         {
           caption: 'The same on the real table, and the exact answer',
           head: ['', 't′', 'point'],
           rows: [
             ['lecture\'s table', fmt(tp.t, 4), fmtPoint(onCurve, 4)],
-            ['real table, 4 per segment', K('real-t-prime', fmt(rp.t, 4)), K('real-point', fmtPoint(rs, 4))],
+            [`real table, ${d.doc.samplesPerSegment} per segment`, K('real-t-prime', fmt(rp.t, 4)), K('real-point', fmtPoint(rs, 4))],
             ['exact (quadrature + Newton)', K('exact-t-prime', fmt(ep.t, 4)), fmtPoint(ex.pointAt(s), 4)],
           ],
         },
-        { note: ['t′ still comes from a lerp between rows, so with 4 samples per segment it is off by ', fmt(Math.abs(rp.t - ep.t), 4), ' in t; more samples per segment bring it closer (try the accuracy lens).'] },
+        { note: off < 5e-5
+          ? ['t′ still comes from a lerp between rows; on this curve it agrees with the exact t′ to four decimals.']
+          : ['t′ still comes from a lerp between rows, so with ', String(d.doc.samplesPerSegment), ' samples per segment it is off by ', fmt(off, 4), ' in t; more samples per segment bring it closer (try the accuracy lens).'] },
       ];
     },
   },
@@ -413,22 +449,32 @@ export const STEPS: readonly LessonStep[] = [
       ],
     }],
     text(d) {
-      const { min: lo, max: hi } = segmentWiseFacts(d);
+      const seg = segmentWiseFacts(d);
+      const { min: lo, max: hi } = seg;
       const c = controlledFacts(d);
+      // Method 2 wobbles only where arc length is not linear in t inside a row (0.1 % and more is visible).
+      const wobbles = c.ripple >= 1e-3;
+      const segSteady = alike(lo, hi);
       const v = c.mean;
       const method = d.doc.method;
       const n = d.doc.samplesPerSegment;
       const chords = chordFacts(d);
       const controlled: Block = method === 'spline'
-        ? { p: ['Speed-controlled, by Method 2 on the table of ', String(n), ' samples per segment: from ', K('controlled-min', fmt(c.min, 2)), ' to ', K('controlled-max', fmt(c.max, 2)), ' units/s, a ', K('controlled-ripple-pct', fmt(100 * c.ripple, 1)), ' % wobble. Method 2 finds t′ by a straight line between two rows, but inside a row arc length does not grow in a straight line with t: equal times give unequal distances, and Watson wobbles. The exact method solves for t instead. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
+        ? { p: ['Speed-controlled, by Method 2 on the table of ', String(n), ' samples per segment: from ', K('controlled-min', fmt(c.min, 2)), ' to ', K('controlled-max', fmt(c.max, 2)), ' units/s, a ', K('controlled-ripple-pct', fmt(100 * c.ripple, 1)), ' % wobble. ',
+          wobbles ? 'Method 2 finds t′ by a straight line between two rows, but inside a row arc length does not grow in a straight line with t: equal times give unequal distances, and Watson wobbles. The exact method solves for t instead.'
+            : 'Method 2 finds t′ by a straight line between two rows, and on this curve arc length grows in a straight line with t inside each row, so Watson keeps his speed. On a curve that bends, he would wobble.',
+          ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
         : method === 'lerp'
           ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, ', ...(chords.offCurve ? ['but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(chords.error, 4)), ' from where the exact method puts him.'] : ['along the chords between samples, which here are the curve itself (', K('lerp-error', fmt(chords.error, 4)), ' from the exact position).']), ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
           : { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] };
-      const flat = method === 'spline' ? 'one that wobbles from row to row (speed-controlled, Method 2)' : 'one flat line (speed-controlled)';
+      const wobbly = method === 'spline' && wobbles;
+      const flat = wobbly ? 'one that wobbles from row to row (speed-controlled, Method 2)' : 'one flat line (speed-controlled)';
+      const orange = segSteady ? 'a second flat line: on this curve the segment-wise Watson keeps one speed too'
+        : seg.jumps ? 'one that jumps at the keyframes (segment-wise)' : 'one that rises and falls, with no jump at the keyframes (segment-wise)';
       return [
         { p: ['Both Watsons cover the whole curve in ', fmt(d.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
         controlled,
-        { note: ['Press Play and watch the two ghost trails: the green circles are ', method === 'spline' ? 'nearly' : '', method === 'spline' ? ' evenly spaced' : 'evenly spaced', ', the orange squares are not. The speed plot shows ', flat, ' and one that ', segmentWiseFacts(d).jumps ? 'jumps at the keyframes' : 'rises and falls within each segment, with no jump at the keyframes', ' (segment-wise).'] },
+        { note: ['Press Play and watch the two ghost trails: the green circles are ', wobbly ? 'nearly evenly spaced' : 'evenly spaced', segSteady ? ', and so are the orange squares here.' : ', the orange squares are not.', ' The speed plot shows ', flat, ' and ', orange, '.'] },
       ];
     },
   },

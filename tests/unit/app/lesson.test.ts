@@ -12,6 +12,7 @@ import type { Doc } from '../../../src/app/model/doc.js';
 import { PRESETS } from '../../../src/app/model/presets.js';
 import { LECTURE_NORMALIZED, LECTURE_ROWS } from '../../../src/app/lesson/lectureData.js';
 import { STEPS, continuity, convergenceNote, matrixForm, printedRule } from '../../../src/app/lesson/steps.js';
+import { stepText } from '../../../src/app/lesson/lesson.js';
 
 const LECTURE = [[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]] as [number, number][];
 
@@ -145,7 +146,7 @@ describe('step 7 and the speed plot\'s caption', () => {
     const { d, blocks } = stepState(7);
     expect(num(blocks, 'controlled-speed')).toBeCloseTo(arcLengthPath(catmullRom(LECTURE)).length / 6, 4);
     expect(Number(value(blocks, 'controlled-ripple'))).toBeLessThan(1e-9);
-    expect(text(blocks)).toMatch(/one that rises and falls within each segment, with no jump at the keyframes/);
+    expect(text(blocks)).toMatch(/one that rises and falls, with no jump at the keyframes/);
     expect(text(blocks)).not.toMatch(/staircase/);
     expect(controlledFacts(d).ripple).toBeLessThan(1e-9);
   });
@@ -263,5 +264,90 @@ describe('step 10: speed limits from curvature', () => {
     expect(d.plan).toBe(null);
     expect(text(blocks)).toMatch(/exact/);
     expect(() => num(blocks, 'plan-duration')).toThrow();
+  });
+});
+
+describe('sentences stay true when the curve is not the lecture\'s', () => {
+  /** Five keyframes on a straight line, equally spaced: equal segments, and a straight curve. */
+  const line = (doc: Doc) => { doc.keyframes = [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0]]; };
+  /** The same keyframes as a polyline: one speed everywhere, and chords that are the curve. */
+  const evenPolyline = (doc: Doc) => { line(doc); doc.curve = { ...doc.curve, type: 'polyline' }; };
+
+  it('step 2 on equal segments says so, and gives no ratio of lengths', () => {
+    const { d, blocks } = stepState(2, line);
+    const f = segmentWiseFacts(d);
+    expect(f.longest / f.shortest).toBeCloseTo(1, 9);
+    expect(text(blocks)).toMatch(/happen to be the same length/);
+    expect(text(blocks)).not.toMatch(/not the same length|times as long/);
+    // The end segments (duplicated ends) speed up and slow down; the inner ones are steady.
+    expect(text(blocks)).toMatch(/changes inside the segments, though their averages are the same/);
+  });
+
+  it('step 2 with one segment, and with a segment of no length, says what happens there', () => {
+    const one = stepState(2, (doc) => { doc.keyframes = [[0, 0], [1, 1]]; });
+    expect(text(one.blocks)).toMatch(/one segment, so it takes the whole playback/);
+    expect(text(one.blocks)).not.toMatch(/times as long|Infinity/);
+    const zero = stepState(2, (doc) => { doc.keyframes = [[0, 0], [1, 0], [1, 0], [2, 0]]; doc.curve = { ...doc.curve, type: 'polyline' }; });
+    expect(text(zero.blocks)).toMatch(/One segment has no length at all/);
+    expect(text(zero.blocks)).not.toMatch(/Infinity/);
+  });
+
+  it('step 2 on a closed polyline names a keyframe that exists where the speed jumps', () => {
+    const { blocks } = stepState(2, (doc) => {
+      doc.keyframes = [[0, 0], [4, 0], [4, 1], [0, 3]];
+      doc.curve = { ...doc.curve, type: 'polyline', closed: true };
+    });
+    const named = /jumps at the keyframes: at p(\d+)/.exec(text(blocks));
+    expect(named).not.toBeNull();
+    expect(Number(named![1])).toBeLessThan(4);
+  });
+
+  it('step 3 gives the matrix form only for the lecture\'s kind of curve', () => {
+    expect(text(stepState(3).blocks)).toMatch(/Catmull-Rom as a matrix|CatmullRom\(p0 p0 p1 p2/);
+    const reflect = stepState(3, (doc) => { doc.curve = { ...doc.curve, ends: 'reflect' }; });
+    expect(text(reflect.blocks)).not.toMatch(/CatmullRom\(/);
+    expect(text(reflect.blocks)).toMatch(/matrix form of the lecture holds for uniform Catmull-Rom/);
+    expect(reflect.blocks.some((b) => 'lines' in b)).toBe(false);
+  });
+
+  it('steps 5 and 6 on a straight line give no cause for an error that is not there', () => {
+    const five = stepState(5, line);
+    expect(text(five.blocks)).toMatch(/lands on the same point to four decimals/);
+    expect(text(five.blocks)).not.toMatch(/cuts the corners/);
+    const six = stepState(6, evenPolyline);
+    expect(text(six.blocks)).toMatch(/agrees with the exact t′ to four decimals/);
+  });
+
+  it('step 6 reads the printed table on the lecture\'s curve, so it works on a curve of fewer segments', () => {
+    const { blocks } = stepState(6, (doc) => { doc.keyframes = doc.keyframes.slice(0, 3); });
+    expect(text(blocks)).toMatch(/the lecture's Catmull-Rom curve on segment 2 \(between p2 and p3, influences p1 p2 p3 p4\)/);
+    const lecture = catmullRom(LECTURE);
+    const printed = stepState(6).blocks;
+    expect(value(blocks, 'spline-point')).toBe(value(printed, 'spline-point'));
+    expect(lecture.segmentCount).toBe(4);
+  });
+
+  it('the speed plot\'s caption: one speed on an evenly spaced polyline, no keyframe in between on one segment', () => {
+    expect(speedCaption(stepState(7, evenPolyline).d).segmentWise).toMatch(/one speed all along this curve/);
+    expect(speedCaption(stepState(7, (doc) => { doc.keyframes = [[0, 0], [1, 1]]; }).d).segmentWise).toMatch(/one segment, so no keyframe in between/);
+    expect(speedCaption(stepState(7).d).segmentWise).toMatch(/every segment takes the same time, long or short/);
+  });
+
+  it('step 7 on an evenly spaced polyline: no wobble for Method 2, and the orange line is flat too', () => {
+    const { d, blocks } = stepState(7, (doc) => { evenPolyline(doc); doc.method = 'spline'; });
+    expect(controlledFacts(d).ripple).toBeLessThan(1e-3);
+    expect(text(blocks)).not.toMatch(/Watson wobbles|wobbles from row to row|nearly evenly/);
+    expect(text(blocks)).toMatch(/a second flat line/);
+    expect(text(blocks)).toMatch(/and so are the orange squares here/);
+  });
+});
+
+describe('a step whose text cannot be computed for the curve', () => {
+  it('says so in the panel instead of throwing out of the render', () => {
+    const { d } = stepState(6);
+    const broken = { ...STEPS[5]!, text: () => { throw new RangeError('segment must be 0 to 1, got 2'); } };
+    const blocks = stepText(broken, d, { time: 0, rows: 1 });
+    expect(text(blocks)).toMatch(/cannot be computed for the curve on screen \(segment must be 0 to 1, got 2\)/);
+    expect(stepText(STEPS[5]!, d, { time: 0, rows: 1 })).toEqual(STEPS[5]!.text(d, { time: 0, rows: 1 }));
   });
 });
