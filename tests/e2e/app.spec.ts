@@ -511,3 +511,14 @@ test('a document whose view box is too small to draw opens, widened, instead of 
   await expect(page.getByRole('img', { name: 'Curve editor' })).toBeVisible();
   await seek(page, 1);
 });
+
+test('in a small window, keyframes panned far off the canvas do not make the page wider', async ({ page }) => {
+  await page.setViewportSize({ width: 600, height: 500 });
+  await openFresh(page);
+  const width = () => page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  const before = await width();
+  await dispatch(page, { type: 'pan', dx: -1000, dy: 0 });
+  await expect.poll(async () => (await appState(page)).doc.view.xmin).toBeLessThan(-100);
+  await page.getByRole('button', { name: 'Keyframe p4', exact: true }).focus();
+  expect(await width()).toBeLessThanOrEqual(Math.max(0, before));
+});

@@ -112,6 +112,9 @@ export interface BuiltProfile {
   plan: CurvatureLimitedPlan | null;
 }
 
+/** A duration the motion can play: finite and above 0 (length ÷ speed can round to 0, a plan can take forever). */
+const playable = (seconds: number): boolean => Number.isFinite(seconds) && seconds > 0;
+
 export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array): BuiltProfile {
   const p = doc.profile;
   const count = segmentStarts.length;
@@ -126,10 +129,17 @@ export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float
       case 'custom': return plain(customProfile(p.handles.map(([t, s]) => ({ t, s }))));
       case 'keyframeTiming': return plain(keyframeTiming(path, times));
       // Constant speed in units per second: the uniform profile, over length ÷ speed seconds.
-      case 'constantSpeed': return { ...plain(uniform()), duration: path.length > 0 ? path.length / p.speed : doc.duration };
+      case 'constantSpeed': {
+        const seconds = path.length / p.speed;
+        if (!(path.length > 0)) return plain(uniform());
+        return playable(seconds) ? { ...plain(uniform()), duration: seconds }
+          : { ...plain(uniform()), error: `At ${p.speed} units/s this curve (length ${path.length.toPrecision(3)}) takes ${seconds} s, which cannot be played — playing over the Duration field's ${doc.duration} s instead.` };
+      }
       case 'curvatureLimited': {
         const plan = curvatureLimited(path, { maxSpeed: p.speed, maxLateralAcceleration: p.maxLateral, maxAcceleration: p.maxAccel });
-        return { profile: plan, error: null, timingHandles, duration: plan.duration > 0 ? plan.duration : doc.duration, plan };
+        if (plan.duration === 0) return { profile: plan, error: null, timingHandles, duration: doc.duration, plan };
+        return playable(plan.duration) ? { profile: plan, error: null, timingHandles, duration: plan.duration, plan }
+          : { ...plain(uniform()), error: `The slow-in-bends plan takes ${plan.duration} s on this curve, which cannot be played — playing the uniform profile over the Duration field's ${doc.duration} s instead.` };
       }
     }
   } catch (e) {

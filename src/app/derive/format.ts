@@ -2,6 +2,8 @@
 
 export function fmt(v: number, digits = 4): string {
   if (!Number.isFinite(v)) return String(v);
+  // A scale far below any screen's (a curve 1e-200 long): toFixed takes at most 100 digits.
+  if (digits > 20) return v === 0 ? '0' : v.toExponential(3);
   const s = v.toFixed(digits);
   return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
 }

@@ -238,6 +238,30 @@ async function through(bytes: Uint8Array, stream: CompressionStream | Decompress
   return new Uint8Array(await new Response(new Blob([bytes as BlobPart]).stream().pipeThrough(stream)).arrayBuffer());
 }
 
+/**
+ * Inflates a link's bytes, reading at most `limit` bytes of output: a few kilobytes of deflate can unpack to
+ * gigabytes, and are refused as soon as they pass the limit, not after. Null when they do.
+ */
+async function inflateAtMost(bytes: Uint8Array, limit: number): Promise<Uint8Array | null> {
+  const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > limit) {
+      await reader.cancel().catch(() => {});
+      return null;
+    }
+    chunks.push(value);
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  return out;
+}
+
 /** The prefix of a compressed link document; '.' is not a base64url character, so old links never have it. */
 export const LINK_PREFIX = 'z.';
 
@@ -254,7 +278,9 @@ export async function decodeFromUrl(text: string): Promise<Parsed> {
     const compressed = text.startsWith(LINK_PREFIX);
     const bytes = fromBase64Url(compressed ? text.slice(LINK_PREFIX.length) : text);
     if (bytes.length > MAX_DOCUMENT_CHARS) return unreadable;
-    const raw = compressed ? await through(bytes, new DecompressionStream('deflate-raw')) : bytes;
+    // UTF-8 takes at most 4 bytes a character: more than 4 × the limit cannot decode to a document it allows.
+    const raw = compressed ? await inflateAtMost(bytes, 4 * MAX_DOCUMENT_CHARS) : bytes;
+    if (raw === null) return { ok: false, error: `The link's document is larger than arcpace opens (over ${MAX_DOCUMENT_CHARS.toLocaleString('en')} characters once unpacked).` };
     const json = new TextDecoder('utf-8', { fatal: true }).decode(raw);
     if (json.length > MAX_DOCUMENT_CHARS) return unreadable;
     let data: unknown;

@@ -144,7 +144,8 @@ export function edit(doc: Doc, e: Edit): EditResult {
     case 'addKeyframe': {
       if (doc.curve.type === 'graph' || doc.keyframes.length >= LIMITS.keyframes || !e.point.every(finite)) return same(doc);
       const at = clamp(Math.round(e.after) + 1, 0, doc.keyframes.length);
-      const keyframes = [...doc.keyframes.slice(0, at), e.point, ...doc.keyframes.slice(at)];
+      // Held within the coordinate limit like a moved keyframe (a zoomed-out view reaches past it).
+      const keyframes = [...doc.keyframes.slice(0, at), withinLimits(e.point), ...doc.keyframes.slice(at)];
       const tangents = [...doc.tangents.slice(0, at), defaultTangents(keyframes)[at]!, ...doc.tangents.slice(at)];
       return same(consistent({ ...doc, keyframes, tangents }));
     }
@@ -154,7 +155,7 @@ export function edit(doc: Doc, e: Edit): EditResult {
       if (doc.curve.type !== 'bezier' || !layout.valid || keys.length + 3 > LIMITS.keyframes || !Number.isInteger(e.segment)
         || e.segment < 0 || e.segment >= layout.segments || !(e.t > 0 && e.t < 1) || !e.point.every(finite)) return same(doc);
       const i = 3 * e.segment;
-      const inserted = splitCubic(keys[i]!, keys[i + 1]!, keys[i + 2]!, keys[(i + 3) % (closed ? layout.used : keys.length)]!, e.t, e.point);
+      const inserted = splitCubic(keys[i]!, keys[i + 1]!, keys[i + 2]!, keys[(i + 3) % (closed ? layout.used : keys.length)]!, e.t, withinLimits(e.point)).map(withinLimits);
       const keyframes = [...keys.slice(0, i + 1), ...inserted, ...keys.slice(i + 3)];
       const tangents = [...doc.tangents.slice(0, i + 1), ...defaultTangents(keyframes).slice(i + 1, i + 6), ...doc.tangents.slice(i + 3)];
       return same(consistent({ ...doc, keyframes, tangents }));

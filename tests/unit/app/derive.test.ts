@@ -146,3 +146,21 @@ describe('numbers on screen', () => {
     expect(fmt(-1e-9, 4)).toBe('0.0000');
   });
 });
+
+describe('a profile whose duration cannot be played', () => {
+  it('constant speed on a curve so short that length ÷ speed is 0 plays over the Duration field, and says why', () => {
+    const doc = lecture({ keyframes: [[0, 0], [1e-320, 0]], curve: { ...lecture().curve, type: 'polyline' } });
+    doc.profile = { ...doc.profile, kind: 'constantSpeed', speed: 1e6 };
+    const d = createDerive()(doc);
+    expect(d.path.length).toBeGreaterThan(0);
+    expect(d.duration).toBe(doc.duration);
+    expect(d.profileError).toMatch(/cannot be played — playing over the Duration field's 6 s instead/);
+    expect(Number.isFinite(d.controlled.pointAt(0.5)[0]!)).toBe(true);
+  });
+
+  it('numbers at scales no screen shows are written in exponent form, not thrown out by toFixed', () => {
+    expect(fmt(1.5e-200, 201)).toBe('1.500e-200');
+    expect(fmt(0, 150)).toBe('0');
+    expect(fmt(2.5, 4)).toBe('2.5000');
+  });
+});

@@ -221,3 +221,14 @@ describe('documents from before the physical profiles', () => {
     expect(error({ ...doc, profile: { ...doc.profile, speed: -1 } })).toMatch(/^The speed \(units per second\) must be from 0.001/);
   });
 });
+
+describe('a link that unpacks to far more than a document', () => {
+  it('is refused once it passes the limit, with a message that says so', async () => {
+    // 20 MB of spaces deflate to about 20 kB.
+    const big = new Uint8Array(20_000_000).fill(32);
+    const packed = new Uint8Array(await new Response(new Blob([big]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer());
+    expect(packed.length).toBeLessThan(100_000);
+    const r = await decodeFromUrl(`z.${Buffer.from(packed).toString('base64url')}`);
+    expect(r).toMatchObject({ ok: false, error: expect.stringMatching(/larger than arcpace opens \(over 2,000,000 characters once unpacked\)/) });
+  });
+});

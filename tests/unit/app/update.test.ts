@@ -249,3 +249,15 @@ describe('the physical profiles', () => {
     expect(run(s, { type: 'seek', time: 15 }).session.time).toBe(6);
   });
 });
+
+describe('a keyframe added where the view reaches past the coordinate limit', () => {
+  it('is held within the limit, like a moved one, so the document can be saved and read back', () => {
+    const s = run(start(), { type: 'addKeyframe', point: [-5132275.13, -3661375.66], after: 0 });
+    expect(s.doc.keyframes[1]).toEqual([-LIMITS.coordinate, -LIMITS.coordinate]);
+    const b = run(start(), { type: 'curveType', value: 'bezier' });
+    expect(b.doc.curve.type).toBe('bezier');
+    const split = run(b, { type: 'splitBezier', segment: 0, t: 0.5, point: [1e300, 1e300] });
+    expect(split.doc.keyframes.length).toBe(b.doc.keyframes.length + 3);
+    for (const k of split.doc.keyframes) for (const x of k) expect(Math.abs(x)).toBeLessThanOrEqual(LIMITS.coordinate);
+  });
+});
