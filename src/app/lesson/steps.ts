@@ -308,9 +308,9 @@ export const STEPS: readonly LessonStep[] = [
       const c = t.segment[r]!;
       const blocks: Block[] = [
         { p: ['4 samples per segment, so dt = 1/4 = 0.25. For each segment, for each sample: evaluate the curve, measure the chord from the previous sample, and add it to the arc length so far.'] },
-        lectureKind(d.doc)
-          ? { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = ', K('sample', fmtPoint(sample(t, r), 4)), '.'] }
-          : { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = the curve\'s segment ', String(c), ' at t = ', fmt(t.t[r]!, 2), ': ', K('sample', fmtPoint(sample(t, r), 4)), '.'] },
+        { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = ',
+          ...(lectureKind(d.doc) ? ['CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = '] : ['the curve\'s segment ', String(c), ' at t = ', fmt(t.t[r]!, 2), ': ']),
+          K('sample', fmtPoint(sample(t, r), 4)), '.'] },
         lectureKind(d.doc) ? matrixForm(d, c, t.t[r]!)
           : { note: ['The matrix form of the lecture holds for uniform Catmull-Rom, open, with duplicated ends; this curve is not that kind, so the sample comes from its own formula.'] },
       ];
@@ -462,7 +462,7 @@ export const STEPS: readonly LessonStep[] = [
       const controlled: Block = method === 'spline'
         ? { p: ['Speed-controlled, by Method 2 on the table of ', String(n), ' samples per segment: from ', K('controlled-min', fmt(c.min, 2)), ' to ', K('controlled-max', fmt(c.max, 2)), ' units/s, a ', K('controlled-ripple-pct', fmt(100 * c.ripple, 1)), ' % wobble. ',
           wobbles ? 'Method 2 finds t′ by a straight line between two rows, but inside a row arc length does not grow in a straight line with t: equal times give unequal distances, and Watson wobbles. The exact method solves for t instead.'
-            : 'Method 2 finds t′ by a straight line between two rows, and on this curve arc length grows in a straight line with t inside each row, so Watson keeps his speed. On a curve that bends, he would wobble.',
+            : 'Method 2 finds t′ by a straight line between two rows, and on this curve arc length grows in a straight line with t inside each row, so Watson keeps his speed. Where the speed along the curve changes inside a row, he would wobble.',
           ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
         : method === 'lerp'
           ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, ', ...(chords.offCurve ? ['but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(chords.error, 4)), ' from where the exact method puts him.'] : ['along the chords between samples, which here are the curve itself (', K('lerp-error', fmt(chords.error, 4)), ' from the exact position).']), ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
