@@ -148,16 +148,34 @@ export function minViewSpan(view: View): number {
   return Math.max(1e-6, 1e-9 * size);
 }
 
-/** The view with each side at least minViewSpan, about the same centre. */
+/** How far the view's edges may reach: four times the coordinate limit, so a view can show every keyframe with room around. */
+export const VIEW_LIMIT = 4 * LIMITS.coordinate;
+
+/**
+ * The view the document rules accept, from any four finite numbers: each side at least minViewSpan (widened
+ * about its centre), at most the whole range, and every edge within ±VIEW_LIMIT (a box past an edge is moved
+ * back inside, keeping its size). Every view the app makes (a zoom, a pan, a typed or fitted view) ends here,
+ * so none can leave the range the parser reads back.
+ */
 export function sanitizeView(view: View): View {
-  const min = minViewSpan(view);
-  const widen = (lo: number, hi: number): [number, number] => {
-    if (hi - lo >= min) return [lo, hi];
-    const c = 0.5 * (lo + hi);
-    return [c - min / 2, c + min / 2];
+  const lim = VIEW_LIMIT;
+  const inside = (lo: number, hi: number, min: number): [number, number] => {
+    if (hi - lo >= min && lo >= -lim && hi <= lim) return [lo, hi];
+    const c0 = Number.isFinite(lo + hi) ? 0.5 * (lo + hi) : 0;
+    let span = Number.isFinite(hi - lo) ? hi - lo : 2 * lim;
+    // Widened a little past the least span, so that rounding of the edges cannot leave it a hair short.
+    span = Math.min(2 * lim, span >= min ? span : min * (1 + 1e-6));
+    const c = Math.min(lim - span / 2, Math.max(-lim + span / 2, c0));
+    const a = Math.max(-lim, c - span / 2), b = Math.min(lim, c + span / 2);
+    return [a, b > a ? b : Math.min(lim, a + min)];
   };
-  const [xmin, xmax] = widen(view.xmin, view.xmax);
-  const [ymin, ymax] = widen(view.ymin, view.ymax);
+  // The least span is set by the size of the box once it is in range (its rounding near ±VIEW_LIMIT).
+  const min = minViewSpan({
+    xmin: Math.max(-lim, Math.min(lim, view.xmin)), xmax: Math.max(-lim, Math.min(lim, view.xmax)),
+    ymin: Math.max(-lim, Math.min(lim, view.ymin)), ymax: Math.max(-lim, Math.min(lim, view.ymax)),
+  });
+  const [xmin, xmax] = inside(view.xmin, view.xmax, min);
+  const [ymin, ymax] = inside(view.ymin, view.ymax, min);
   return { xmin, xmax, ymin, ymax };
 }
 
@@ -177,23 +195,25 @@ export function fitView(points: readonly (readonly [number, number])[], margin =
   return sanitizeView({ xmin: xmin - mx, xmax: xmax + mx, ymin: ymin - my, ymax: ymax + my });
 }
 
-/** The view scaled by `factor` (< 1 zooms in) about the point (cx, cy), kept within the coordinate limit. */
+/**
+ * The view scaled by `factor` (< 1 zooms in) about the point (cx, cy), kept within the view's range. A point
+ * outside the range (the pointer over the margin of a view at its edge) zooms about the nearest point inside.
+ */
 export function zoomView(view: View, factor: number, cx = 0.5 * (view.xmin + view.xmax), cy = 0.5 * (view.ymin + view.ymax)): View {
-  const lim = 4 * LIMITS.coordinate;
+  const lim = VIEW_LIMIT;
   const scale = (lo: number, hi: number, c: number): [number, number] => {
-    let a = c + (lo - c) * factor, b = c + (hi - c) * factor;
-    if (b - a > 2 * lim) { a = -lim; b = lim; }
-    return [Math.max(-lim, a), Math.min(lim, b)];
+    const at = Math.max(-lim, Math.min(lim, Number.isFinite(c) ? c : 0.5 * (lo + hi)));
+    return [at + (lo - at) * factor, at + (hi - at) * factor];
   };
   const [xmin, xmax] = scale(view.xmin, view.xmax, cx);
   const [ymin, ymax] = scale(view.ymin, view.ymax, cy);
   return sanitizeView({ xmin, xmax, ymin, ymax });
 }
 
-/** The view moved by (dx, dy) world units. */
+/** The view moved by (dx, dy) world units, stopping at the edge of the view's range. */
 export function panView(view: View, dx: number, dy: number): View {
-  const lim = 4 * LIMITS.coordinate;
+  const lim = VIEW_LIMIT;
   const mx = Math.max(-lim - view.xmin, Math.min(lim - view.xmax, dx));
   const my = Math.max(-lim - view.ymin, Math.min(lim - view.ymax, dy));
-  return { xmin: view.xmin + mx, xmax: view.xmax + mx, ymin: view.ymin + my, ymax: view.ymax + my };
+  return sanitizeView({ xmin: view.xmin + mx, xmax: view.xmax + mx, ymin: view.ymin + my, ymax: view.ymax + my });
 }

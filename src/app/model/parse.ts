@@ -10,11 +10,12 @@
  */
 import {
   CURVE_TYPES, ENDS, GRAPH_FNS, LIMITS, METHODS, OLD_PROFILE_KINDS, PHYSICAL_DEFAULTS, PROFILE_KINDS, defaultTangents, evenTimes,
-  graphKeyframes, maxSamplesPerSegment, sanitizeView, timeCount, type Doc, type Point,
+  graphKeyframes, maxSamplesPerSegment, sanitizeView, timeCount, VIEW_LIMIT, type Doc, type Point,
 } from './doc.js';
 import { PRESETS, PRESET_NAMES } from './presets.js';
 
-export type Parsed = { ok: true; doc: Doc; note: string | null } | { ok: false; error: string };
+/** `repaired`: what was changed to bring the document within the rules (only when asked to repair). */
+export type Parsed = { ok: true; doc: Doc; note: string | null; repaired?: string[] } | { ok: false; error: string };
 
 class Invalid extends Error {}
 
@@ -148,24 +149,172 @@ function validate(input: unknown): { doc: Doc; note: string | null } {
 }
 
 function coordView(v: unknown, edge: string): number {
-  return num(v, `The view's ${edge} edge`, -4 * LIMITS.coordinate, 4 * LIMITS.coordinate);
+  return num(v, `The view's ${edge} edge`, -VIEW_LIMIT, VIEW_LIMIT);
 }
 
 /** Checks an already-parsed value (for example a document built in code). */
-export function validateDocument(input: unknown): Parsed {
+export function validateDocument(input: unknown, options: { repair?: boolean } = {}): Parsed {
   try {
     return { ok: true, ...validate(input) };
   } catch (e) {
-    if (e instanceof Invalid) return { ok: false, error: e.message };
-    throw e;
+    if (!(e instanceof Invalid)) throw e;
+    if (!options.repair) return { ok: false, error: e.message };
+    const fixed = repairDocument(input);
+    if (fixed.changes.length === 0) return { ok: false, error: e.message };
+    try {
+      const r = validate(fixed.value);
+      return { ok: true, doc: r.doc, note: [...fixed.changes, ...(r.note ? [r.note] : [])].join(' '), repaired: fixed.changes };
+    } catch (again) {
+      if (again instanceof Invalid) return { ok: false, error: e.message };
+      throw again;
+    }
   }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Repair: what a stored record or a link may need after an earlier version (or a defect) let a value leave
+// the rules. Only values of the right kind are changed, each to the nearest one the rules allow, and each
+// change is said; a value of the wrong kind (a text for a number, an unknown curve type) is not guessed at.
+
+const isNum = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+const isObj = (v: unknown): v is Record<string, unknown> => !!v && typeof v === 'object' && !Array.isArray(v);
+const isPair = (p: unknown): p is [number, number] => Array.isArray(p) && p.length === 2 && isNum(p[0]) && isNum(p[1]);
+const within = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
+const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? '' : 's'}`;
+
+/**
+ * The document with every repairable value brought within the rules, and a sentence for each kind of change.
+ * `changes` is empty when there was nothing it could repair. The caller validates the result as usual.
+ */
+export function repairDocument(input: unknown): { value: unknown; changes: string[] } {
+  if (!isObj(input)) return { value: input, changes: [] };
+  const changes: string[] = [];
+  const d: Record<string, unknown> = { ...input };
+  if (typeof d.title === 'string' && d.title.length > LIMITS.title) {
+    d.title = d.title.slice(0, LIMITS.title);
+    changes.push(`Its title was cut to ${LIMITS.title} characters.`);
+  }
+  // Keyframes and tangents: at most the limit, coordinates within it, one tangent per keyframe.
+  let keys = Array.isArray(d.keyframes) && d.keyframes.every(isPair) ? (d.keyframes as [number, number][]) : null;
+  if (keys) {
+    if (keys.length > LIMITS.keyframes) {
+      changes.push(`It had ${keys.length} keyframes, more than the ${LIMITS.keyframes} the app keeps live: the first ${LIMITS.keyframes} were kept.`);
+      keys = keys.slice(0, LIMITS.keyframes);
+    }
+    const lim = LIMITS.coordinate;
+    const moved = keys.filter((p) => Math.abs(p[0]) > lim || Math.abs(p[1]) > lim).length;
+    if (moved) {
+      keys = keys.map((p) => [within(p[0], -lim, lim), within(p[1], -lim, lim)]);
+      changes.push(`${plural(moved, 'keyframe')} past ±${lim} ${moved === 1 ? 'was' : 'were'} moved to that limit.`);
+    }
+    d.keyframes = keys;
+    if (Array.isArray(d.tangents) && d.tangents.every(isPair)) {
+      const given = d.tangents as [number, number][];
+      let tangents = given.map((t): [number, number] => [within(t[0], -lim, lim), within(t[1], -lim, lim)]);
+      if (tangents.some((t, i) => t[0] !== given[i]![0] || t[1] !== given[i]![1])) changes.push(`Tangents past ±${lim} were shortened to that limit.`);
+      // Cut with the keyframes (said above), or one per keyframe where the counts did not match.
+      if (tangents.length !== keys.length && tangents.length !== (input.keyframes as unknown[]).length) {
+        changes.push(`It had ${tangents.length} tangents for ${keys.length} keyframes: ${tangents.length > keys.length ? 'the extra ones were dropped' : 'the missing ones were made from the neighbouring keyframes'}.`);
+      }
+      tangents = tangents.length >= keys.length ? tangents.slice(0, keys.length) : [...tangents, ...defaultTangents(keys).slice(tangents.length)];
+      d.tangents = tangents;
+    }
+  }
+  if (isNum(d.samplesPerSegment) && keys) {
+    const cap = maxSamplesPerSegment(keys.length);
+    const v = within(Math.round(d.samplesPerSegment), 1, cap);
+    if (v !== d.samplesPerSegment) {
+      changes.push(`Samples per segment went from ${d.samplesPerSegment} to ${v}, ${v === cap ? `the most the app keeps live with ${keys.length} keyframes` : 'a whole number in range'}.`);
+      d.samplesPerSegment = v;
+    }
+  }
+  const c = d.curve;
+  if (isObj(c) && isObj(c.graph)) {
+    const g = { ...c.graph };
+    let fixed = false;
+    for (const k of ['x0', 'x1'] as const) if (isNum(g[k]) && Math.abs(g[k]) > LIMITS.graphX) { g[k] = within(g[k], -LIMITS.graphX, LIMITS.graphX); fixed = true; }
+    if (isNum(g.segments)) {
+      const n = within(Math.round(g.segments), 1, LIMITS.graphSegments);
+      if (n !== g.segments) { g.segments = n; fixed = true; }
+    }
+    if (fixed) {
+      d.curve = { ...c, graph: g };
+      changes.push('The graph\'s settings were brought within range.');
+    }
+  }
+  const p = d.profile;
+  if (isObj(p)) {
+    const q: Record<string, unknown> = { ...p };
+    if (isNum(q.t1) || isNum(q.t2)) {
+      const t1 = isNum(q.t1) ? within(q.t1, 0, 1) : q.t1, t2 = isNum(q.t2) ? within(q.t2, 0, 1) : q.t2;
+      const t2b = isNum(t1) && isNum(t2) && t2 < t1 ? t1 : t2;
+      if (t1 !== q.t1 || t2b !== q.t2) {
+        changes.push(`The ease times (t1 ${q.t1}, t2 ${q.t2}) were brought within 0 to 1, t1 no later than t2.`);
+        q.t1 = t1; q.t2 = t2b;
+      }
+    }
+    if (Array.isArray(q.handles) && q.handles.every(isPair)) {
+      const hs = (q.handles as [number, number][]).map((h): [number, number] => [within(h[0], 0, 1), within(h[1], -0.5, 1.5)]);
+      hs.sort((a, b) => a[0] - b[0]);
+      const kept = hs.slice(0, LIMITS.handles);
+      if (JSON.stringify(kept) !== JSON.stringify(q.handles)) {
+        changes.push(`The custom profile's handles were put in time order within range${hs.length > LIMITS.handles ? ` and cut to ${LIMITS.handles}` : ''}.`);
+        q.handles = kept;
+      }
+    }
+    if (Array.isArray(q.times) && q.times.every(isNum)) {
+      const ts = (q.times as number[]).map((t) => within(t, 0, 1)).sort((a, b) => a - b);
+      const moved = ts.filter((t, i) => t !== (q.times as number[])[i]).length;
+      if (moved) {
+        changes.push(`${plural(moved, 'keyframe time')} ${moved === 1 ? 'was' : 'were'} out of order or outside 0 to 1, and ${moved === 1 ? 'was' : 'were'} put back in order within it.`);
+        q.times = ts;
+      }
+    } else if (q.times !== undefined && keys) {
+      const closed = isObj(c) && c.closed === true;
+      q.times = evenTimes(keys.length + (closed ? 1 : 0));
+      changes.push('The keyframe times could not be read, so they were spaced evenly.');
+    }
+    for (const [k, label] of [['speed', 'speed'], ['maxLateral', 'largest lateral acceleration'], ['maxAccel', 'largest acceleration']] as const) {
+      const v = q[k];
+      if (isNum(v) && (v < LIMITS.speedMin || v > LIMITS.speed)) {
+        q[k] = within(v, LIMITS.speedMin, LIMITS.speed);
+        changes.push(`The ${label} ${v} was brought within ${LIMITS.speedMin} to ${LIMITS.speed}.`);
+      }
+    }
+    d.profile = q;
+  }
+  if (isNum(d.duration) && (d.duration < LIMITS.durationMin || d.duration > LIMITS.duration)) {
+    changes.push(`The duration ${d.duration} s was brought within ${LIMITS.durationMin} to ${LIMITS.duration} s.`);
+    d.duration = within(d.duration, LIMITS.durationMin, LIMITS.duration);
+  }
+  if (d.lookup !== null && d.lookup !== undefined && (!isNum(d.lookup) || d.lookup < 0 || d.lookup > 1)) {
+    changes.push(isNum(d.lookup) ? `The looked-up arc length ${d.lookup} was brought within 0 to 1.` : 'The looked-up arc length could not be read, so the lookup follows Watson.');
+    d.lookup = isNum(d.lookup) ? within(d.lookup, 0, 1) : null;
+  }
+  // The view: the app fits it to the curve when it opens a stored record or a link, so an unreadable one is
+  // replaced, and one out of range is brought back into it.
+  const v = d.view;
+  const edges = isObj(v) ? [v.xmin, v.xmax, v.ymin, v.ymax] : [];
+  if (edges.length === 4 && edges.every(isNum)) {
+    const [xmin, xmax, ymin, ymax] = edges as number[];
+    const out = edges.some((e) => Math.abs(e as number) > VIEW_LIMIT) || !(xmax! > xmin!) || !(ymax! > ymin!);
+    if (out) {
+      const far = (edges as number[]).reduce((a, b) => (Math.abs(b) > Math.abs(a) ? b : a));
+      d.view = sanitizeView({ xmin: Math.min(xmin!, xmax!), xmax: Math.max(xmin!, xmax!), ymin: Math.min(ymin!, ymax!), ymax: Math.max(ymin!, ymax!) });
+      changes.push(Math.abs(far) > VIEW_LIMIT ? `Its view reached ${far}, past the ±${VIEW_LIMIT} the app keeps, so it was brought back within it.` : 'Its view had an edge the wrong way round, so it was turned.');
+    }
+  } else if (v !== undefined) {
+    d.view = { xmin: 0, xmax: 1, ymin: 0, ymax: 1 };
+    changes.push('Its view could not be read, so it was reset.');
+  }
+  return { value: d, changes };
 }
 
 /** The most characters a document's JSON may have. */
 export const MAX_DOCUMENT_CHARS = 2_000_000;
 
 /** Parses a document from JSON text; never throws. */
-export function parseDocument(text: unknown): Parsed {
+export function parseDocument(text: unknown, options: { repair?: boolean } = {}): Parsed {
   if (typeof text !== 'string') return { ok: false, error: `${NOT_OURS}: it is not text.` };
   if (text.length > MAX_DOCUMENT_CHARS) return { ok: false, error: `The file is too large (${Math.round(text.length / 1000)} kB; a document may be at most ${MAX_DOCUMENT_CHARS / 1000} kB).` };
   let data: unknown;
@@ -174,7 +323,7 @@ export function parseDocument(text: unknown): Parsed {
   } catch (e) {
     return { ok: false, error: `${NOT_OURS}: it is not valid JSON (${(e as Error).message}).` };
   }
-  return validateDocument(data);
+  return validateDocument(data, options);
 }
 
 export function serialize(doc: Doc): string {
@@ -272,7 +421,7 @@ export async function encodeForUrl(doc: Doc): Promise<string> {
 }
 
 /** Reads a ?doc= value, compressed or (from older links) plain; never throws. */
-export async function decodeFromUrl(text: string): Promise<Parsed> {
+export async function decodeFromUrl(text: string, options: { repair?: boolean } = {}): Promise<Parsed> {
   const unreadable: Parsed = { ok: false, error: 'The link does not hold a readable document (it may have been cut short when it was copied).' };
   try {
     const compressed = text.startsWith(LINK_PREFIX);
@@ -285,7 +434,7 @@ export async function decodeFromUrl(text: string): Promise<Parsed> {
     if (json.length > MAX_DOCUMENT_CHARS) return unreadable;
     let data: unknown;
     try { data = JSON.parse(json); } catch { return unreadable; }
-    return validateDocument(compressed ? expand(data) : data);
+    return validateDocument(compressed ? expand(data) : data, options);
   } catch {
     return unreadable;
   }

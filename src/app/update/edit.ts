@@ -8,6 +8,7 @@ import {
   LIMITS, bezierLayout, defaultTangents, evenTimes, fitView, graphKeyframes, keyLetter, maxSamplesPerSegment, timeCount,
   type Doc, type Point,
 } from '../model/doc.js';
+import { validateDocument } from '../model/parse.js';
 import { PRESETS } from '../model/presets.js';
 import type { MessageTone } from '../model/session.js';
 import type { Edit, NumberField } from './actions.js';
@@ -59,7 +60,8 @@ export function gridStep(v: number, dir: -1 | 1, grid: number): number {
   // A value already on the grid (to rounding) moves one whole cell; one between cells moves to the next line.
   const onGrid = Math.abs(cells - near) < 1e-6;
   const next = onGrid ? near + dir : dir > 0 ? Math.ceil(cells) : Math.floor(cells);
-  const decimals = Math.max(0, Math.ceil(-Math.log10(grid)));
+  // toFixed takes at most 100 digits (a grid finer than 1e-100 is no grid a person uses, but must not throw).
+  const decimals = Math.min(100, Math.max(0, Math.ceil(-Math.log10(grid))));
   return Number((next * grid).toFixed(decimals));
 }
 
@@ -101,6 +103,16 @@ const FIELDS: Record<Exclude<NumberField, 'lensEps'>, FieldRule> = {
 };
 
 const same = (doc: Doc): EditResult => ({ doc, message: null });
+
+/**
+ * A whole document or profile from outside the edit (an import, another tab's, a lesson's choice): taken as it
+ * is when the document rules accept it, repaired into them (and said) where they allow, else refused.
+ */
+function admitted(doc: Doc, candidate: Doc, what: string): EditResult {
+  const r = validateDocument(candidate, { repair: true });
+  if (!r.ok) return { doc, message: { text: `${what} was not opened: ${r.error}`, tone: 'error' } };
+  return r.note ? { doc: r.doc, message: { text: `${what} was opened, changed to fit the app's rules. ${r.note}`, tone: 'ok' } } : same(candidate);
+}
 
 /** Applies one edit; returns the same document when nothing changes or the edit is not valid. */
 export function edit(doc: Doc, e: Edit): EditResult {
@@ -212,7 +224,7 @@ export function edit(doc: Doc, e: Edit): EditResult {
       return same(next);
     }
     case 'profile':
-      return same(JSON.stringify(doc.profile) === JSON.stringify(e.profile) ? doc : consistent({ ...doc, profile: e.profile }));
+      return JSON.stringify(doc.profile) === JSON.stringify(e.profile) ? same(doc) : admitted(doc, consistent({ ...doc, profile: e.profile }), 'The profile');
     case 'ease': {
       if (!finite(e.t1) || !finite(e.t2)) return same(doc);
       const t1 = clamp(e.t1, 0, 1), t2 = clamp(e.t2, t1, 1);
@@ -246,9 +258,13 @@ export function edit(doc: Doc, e: Edit): EditResult {
     case 'keyframeTime': {
       const ts = doc.profile.times;
       if (e.index <= 0 || e.index >= ts.length - 1 || !finite(e.time)) return same(doc);
-      // Inner times stay strictly between their neighbours (keyframeTiming needs increasing times).
-      const gap = 1e-3;
-      const time = clamp(e.time, ts[e.index - 1]! + gap, ts[e.index + 1]! - gap);
+      // Inner times stay strictly between their neighbours (keyframeTiming needs increasing times): 1e-3
+      // from each, or a quarter of the space between them where that is less (2,000 keyframes space their
+      // times 5e-4 apart, and a fixed 1e-3 pushed a time past its neighbour and past 1).
+      const lo = ts[e.index - 1]!, hi = ts[e.index + 1]!;
+      if (!(hi > lo)) return same(doc);
+      const gap = Math.min(1e-3, (hi - lo) / 4);
+      const time = clamp(e.time, lo + gap, hi - gap);
       if (time === ts[e.index]) return same(doc);
       const times = ts.slice();
       times[e.index] = time;
@@ -282,7 +298,9 @@ export function edit(doc: Doc, e: Edit): EditResult {
       const preset = PRESETS[e.name];
       return { doc: withFittedView(preset.make()), message: { text: `Loaded the preset "${preset.label}". Undo brings back what you had.`, tone: 'ok' } };
     }
-    case 'load':
-      return { doc: e.doc, message: e.message ? { text: e.message, tone: 'ok' } : null };
+    case 'load': {
+      const r = admitted(doc, e.doc, 'The document');
+      return r.doc === doc || r.message ? r : { doc: r.doc, message: e.message ? { text: e.message, tone: 'ok' } : null };
+    }
   }
 }

@@ -5,6 +5,7 @@
  */
 import { fitDocView, withFittedView } from '../model/curve.js';
 import { panView, sanitizeView, zoomView, type Doc } from '../model/doc.js';
+import { validateDocument } from '../model/parse.js';
 import type { AppState, Message, Session } from '../model/session.js';
 import { EDIT_TYPES, type Action, type Edit, type ViewAction } from './actions.js';
 import { edit } from './edit.js';
@@ -27,7 +28,7 @@ function withSession(state: AppState, session: Session): AppState {
 /** The document with a changed view: not an Undo step. */
 function viewOf(doc: Doc, a: ViewAction): Doc {
   switch (a.type) {
-    case 'view': return { ...doc, view: sanitizeView(a.value) };
+    case 'view': return Object.values(a.value).every(Number.isFinite) ? { ...doc, view: sanitizeView(a.value) } : doc;
     case 'zoom': return Number.isFinite(a.factor) && a.factor > 0 ? { ...doc, view: zoomView(doc.view, a.factor, a.cx, a.cy) } : doc;
     case 'pan': return Number.isFinite(a.dx) && Number.isFinite(a.dy) ? { ...doc, view: panView(doc.view, a.dx, a.dy) } : doc;
     case 'fit': return { ...doc, view: fitDocView(doc) };
@@ -59,7 +60,34 @@ function closeLesson(state: AppState): AppState {
 export function reduce(state: AppState, action: Action): AppState {
   // A drag is a gesture: while it lasts, nothing else edits the document (Escape cancels it).
   if (state.gesture && EDIT_TYPES.has(action.type)) return state;
-  return settle(state, apply(state, action));
+  return withinRules(state, settle(state, apply(state, action)), action);
+}
+
+/** In development and tests every document the reducer makes is checked; in a build, each one committed. */
+const CHECK_EVERY = import.meta.env.DEV;
+/** Under the tests a breach throws; the dev server (`npm start`, which teachers use too) says it in the console. */
+const THROW = import.meta.env.MODE === 'test';
+
+/**
+ * The invariant: every state the reducer returns holds a document that the document rules (parse.ts, the gate
+ * a reload, a link and an import pass through) accept, so no edit can make work that would be refused when it
+ * is read back. Actions clamp into the rules themselves; this is the check that they did. In development and
+ * tests a breach throws, naming the action and the rule (in the dev server it is logged). Elsewhere it cannot
+ * lose work either: the document is repaired into the rules (or, where it cannot be, the action is refused and
+ * the user is told).
+ */
+function withinRules(before: AppState, state: AppState, action: Action): AppState {
+  const changed = state.doc !== before.doc || action.type === 'dragCommit';
+  // During a drag only its end is kept; a build checks that (a check per move would cost a frame its time).
+  if (!changed || (!CHECK_EVERY && state.gesture)) return state;
+  const checked = validateDocument(state.doc);
+  if (checked.ok) return state;
+  const breach = `The action ${JSON.stringify(action).slice(0, 200)} made a document the rules refuse: ${checked.error}`;
+  if (THROW) throw new Error(breach);
+  if (CHECK_EVERY) console.error(`${breach} (repaired; this is a defect of the app)`);
+  const fixed = validateDocument(state.doc, { repair: true });
+  if (!fixed.ok) return withSession(before, say(before.session, `That change was not made: ${checked.error}`, 'error'));
+  return { ...state, doc: fixed.doc };
 }
 
 function apply(state: AppState, action: Action): AppState {

@@ -189,7 +189,15 @@ describe('the document\'s rules', () => {
     for (let i = 0; i < 200; i++) huge = zoomView(huge, 10);
     expect(huge.xmax).toBeLessThanOrEqual(4 * LIMITS.coordinate);
     expect(panView(v, 1e12, 0).xmax).toBeLessThanOrEqual(4 * LIMITS.coordinate);
-    expect(sanitizeView({ xmin: 3, xmax: 3, ymin: 0, ymax: 1 }).xmax - 3).toBeCloseTo(5e-7, 12);
+    // Widened to the least span and a hair more (1e-6 of it), so rounding cannot leave it short.
+    expect(sanitizeView({ xmin: 3, xmax: 3, ymin: 0, ymax: 1 }).xmax - 3).toBeCloseTo(5e-7, 10);
+    // A zoom about a point past the range (the pointer over the margin of a view at its edge) stays in it: this
+    // collapsed the view onto the edge and then widened it past -4e6, which a reload refused.
+    const edge = { xmin: -4e6, xmax: 4e6, ymin: -4e6, ymax: 4e6 };
+    const z2 = zoomView(edge, 0.5, -4.3e6, -4.2e6);
+    expect(z2).toEqual({ xmin: -4e6, xmax: 0, ymin: -4e6, ymax: 0 });
+    // A box past an edge is moved back inside, keeping its size.
+    expect(sanitizeView({ xmin: -4.1e6, xmax: -4.1e6 + 10, ymin: 0, ymax: 1 })).toEqual({ xmin: -4e6, xmax: -4e6 + 10, ymin: 0, ymax: 1 });
   });
 
   it('knows which preset a document still is, until its curve or table is edited', () => {
