@@ -64,6 +64,11 @@ export function mountFiles(ctx: AppContext, png: PngExport): void {
     if (offer === 'exportJson') exportJson();
     else if (offer === 'takeOtherTab') store.dispatch({ type: 'takeOtherTab' });
     else if (offer === 'undo') store.dispatch({ type: 'undo' });
+    else if (offer === 'downloadRecord') {
+      // The stored record as it was (unreadable, damaged, or before its repair), byte for byte.
+      const record = store.getState().session.persistence.record;
+      if (record) download(record.name, record.text, 'text/plain');
+    }
   });
   byId('save-error-export').addEventListener('click', exportJson);
 }

@@ -14,7 +14,7 @@ export interface Message {
   /** error: stays until dismissed or the document changes; ok: a confirmation that fades; info: stays. */
   tone: MessageTone;
   /** An action the message offers, as a button. */
-  offer?: 'exportJson' | 'takeOtherTab' | 'undo';
+  offer?: 'exportJson' | 'takeOtherTab' | 'undo' | 'downloadRecord';
 }
 
 /** A drag under way: the document when it began (Escape and Undo return there) and what is dragged. */
@@ -41,6 +41,11 @@ export interface Persistence {
   saveError: string | null;
   /** Another tab saved work of its own that differs from this tab's: offered, never applied by itself. */
   otherTab: Doc | null;
+  /**
+   * This tab's stored record as it was before it was set aside (unreadable) or repaired: the message offers it
+   * as a file, so nothing the user saved is lost even where the app could not open it as it was.
+   */
+  record: { name: string; text: string } | null;
 }
 
 export interface Session {
@@ -79,7 +84,7 @@ export function initialSession(): Session {
     lens: { on: false, eps: 1e-3 },
     message: null,
     seq: 1,
-    persistence: { saveError: null, otherTab: null },
+    persistence: { saveError: null, otherTab: null, record: null },
     presenter: false,
     picked: null,
   };

@@ -12,7 +12,7 @@ import { initialState, type AppState } from '../model/session.js';
 import type { Store } from '../store.js';
 import type { Action } from '../update/actions.js';
 import { showDocInAddress, URL_DOC_LIMIT } from './address.js';
-import { capKept, WORK_PREFIX, type TabStorage } from './storage.js';
+import { capKept, WORK_PREFIX, type TabStorage, type WorkRecord } from './storage.js';
 
 export const defaultDoc = (): Doc => withFittedView(PRESETS.lectureExact.make());
 
@@ -34,30 +34,25 @@ function keptDocs(storage: TabStorage, kept: readonly string[], current: Doc): D
  * its document opens, and this tab's work, if it differs, is kept in Undo.
  */
 export async function startState(storage: TabStorage, param: string | null, reload = false): Promise<Start> {
-  const own = storage.own();
-  const messages: Action[] = [];
-  const ownDoc = own ? storage.parse(own.doc) : null;
-  if (own && !ownDoc) {
-    storage.setAside();
-    messages.push({ type: 'message', tone: 'error', text: 'This tab\'s saved work could not be read (it may come from a newer version of arcpace). It is kept in storage untouched; starting from the lecture example.' });
-  }
+  const { own, ownDoc, messages, record } = readOwn(storage);
+  const done = (state: AppState): Start => ({ state: record ? withRecord(state, record) : state, messages });
   const fallback = (): Doc => {
     if (ownDoc) return ownDoc;
-    const latest = own ? null : storage.latest();
+    const latest = own || record ? null : storage.latest();
     return (latest && storage.parse(latest.doc)) ?? defaultDoc();
   };
 
   // A reload of an address this tab put there: the saved work is as new or newer (the browser may reload the
   // address from before its last update, a moment after an edit).
   if (reload && param && own && own.urls.includes(param) && ownDoc) {
-    return { state: initialState(withFittedView(ownDoc), keptDocs(storage, own.kept, ownDoc)), messages };
+    return done(initialState(withFittedView(ownDoc), keptDocs(storage, own.kept, ownDoc)));
   }
   if (param) {
-    const parsed = await decodeFromUrl(param);
+    const parsed = await decodeFromUrl(param, { repair: true });
     if (!parsed.ok) {
       const doc = withFittedView(fallback());
       messages.push({ type: 'message', tone: 'error', text: `The link's document could not be opened: ${parsed.error} ${ownDoc ? 'This tab\'s work is open instead.' : 'The lecture example is open instead.'}` });
-      return { state: initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []), messages };
+      return done(initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []));
     }
     const doc = withFittedView(parsed.doc);
     // This tab's own work, if the link replaces it (and it is not just an earlier link, unedited), is kept
@@ -72,10 +67,63 @@ export async function startState(storage: TabStorage, param: string | null, relo
     if (displaced) messages.push({ type: 'message', tone: 'info', text: 'Opened the document in the link. Undo brings back the work this tab had (after a reload too).' });
     if (!saved.ok) messages.push({ type: 'saveFailed', error: saved.error });
     if (parsed.note) messages.push({ type: 'message', tone: 'info', text: `The link's document was opened. ${parsed.note}` });
-    return { state: initialState(doc, keptDocs(storage, kept, doc)), messages };
+    return done(initialState(doc, keptDocs(storage, kept, doc)));
   }
   const doc = withFittedView(fallback());
-  return { state: initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []), messages };
+  return done(initialState(doc, own && ownDoc ? keptDocs(storage, own.kept, doc) : []));
+}
+
+const withRecord = (state: AppState, record: { name: string; text: string }): AppState => ({
+  ...state, session: { ...state.session, persistence: { ...state.session.persistence, record } },
+});
+
+/** The document text inside a record whose outer JSON is damaged, when its "doc" string can still be found. */
+export function docInside(raw: string): string | null {
+  const m = /"doc"\s*:\s*("(?:[^"\\]|\\.)*")/.exec(raw);
+  if (!m) return null;
+  try {
+    const text: unknown = JSON.parse(m[1]!);
+    return typeof text === 'string' ? text : null;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * This tab's own record, read: its document (repaired where the rules allow, and said), or, where it cannot be
+ * read at all, set aside under a key of its own and offered for download. Nothing is dropped without a word.
+ */
+function readOwn(storage: TabStorage): { own: WorkRecord | null; ownDoc: Doc | null; messages: Action[]; record: { name: string; text: string } | null } {
+  const raw = storage.ownText();
+  const own = storage.own();
+  const messages: Action[] = [];
+  if (raw === null) return { own: null, ownDoc: null, messages, record: null };
+  const record = { name: `arcpace-saved-work-${new Date().toISOString().slice(0, 10)}.txt`, text: raw };
+  if (!own) {
+    // The record itself is damaged (its outer JSON): the document may still be found inside it.
+    const inner = docInside(raw);
+    const parsed = inner === null ? null : storage.read(inner);
+    storage.setAside();
+    if (parsed?.ok) {
+      messages.push({ type: 'message', tone: 'info', offer: 'downloadRecord', text: `This tab's saved record was damaged, but the document inside it could be read, and it is open.${parsed.repaired ? ` ${parsed.note}` : ''} The damaged record is kept in this browser's storage; Download it to keep a copy.` });
+      return { own: null, ownDoc: parsed.doc, messages, record };
+    }
+    messages.push({ type: 'message', tone: 'error', offer: 'downloadRecord', text: 'This tab\'s saved work could not be read: its record is damaged. It is kept in this browser\'s storage untouched, and you can Download it; starting from the lecture example.' });
+    return { own: null, ownDoc: null, messages, record };
+  }
+  const parsed = storage.read(own.doc);
+  if (!parsed.ok) {
+    storage.setAside();
+    messages.push({ type: 'message', tone: 'error', offer: 'downloadRecord', text: `This tab's saved work could not be read (it may come from a newer version of arcpace): ${parsed.error} It is kept in this browser's storage untouched, and you can Download it; starting from the lecture example.` });
+    return { own: null, ownDoc: null, messages, record };
+  }
+  if (parsed.repaired) {
+    // Opened repaired; the record as it was stays in storage too (the next save replaces this tab's copy).
+    storage.setAside(true);
+    messages.push({ type: 'message', tone: 'info', offer: 'downloadRecord', text: `This tab's saved work is open, repaired where it broke the app's rules: ${parsed.note} The record as it was is kept in this browser's storage; Download it to keep a copy.` });
+    return { own, ownDoc: parsed.doc, messages, record };
+  }
+  return { own, ownDoc: parsed.doc, messages, record: null };
 }
 
 /**

@@ -8,7 +8,7 @@
  * `storage` event) that another saved different work offers it, never applies it by itself. A failed save
  * is reported to the caller, never swallowed.
  */
-import { parseDocument, serialize } from '../model/parse.js';
+import { parseDocument, serialize, type Parsed } from '../model/parse.js';
 import type { Doc } from '../model/doc.js';
 
 /** The part of the Web Storage API used here (localStorage, or a stand-in in tests). */
@@ -53,9 +53,10 @@ function readRecord(kv: KV, key: string): WorkRecord | null {
   if (!text) return null;
   try {
     const r = JSON.parse(text) as Partial<WorkRecord>;
-    if (typeof r.doc !== 'string' || typeof r.savedAt !== 'number') return null;
+    // Only the document is needed; a damaged time reads as "long ago" (the document inside is still the work).
+    if (!r || typeof r !== 'object' || typeof r.doc !== 'string') return null;
     return {
-      doc: r.doc, savedAt: r.savedAt, kept: Array.isArray(r.kept) ? r.kept.filter((x): x is string => typeof x === 'string') : [],
+      doc: r.doc, savedAt: typeof r.savedAt === 'number' && Number.isFinite(r.savedAt) ? r.savedAt : 0, kept: Array.isArray(r.kept) ? r.kept.filter((x): x is string => typeof x === 'string') : [],
       url: typeof r.url === 'string' ? r.url : null, fromLink: r.fromLink === true,
       urls: Array.isArray(r.urls) ? r.urls.filter((x): x is string => typeof x === 'string') : typeof r.url === 'string' ? [r.url] : [],
     };
@@ -85,18 +86,25 @@ function reason(e: unknown): string {
 
 export interface TabStorage {
   readonly tab: string;
-  /** This tab's own record (a reload of the tab finds it), or null. */
+  /** This tab's own record (a reload of the tab finds it), or null (none, or one whose outer JSON is damaged). */
   own(): WorkRecord | null;
+  /** This tab's record as stored, unread (null when there is none): what is set aside when it cannot be read. */
+  ownText(): string | null;
   /** The most recently saved record of any other tab, or the legacy document, as a new tab's start. */
   latest(): { doc: string; from: 'tab' | 'legacy' } | null;
   /** Saves this tab's document (keeping its kept list and url unless given). */
   save(doc: Doc, changes?: { kept?: string[]; url?: string | null; fromLink?: boolean }): SaveResult;
-  /** Reads one document text; a record that cannot be read is reported, never used. */
+  /** Reads one document text, repairing what the rules allow (the changes are in `repaired`); never throws. */
+  read(text: string): Parsed;
+  /** read's document, or null when it cannot be read (a record that cannot be read is reported, never used). */
   parse(text: string): Doc | null;
   /** Whether a storage key is another tab's work record. */
   isOtherTab(key: string | null): boolean;
-  /** Moves this tab's record, unread, to a key of its own (arcpace.unreadable.…), so no save overwrites it. */
-  setAside(): void;
+  /**
+   * Copies this tab's record, unread, to a key of its own (arcpace.unreadable.…), so no save overwrites it,
+   * and removes it from this tab's key unless `keep`. Returns the key it went to, or null.
+   */
+  setAside(keep?: boolean): string | null;
 }
 
 export function tabStorage(kv: KV, tab: string, now: () => number = Date.now): TabStorage {
@@ -109,6 +117,9 @@ export function tabStorage(kv: KV, tab: string, now: () => number = Date.now): T
   return {
     tab,
     own: () => readRecord(kv, key),
+    ownText() {
+      try { return kv.getItem(key); } catch { return null; }
+    },
     latest() {
       let best: WorkRecord | null = null;
       for (const k of recordKeys(kv)) {
@@ -140,18 +151,21 @@ export function tabStorage(kv: KV, tab: string, now: () => number = Date.now): T
       prune();
       return { ok: true };
     },
+    read: (text) => parseDocument(text, { repair: true }),
     parse(text) {
-      const p = parseDocument(text);
+      const p = parseDocument(text, { repair: true });
       return p.ok ? p.doc : null;
     },
     isOtherTab: (k) => !!k && k.startsWith(WORK_PREFIX) && k !== key,
-    setAside() {
+    setAside(keep = false) {
       try {
         const text = kv.getItem(key);
-        if (text === null) return;
-        kv.setItem(`${UNREADABLE_PREFIX}${tab}.${now()}`, text);
-        kv.removeItem(key);
-      } catch { /* it stays where it is; the next save may fail or overwrite, and says so if it fails */ }
+        if (text === null) return null;
+        const to = `${UNREADABLE_PREFIX}${tab}.${now()}`;
+        kv.setItem(to, text);
+        if (!keep) kv.removeItem(key);
+        return to;
+      } catch { return null; /* it stays where it is; the next save may fail or overwrite, and says so if it fails */ }
     },
   };
 }

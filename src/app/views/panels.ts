@@ -4,9 +4,15 @@
  * accuracy lens. Each renders its part of the view model into the elements it is given.
  */
 import type { KeyRow, ViewModel } from '../derive/viewModel.js';
+import type { Message } from '../model/session.js';
 import { setAttr, setChecked, setDisabled, setHidden, setText, setValue } from './dom.js';
 
 const q = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
+
+/** The button each offer of a message shows. */
+const OFFER_LABELS: Record<NonNullable<Message['offer']>, string> = {
+  exportJson: 'Export JSON', takeOtherTab: 'Open the other tab\'s work', undo: 'Undo', downloadRecord: 'Download it',
+};
 
 /** Presenter mode scales the page from the root element's font size; the stylesheet does the rest. */
 export function renderPresenter(on: boolean): void {
@@ -37,7 +43,7 @@ export function renderMessage(vm: ViewModel): void {
     const offer = q<HTMLButtonElement>('message-offer');
     setHidden(offer, !m.offer);
     if (m.offer) {
-      setText(offer, m.offer === 'exportJson' ? 'Export JSON' : m.offer === 'takeOtherTab' ? 'Open the other tab\'s work' : 'Undo');
+      setText(offer, OFFER_LABELS[m.offer]);
       offer.dataset.offer = m.offer;
     }
   }

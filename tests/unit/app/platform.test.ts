@@ -166,11 +166,94 @@ describe('the start state', () => {
     expect(s.messages[0]).toMatchObject({ tone: 'error', text: expect.stringMatching(/^The link's document could not be opened/) });
     kv.map.set(`${WORK_PREFIX}A`, JSON.stringify({ doc: '{"version":99}', savedAt: 1, kept: [] }));
     const t = await startState(a, null);
-    expect(t.messages[0]).toMatchObject({ tone: 'error', text: expect.stringMatching(/could not be read.*kept in storage untouched/) });
+    expect(t.messages[0]).toMatchObject({ tone: 'error', offer: 'downloadRecord', text: expect.stringMatching(/could not be read.*kept in this browser's storage untouched/) });
+    expect(t.state.session.persistence.record?.text).toBe(JSON.stringify({ doc: '{"version":99}', savedAt: 1, kept: [] }));
     // Set aside under a key of its own, so the next save cannot overwrite it.
     const aside = [...kv.map.keys()].find((k) => k.startsWith(UNREADABLE_PREFIX))!;
     expect(JSON.parse(kv.map.get(aside)!).doc).toBe('{"version":99}');
     expect(kv.map.has(`${WORK_PREFIX}A`)).toBe(false);
+  });
+});
+
+describe('a stored record that breaks the rules, or is damaged, is repaired or kept: never dropped in silence', () => {
+  const store = (kv: ReturnType<typeof memoryKV>, doc: unknown, extra: Record<string, unknown> = {}) =>
+    kv.map.set(`${WORK_PREFIX}A`, JSON.stringify({ doc: JSON.stringify(doc), savedAt: 5, kept: [], ...extra }));
+
+  it('a view past the range opens repaired, the message says what changed and offers the record as it was', async () => {
+    const kv = memoryKV();
+    const doc = { ...edited(lecture(), 0.5), view: { xmin: -4065589, xmax: -4065588, ymin: 0, ymax: 1 } };
+    store(kv, doc);
+    const before = kv.map.get(`${WORK_PREFIX}A`)!;
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.state.doc.keyframes[0]).toEqual([1, 0.5]);
+    expect(s.messages[0]).toMatchObject({ tone: 'info', offer: 'downloadRecord', text: expect.stringMatching(/repaired.*view reached -4065589, past the ±4000000/) });
+    // The view opens fitted to the curve, and the record as it was is kept aside and offered for download.
+    expect(s.state.doc.view.xmin).toBeGreaterThan(0);
+    expect(s.state.session.persistence.record?.text).toBe(before);
+    expect([...kv.map.entries()].find(([k]) => k.startsWith(UNREADABLE_PREFIX))?.[1]).toBe(before);
+  });
+
+  it('keyframe times past 1 or out of order open sorted within 0 to 1, and it is said', async () => {
+    const kv = memoryKV();
+    const d = lecture();
+    store(kv, { ...d, profile: { ...d.profile, kind: 'keyframeTiming', times: [0, 0.3, 0.2, 1.0004992, 1] } });
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.state.doc.profile.times).toEqual([0, 0.2, 0.3, 1, 1]);
+    expect(s.state.doc.profile.kind).toBe('keyframeTiming');
+    expect(s.messages[0]!).toMatchObject({ text: expect.stringMatching(/3 keyframe times were out of order or outside 0 to 1/) });
+  });
+
+  it('more keyframes than the limit, coordinates past it and a table too large are cut to the limits and said', async () => {
+    const kv = memoryKV();
+    const d = lecture();
+    const keys = Array.from({ length: 2100 }, (_, i) => [i, i === 3 ? 2e6 : Math.sin(i)]);
+    store(kv, { ...d, keyframes: keys, tangents: keys.map(() => [1, 0]), samplesPerSegment: 300 });
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.state.doc.keyframes).toHaveLength(2000);
+    expect(s.state.doc.keyframes[3]).toEqual([3, 1e6]);
+    expect(s.state.doc.samplesPerSegment).toBe(99);
+    const text = (s.messages[0] as { text: string }).text;
+    expect(text).toMatch(/2100 keyframes.*first 2000 were kept/);
+    expect(text).toMatch(/1 keyframe past ±1000000 was moved/);
+    expect(text).toMatch(/Samples per segment went from 300 to 99/);
+  });
+
+  it('a value of the wrong kind is not guessed at: the record is set aside, said, and offered for download', async () => {
+    const kv = memoryKV();
+    store(kv, { ...lecture(), method: 'newton' });
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.messages[0]).toMatchObject({ tone: 'error', offer: 'downloadRecord', text: expect.stringMatching(/could not be read.*The method .*newton/) });
+    expect(kv.map.has(`${WORK_PREFIX}A`)).toBe(false);
+  });
+
+  it('a damaged record whose document can still be found inside opens it, and says so', async () => {
+    const kv = memoryKV();
+    const doc = serialize(edited(lecture(), 3));
+    kv.map.set(`${WORK_PREFIX}A`, `{"doc":${JSON.stringify(doc)},"savedAt":17` /* cut short */);
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.state.doc.keyframes[0]).toEqual([1, 3]);
+    expect(s.messages[0]).toMatchObject({ tone: 'info', offer: 'downloadRecord', text: expect.stringMatching(/record was damaged, but the document inside it could be read/) });
+    expect([...kv.map.keys()].some((k) => k.startsWith(UNREADABLE_PREFIX))).toBe(true);
+  });
+
+  it('a damaged record with nothing to find is set aside and said (before, the lecture example opened with no word)', async () => {
+    const kv = memoryKV();
+    tabStorage(kv, 'B').save(edited(lecture(), 9));
+    kv.map.set(`${WORK_PREFIX}A`, '{"doc": tr');
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.messages[0]).toMatchObject({ tone: 'error', offer: 'downloadRecord', text: expect.stringMatching(/its record is damaged/) });
+    expect(s.state.session.persistence.record?.text).toBe('{"doc": tr');
+    expect([...kv.map.values()]).toContain('{"doc": tr');
+    // Not another tab's work in its place: this tab had work of its own.
+    expect(s.state.doc.keyframes[0]).toEqual([1, 1]);
+  });
+
+  it('a record whose saved time alone is bad opens its document without a word', async () => {
+    const kv = memoryKV();
+    store(kv, edited(lecture(), 4), { savedAt: 'yesterday' });
+    const s = await startState(tabStorage(kv, 'A'), null);
+    expect(s.state.doc.keyframes[0]).toEqual([1, 4]);
+    expect(s.messages).toEqual([]);
   });
 });
 
@@ -191,7 +274,7 @@ describe('persistence while the app runs', () => {
   }
   const initialStateOf = () => ({ ...withStart() });
   const withStart = () => ({ doc: lecture(), past: [], future: [], gesture: null, lesson: null, session: { ...baseSession() } });
-  const baseSession = () => ({ time: 0, playing: false, selected: null, lens: { on: false, eps: 1e-3 }, message: null, seq: 1, persistence: { saveError: null, otherTab: null }, presenter: false, picked: null });
+  const baseSession = () => ({ time: 0, playing: false, selected: null, lens: { on: false, eps: 1e-3 }, message: null, seq: 1, persistence: { saveError: null, otherTab: null, record: null }, presenter: false, picked: null });
 
   it('saves each committed edit, says at once when a save fails, and retries at the next edit', () => {
     const kv = memoryKV();

@@ -1,0 +1,105 @@
+// No edit may make a document the app refuses to reopen: the two ways an attacker pass lost work on reload
+// (a far zoom, a keyframe-timing nudge of a 2,000-keyframe walk), driven through the UI as the user did, and a
+// stored record out of the rules, which opens repaired with a message that says what changed.
+import type { Page } from '@playwright/test';
+import { appState, expect, openFresh, ready, shots, test } from './support.js';
+
+test.beforeEach(async ({ page }) => {
+  await openFresh(page);
+});
+
+/** This tab's saved record's document, as JSON text (what a reload reads). */
+const savedText = (page: Page) => page.evaluate(() => {
+  const tab = sessionStorage.getItem('arcpace.tab');
+  const record = tab ? localStorage.getItem(`arcpace.work.v2.${tab}`) : null;
+  return record ? (JSON.parse(record) as { doc: string }).doc : null;
+});
+
+/** Waits until the saved record holds the document the app shows now. */
+async function saved(page: Page): Promise<void> {
+  await expect.poll(async () => (await savedText(page)) === JSON.stringify((await appState(page)).doc)).toBe(true);
+}
+
+test('a far zoom out, then the wheel at the canvas corner: the work survives a reload', async ({ page }) => {
+  await page.getByLabel('p1 y').fill('0.5');
+  await page.getByLabel('p1 y').press('Enter');
+  const canvas = page.locator('#curve');
+  await canvas.focus();
+  for (let i = 0; i < 75; i++) await page.keyboard.press('-');
+  const box = (await canvas.boundingBox())!;
+  await page.mouse.move(box.x + 1, box.y + box.height - 1);
+  for (let i = 0; i < 40; i++) await page.mouse.wheel(0, -100);
+  await expect.poll(async () => (await appState(page)).doc.view.xmax - (await appState(page)).doc.view.xmin).toBeLessThan(8e6);
+  const view = (await appState(page)).doc.view;
+  expect(view.xmin).toBeGreaterThanOrEqual(-4e6);
+  expect(view.ymin).toBeGreaterThanOrEqual(-4e6);
+  await saved(page);
+  await page.reload();
+  await ready(page);
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
+  await expect(page.locator('#message')).not.toContainText('could not be read');
+});
+
+/** A smooth walk of n keyframes with the keyframe-timing profile, as a file to import. */
+async function walkFile(page: Page, n: number): Promise<string> {
+  const doc = (await appState(page)).doc;
+  const keys: [number, number][] = [];
+  let x = 0, y = 0, a = 0;
+  for (let i = 0; i < n; i++) { a += Math.sin(i * 0.37) * 0.4; x += Math.cos(a); y += Math.sin(a); keys.push([x, y]); }
+  return JSON.stringify({
+    ...doc, title: `Walk of ${n}`, keyframes: keys, tangents: keys.map(() => [1, 0]), samplesPerSegment: 16,
+    profile: { ...doc.profile, kind: 'keyframeTiming', times: keys.map((_, i) => i / (n - 1)) },
+  });
+}
+
+test('2,000 keyframes with keyframe timing: nudging the last handles keeps the times in order, and the work survives a reload', async ({ page }) => {
+  await page.locator('#import-json').setInputFiles({ name: 'walk.json', mimeType: 'application/json', buffer: Buffer.from(await walkFile(page, 2000)) });
+  await expect.poll(async () => (await appState(page)).doc.keyframes.length).toBe(2000);
+  for (const name of ['Profile handle p1997', 'Profile handle p1998']) {
+    await page.getByRole('button', { name, exact: true }).focus();
+    await page.keyboard.press('ArrowLeft');
+  }
+  const times = (await appState(page)).doc.profile.times;
+  expect(times[1998]).toBeLessThan(1);
+  expect(times.every((t, i) => i === 0 || t > times[i - 1]!)).toBe(true);
+  await expect(page.locator('body')).not.toContainText('playing the uniform profile instead');
+  await saved(page);
+  await page.reload();
+  await ready(page);
+  const after = await appState(page);
+  expect(after.doc.keyframes).toHaveLength(2000);
+  expect(after.doc.profile.times).toEqual(times);
+  await expect(page.locator('#message')).not.toContainText('could not be read');
+});
+
+test('a stored record with its view and times out of range opens repaired, says what changed, and offers the record', async ({ page }) => {
+  await page.getByLabel('p1 y').fill('0.5');
+  await page.getByLabel('p1 y').press('Enter');
+  await saved(page);
+  // As an earlier version saved it: the view past the range, a keyframe time past 1.
+  await page.evaluate(() => {
+    const key = `arcpace.work.v2.${sessionStorage.getItem('arcpace.tab')}`;
+    const record = JSON.parse(localStorage.getItem(key)!) as { doc: string };
+    const doc = JSON.parse(record.doc);
+    doc.view.xmin = -4065589.2;
+    doc.profile.times[3] = 1.0004992;
+    localStorage.setItem(key, JSON.stringify({ ...record, doc: JSON.stringify(doc) }));
+  });
+  await page.reload();
+  await ready(page);
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
+  const message = page.locator('#message');
+  await expect(message).toContainText('repaired where it broke the app\'s rules');
+  await expect(message).toContainText('Its view reached -4065589.2');
+  await expect(message).toContainText('1 keyframe time was out of order or outside 0 to 1');
+  await page.screenshot({ path: `${shots}/record-repaired.png` });
+  const [file] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download it' }).click()]);
+  const text = await (await file.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+  expect(JSON.parse(JSON.parse(text).doc).view.xmin).toBe(-4065589.2);
+  // The repaired document is saved as this tab's work: the next reload opens it without a word.
+  await saved(page);
+  await page.reload();
+  await ready(page);
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
+  await expect(message).not.toContainText('repaired');
+});
