@@ -10,10 +10,11 @@
 // raised (freed blocks kept and reused) instead; its report says so in its title and on every page, and is
 // written to BENCHMARKS-tuned.md / .json, never over the default report.
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, rmSync } from 'node:fs';
+import { appendFileSync, mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { bundle, root } from './bundle.mjs';
+import { runGraphBench } from './graph.mjs';
 
 const outfile = await bundle('run');
 const outdir = path.dirname(outfile);
@@ -46,3 +47,13 @@ process.env.BENCH_RUN_FILES = JSON.stringify(files);
 process.env.BENCH_TUNED = tuned ? '1' : '0';
 process.chdir(root);
 await import(pathToFileURL(outfile).href);
+
+// graph() with and without its derivative, against the previous commit's core in one process (bench/graph.mjs),
+// appended to the report as its own section.
+if (!tuned) {
+  process.stderr.write('[bench] graph() with and without its derivative\n');
+  const out = process.env.BENCH_OUT ?? root;
+  const section = await runGraphBench(path.join(out, 'BENCHMARKS-graph.json'));
+  appendFileSync(path.join(out, 'BENCHMARKS.md'), `\n${section}`);
+  process.stdout.write(section);
+}

@@ -8,13 +8,14 @@ import { fileURLToPath } from 'node:url';
 
 export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
-export async function bundle(name) {
+/** `alias`: extra import names mapped to paths (graph.mjs bundles another commit's core as 'arcpace-base'). */
+export async function bundle(name, alias = {}) {
   const outdir = path.join(root, 'node_modules', '.cache', 'arcpace-bench');
   mkdirSync(outdir, { recursive: true });
   const outfile = path.join(outdir, `${name}.mjs`);
   await build({
     entryPoints: [path.join(root, 'bench', `${name}.ts`)], outfile, bundle: true, platform: 'node', format: 'esm',
-    target: 'node20', packages: 'external', tsconfig: path.join(root, 'tsconfig.json'), logLevel: 'warning',
+    target: 'node20', packages: 'external', tsconfig: path.join(root, 'tsconfig.json'), logLevel: 'warning', alias,
   });
   return outfile;
 }

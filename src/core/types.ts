@@ -34,6 +34,14 @@ export interface Curve {
    */
   secondDerivative?<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O;
   /**
+   * The relative accuracy of `derivative` when it is itself an approximation (a finite difference, a fit), as
+   * a fraction of the speed: the exact method then aims at this fraction of each segment's length (when it is
+   * coarser than DEFAULTS.tolerance) instead of refining, at every row and every query, towards digits the
+   * derivative does not have. Absent or 0: the derivative is exact to rounding. `graph` without
+   * `{ derivative }` sets it (1e-11).
+   */
+  readonly accuracy?: number;
+  /**
    * The segments whose shape depends on keyframe (input point) `index`, as an inclusive range
    * `[first, last]`. Used to rebuild only what a drag touched.
    */

@@ -523,7 +523,7 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
   else if (((data[o + n + ((j / FLAG_BITS) | 0)]! >>> (j % FLAG_BITS)) & 1) === 1) {
     // A smooth row (as in solveRow): the 7-point rule from the nearer end, without the turning points.
     within = t - ta <= tb - t ? L.gauss7(segment, ta, t) : span - L.gauss7(segment, t, tb);
-  } else within = L.length(segment, ta, t, span * DEFAULTS.tolerance);
+  } else within = L.length(segment, ta, t, span * L.tolerance);
   return Math.min(1, (BASE[0]! + la + within) / ix.total);
 }
 
@@ -613,7 +613,7 @@ export function indexBytes(ix: PathIndex): number {
 function solveRow(lengths: Integrator, k: number, ta: number, tb: number, span: number, target: number, smooth: boolean): number {
   if (!(span > 0) || target <= 0) return ta;
   if (target >= span) return tb;
-  const tol = span * DEFAULTS.tolerance;
+  const tol = span * lengths.tolerance;
   let x = firstGuess(lengths, k, ta, tb, span, target);
   let g = !smooth ? lengths.length(k, ta, x, 0.1 * tol)
     : x - ta <= tb - x ? lengths.gauss7(k, ta, x) : span - lengths.gauss7(k, x, tb);

@@ -84,7 +84,8 @@ function adaptive(rule: Lengths, a: number, b: number, whole: number, err: numbe
 
 function refine(rule: Lengths, a: number, b: number, whole: number, err: number, tol: number, depth: number): number {
   // Stop where the estimate is down to rounding (a tolerance below it can never be met) or the panel is tiny.
-  if (err <= tol || err <= 1e-15 * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
+  // (The rounding is the curve's own where its derivative is an approximation: see Curve.accuracy.)
+  if (err <= tol || err <= rule.floor * Math.abs(whole) || depth >= 40 || b - a < 1e-15 || budget <= 0) return whole;
   budget -= 2;
   const m = 0.5 * (a + b);
   const left = rule.panel(a, m);
@@ -101,6 +102,11 @@ export interface Integrator {
   name: string;
   /** |C'(t)| on `segment` (call it as a method). */
   speed(segment: number, t: number): number;
+  /**
+   * The relative tolerance the exact method aims at on this curve: DEFAULTS.tolerance, or the curve's own
+   * `accuracy` where its derivative is an approximation coarser than that.
+   */
+  readonly tolerance: number;
   /** ∫ from a to b (a ≤ b) of |C'(t)| dt on `segment`, to the absolute tolerance `tol`. */
   length(segment: number, a: number, b: number, tol: number): number;
   /** The same over a short step (a Newton correction): the 7-point rule unless a turning point lies inside. */
@@ -138,6 +144,14 @@ export function integratorFor(curve: Curve, name: string): Integrator {
   return curve instanceof CubicCurve ? new CubicLengths(curve, name) : new GenericLengths(curve, name);
 }
 
+/** A curve's declared `accuracy`: absent, or a number from 0 to 1e-3 (a coarser one would not be exact). */
+export function accuracyOf(curve: Curve, name: string): number {
+  const a = curve.accuracy;
+  if (a === undefined) return 0;
+  if (typeof a !== 'number' || !(a >= 0 && a <= 1e-3)) throw new RangeError(`${name}: curve.accuracy must be a number from 0 to 0.001, but it is ${show(a as number)}`);
+  return a;
+}
+
 /** The RangeError for a custom curve's non-finite point or derivative: which method, segment and t. */
 export function nonFinite(fn: string, method: string, segment: number, t: number, value: MutablePoint, dim: number): never {
   const shown = Array.from({ length: dim }, (_, k) => show(value[k]));
@@ -161,8 +175,14 @@ abstract class Lengths implements Integrator {
   /** Pieces of a segment's rows between turning points: bounds, first panel and its error, and row. */
   private readonly pieces: number[] = [];
   protected readonly speedIn = (t: number): number => this.scaledSpeed(t);
+  readonly tolerance: number;
+  /** The relative error of a panel below which refining it gains nothing: rounding, or the curve's accuracy. */
+  readonly floor: number;
 
-  constructor(public name: string) {}
+  constructor(public name: string, accuracy = 0) {
+    this.tolerance = Math.max(DEFAULTS.tolerance, accuracy);
+    this.floor = Math.max(1e-15, accuracy);
+  }
 
   protected abstract select(segment: number): void;
   /** The turning points of the speed on `segment` into breaks; how many. */
@@ -246,7 +266,7 @@ abstract class Lengths implements Integrator {
     }
     // Then each piece refined to the row's share of the tolerance, and the rows summed in order.
     const unit = this.unit;
-    const tol = (Math.max(rough * unit, 1e-300) * DEFAULTS.tolerance) / n / unit;
+    const tol = (Math.max(rough * unit, 1e-300) * this.tolerance) / n / unit;
     let row = -1, sum = 0;
     for (let p = 0; p < count; p++) {
       const j = pieces[p * 5 + 4]!;
@@ -295,7 +315,7 @@ class GenericLengths extends Lengths {
   private readonly scratch: number[];
 
   constructor(private readonly curve: Curve, name: string) {
-    super(name);
+    super(name, accuracyOf(curve, name));
     this.scratch = new Array<number>(curve.dimension).fill(0);
   }
   protected select(segment: number): void {

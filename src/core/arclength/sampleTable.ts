@@ -238,7 +238,7 @@ export function checkCurve(fn: string, curve: unknown): asserts curve is Curve {
  * point-like segment gets a floor).
  */
 export function segmentTolerance(lengths: Integrator, k: number): number {
-  return Math.max(lengths.length(k, 0, 1, Infinity), 1e-300) * DEFAULTS.tolerance;
+  return Math.max(lengths.length(k, 0, 1, Infinity), 1e-300) * lengths.tolerance;
 }
 
 /** Rows [start, end) of segment k. */

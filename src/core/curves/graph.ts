@@ -69,24 +69,96 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
     const s = 4 * u;
     return 4 * (diff[1]! + (diff[2]! * (2 * s - 1)) / 2 + (diff[3]! * (3 * s * s - 6 * s + 2)) / 6 + (diff[4]! * (((4 * s - 18) * s + 22) * s - 6)) / 24);
   };
+  // The difference's first step: 1e-3 of a segment, or of the scale of x where that is larger, so that its
+  // rounding (about 1.5·ε·|f| / h) stays near 1e-13 of f′ on short segments too (at 1e-5, on 200 segments
+  // of [0, 2], it was 1e-10: more than the accuracy the curve declares). Halving from it finds a steep f.
+  const firstStep = (x: number) => Math.max(1e-3 * dx, 1e-3 * Math.max(1, Math.abs(x)));
+  /** The difference at x, its step halved from `start` until two estimates agree (the step it settled on in `settled`). */
+  let settled = 0;
+  const adaptiveDifference = (x: number, start = Math.min(firstStep(x), width / 8)): number => {
+    let h = start;
+    const floor = 1e-7 * Math.max(Math.abs(x), dx);
+    let d = stencil(value, x, h, x0, x1, FIRST) / h;
+    for (let i = 0; i < 40 && h > floor; i++) {
+      h /= 2;
+      const next = stencil(value, x, h, x0, x1, FIRST) / h;
+      const agree = Math.abs(next - d) <= 1e-10 * (1 + Math.abs(next));
+      d = next;
+      if (agree) break;
+    }
+    settled = h;
+    return d;
+  };
+  // Per segment, found on its first use: the one step that serves all of it, or 0 where none does. Halving
+  // from one start at the segment's ends, middle and quarters, the finest step any of them settled on serves
+  // the whole segment when they settled within a factor 8 of each other; the difference at that step is then
+  // fitted once by its Chebyshev interpolant of degree FIT (values at FIT + 1 Chebyshev–Lobatto points, checked: its last coefficients have decayed to
+  // rounding and it matches the difference between the points), whose value is then f′: a polynomial, so the
+  // speed is smooth and the quadrature needs few panels (a step that changed from x to x made the speed jump
+  // by up to 1e-10 of itself, each jump a cascade of panels), and no call of f per derivative. Where no step
+  // serves a segment (a steep end: x^1.5 or log near 0) the step adapts at every x as before; where the fit
+  // fails its check, the segment's one step is used at every x.
+  const segmentStep = df ? null : new Float64Array(segments).fill(-1);
+  /** Each segment's fit (FIT + 1 coefficients), made on first use; null where its check failed. */
+  const fits: (Float64Array | null)[] = [];
+  const stepOf = (segment: number): number => {
+    let h = segmentStep![segment]!;
+    if (h >= 0) return h;
+    const a = x0 + segment * dx, b = Math.min(x1, x0 + (segment + 1) * dx);
+    const start = Math.min(firstStep(Math.max(Math.abs(a), Math.abs(b))), width / 8);
+    let lo = Infinity, hi = 0;
+    for (let j = 0; j <= 4; j++) {
+      adaptiveDifference(j === 4 ? b : a + (j / 4) * (b - a), start);
+      lo = Math.min(lo, settled);
+      hi = Math.max(hi, settled);
+    }
+    h = hi <= 8 * lo ? lo : 0;
+    segmentStep![segment] = h;
+    fits[segment] = h > 0 ? fitSegment(segment, h) : null;
+    return h;
+  };
+  /** The segment's Chebyshev coefficients of the difference at step h, or null when they fail the check. */
+  const fitSegment = (segment: number, h: number): Float64Array | null => {
+    const a = x0 + segment * dx, b = segment + 1 === segments ? x1 : Math.min(x1, x0 + (segment + 1) * dx);
+    const mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    const values = new Float64Array(FIT + 1);
+    let big = 0;
+    for (let j = 0; j <= FIT; j++) {
+      const x = j === 0 ? b : j === FIT ? a : mid + half * COS[j]!;
+      values[j] = stencil(value, x, h, x0, x1, FIRST) / h;
+      big = Math.max(big, Math.abs(values[j]!));
+    }
+    const c = new Float64Array(FIT + 1);
+    for (let k = 0; k <= FIT; k++) {
+      let sum = 0;
+      for (let j = 0; j <= FIT; j++) sum += (j === 0 || j === FIT ? 0.5 : 1) * values[j]! * COS[(j * k) % (2 * FIT)]!;
+      c[k] = ((k === 0 || k === FIT ? 1 : 2) * sum) / FIT;
+    }
+    if (Math.abs(c[FIT - 1]!) + Math.abs(c[FIT]!) > 1e-12 * (1 + big)) return null;
+    for (const u of [-0.8317, -0.1733, 0.4619, 0.9541]) {
+      const d = stencil(value, mid + half * u, h, x0, x1, FIRST) / h;
+      if (Math.abs(chebyshev(c, u) - d) > 1e-11 * (1 + Math.abs(d))) return null;
+    }
+    return c;
+  };
   const raw = df
     ? (x: number) => df(x)
-    : (x: number) => {
-        let h = Math.min(step(x), width / 8);
-        const floor = 1e-7 * Math.max(Math.abs(x), dx);
-        let d = stencil(value, x, h, x0, x1, FIRST) / h;
-        for (let i = 0; i < 40 && h > floor; i++) {
-          h /= 2;
-          const next = stencil(value, x, h, x0, x1, FIRST) / h;
-          const agree = Math.abs(next - d) <= 1e-10 * (1 + Math.abs(next));
-          d = next;
-          if (agree) break;
+    : (x: number, segment: number) => {
+        const h = stepOf(segment);
+        const fit = fits[segment];
+        if (fit) {
+          const a = x0 + segment * dx, b = segment + 1 === segments ? x1 : Math.min(x1, x0 + (segment + 1) * dx);
+          return chebyshev(fit, Math.max(-1, Math.min(1, (2 * x - a - b) / (b - a))));
         }
-        return d;
+        return h > 0 ? stencil(value, x, h, x0, x1, FIRST) / h : adaptiveDifference(x);
       };
-  /** f′(x)·Δx, the curve's dC_y/dt. */
-  const velocity = (x: number) => checked(df ? 'derivative' : "f'", raw, x, dx, ` × Δx (${dx})`);
-  const slope = (x: number) => velocity(x) / dx;
+  /** f′(x)·Δx, the curve's dC_y/dt, on `segment`. */
+  const velocity = (x: number, segment: number) => {
+    const y = raw(x, Math.min(segments - 1, segment)) * dx;
+    return Number.isFinite(y) && Math.abs(y) <= MAX_COORDINATE ? y : checked(df ? 'derivative' : "f'", () => y / dx, x, dx, ` × Δx (${dx})`);
+  };
+  const segmentOf = (x: number) => Math.max(0, Math.min(segments - 1, Math.floor((x - x0) / dx)));
+  const slope = (x: number) => velocity(x, segmentOf(x)) / dx;
   // f″ for curvature: by the same kind of difference, of the given derivative or else of f itself (with a
   // wider step, as a second difference loses twice the digits), never outside [x0, x1].
   const bend = (x: number): number => {
@@ -102,6 +174,8 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
     dimension: 2,
     segmentCount: segments,
     closed: false,
+    // Without f′ the speed is a difference, good to about 1e-11 of itself: the exact method aims there.
+    ...(df ? {} : { accuracy: DIFFERENCE_ACCURACY }),
     point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
       const o = (out ?? [0, 0]) as O;
       const x = xAt('point', segment, t);
@@ -113,7 +187,7 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
       const o = (out ?? [0, 0]) as O;
       o[0] = dx;
       const x = xAt('derivative', segment, t);
-      o[1] = narrow ? checked("f'", () => quartic((segment + Math.min(1, Math.max(0, t))) / segments), x, 1 / segments, ` × Δx (${dx})`) : velocity(x);
+      o[1] = narrow ? checked("f'", () => quartic((segment + Math.min(1, Math.max(0, t))) / segments), x, 1 / segments, ` × Δx (${dx})`) : velocity(x, segment);
       return o;
     },
     secondDerivative<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
@@ -131,6 +205,26 @@ export function graph(f: (x: number) => number, x0: number, x1: number, segments
     },
   };
 }
+
+/** Degree of the Chebyshev fit of f′ on a segment (graph without its derivative). */
+const FIT = 24;
+/** cos(πm/FIT) for m = 0 … 2·FIT − 1: the Lobatto points (m ≤ FIT) and the cosines of the transform. */
+const COS = Float64Array.from({ length: 2 * FIT }, (_, m) => Math.cos((Math.PI * m) / FIT));
+
+/** Σ c_k T_k(u) over the FIT + 1 coefficients c, by Clenshaw's recurrence. */
+function chebyshev(c: Float64Array, u: number): number {
+  let b1 = 0, b2 = 0;
+  const u2 = 2 * u;
+  for (let k = FIT; k >= 1; k--) {
+    const b0 = c[k]! + u2 * b1 - b2;
+    b2 = b1;
+    b1 = b0;
+  }
+  return c[0]! + u * b1 - b2;
+}
+
+/** How close the finite difference of f comes to f′, as a fraction of the speed (Curve.accuracy). */
+export const DIFFERENCE_ACCURACY = 1e-11;
 
 /** A difference stencil: [offset in steps, weight] pairs over 12, central and one-sided (forward). */
 interface Stencil { central: readonly (readonly [number, number])[]; forward: readonly (readonly [number, number])[] }
