@@ -48,12 +48,20 @@ export function positionRate(d: Derived, s: number): number {
   return (Math.sqrt(sum) * dt) / ds;
 }
 
-/** The speed-controlled Watson's true speed at `time` seconds. */
+/**
+ * The speed-controlled Watson's true speed at `time` seconds: how fast he moves, whichever way (a profile that
+ * goes back walks him backwards, at the speed its slope says; see controlledBackward).
+ */
 export function controlledSpeed(d: Derived, time: number): number {
   const tau = normalizedTime(d, time);
   const s = d.controlled.sAt(time);
   const v = d.profile.velocity(tau);
-  return (positionRate(d, s) * Math.max(0, v)) / d.duration;
+  return (positionRate(d, s) * Math.abs(v)) / d.duration;
+}
+
+/** Whether the speed-controlled Watson is walking backwards at `time` (the profile's distance decreasing). */
+export function controlledBackward(d: Derived, time: number): boolean {
+  return d.profile.velocity(normalizedTime(d, time)) < 0;
 }
 
 /** The segment-wise Watson's true speed at `time` seconds: the analytic |C′(t)|·N / duration. */

@@ -13,7 +13,7 @@ import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, segmentWiseFacts } from './facts.js';
 import { curveScene, type CurveScene } from './scene.js';
-import { controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
+import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
 export interface Sizes {
   curve: { width: number; height: number };
@@ -106,7 +106,7 @@ export interface ViewModel {
   legend: { ticks: boolean; segment: boolean; speed: boolean };
   lens: LensView | null;
   playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean; durationFixed: boolean };
-  readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string; limit: string | null } };
+  readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string; backward: boolean; limit: string | null } };
   /** Slow in bends: the limit's range for the curve's colours (their legend). */
   limitLegend: { lo: string; hi: string; ramp: string } | null;
   speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string };
@@ -348,7 +348,8 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     readouts: {
       seg: { segment: String(a.segment), t: fmt(a.t, 3), speed: fmt(segmentWiseSpeed(d, playT), 3) },
       spd: {
-        segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(plannedSpeed(d, playT), 3),
+        segment: String(b.segment), t: fmt(b.t, 3), s: fmt(d.controlled.sAt(playT), 3), speed: fmt(controlledSpeed(d, playT), 3), planned: fmt(Math.abs(plannedSpeed(d, playT)), 3),
+        backward: controlledBackward(d, playT),
         limit: d.plan ? fmt(d.plan.limitAt(d.controlled.distanceAt(playT)), 3) : null,
       },
     },

@@ -5,7 +5,7 @@
  * lecture's printed table (lectureData.ts). No DOM here: the views render what this describes.
  */
 import {
-  locate, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, type SampleTable,
+  locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, sineEase, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
 import { alike, chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
@@ -125,6 +125,23 @@ function profileButtons(d: Derived, options: { label: string; profile: Doc['prof
  * doubling cuts the shortfall by at least 3.5 (a second-order rule cuts it by 4), and any counts that give
  * the same length as the count before them.
  */
+/**
+ * What the sine ease does with its acceleration, computed from the profiles: each ramp is a quarter sine, so
+ * the acceleration meets the cruise smoothly at t1 and t2, but it starts at full slope, so the acceleration
+ * jumps at the two ends (and further than the parabolic ease's with the same t1 and t2).
+ */
+export function sineSentence(t1: number, t2: number): string {
+  const h = 1e-7;
+  const sine = sineEase(t1, t2), parabola = parabolicEase(t1, t2);
+  const head = `Sine ease (t1 = ${fmt(t1, 2)}, t2 = ${fmt(t2, 2)}): like the parabolic ease, with each velocity ramp a quarter sine.`;
+  if (t1 === 0 && t2 === 1) return `${head} With t1 = 0 and t2 = 1 there are no ramps: it is the uniform profile.`;
+  const start = t1 > 0 ? `jumps from 0 to ${fmt(sine.velocity(h) / h, 2)} at the start` : 'is infinite at the start, where it sets off at full speed at once';
+  const end = t2 < 1 ? `from −${fmt(sine.velocity(1 - h) / h, 2)} to 0 at the end` : 'is infinite at the end, where it stops at once';
+  const flat = t1 > 0 ? parabola.velocity(h) / h : parabola.velocity(1 - h) / h;
+  const joins = t1 < t2 ? 'where the ramps meet the cruise (at t1 and t2)' : 'where the two ramps meet (there is no cruise)';
+  return `${head} The acceleration changes smoothly ${joins}, but not at the ends: it ${start}, and ${t2 < 1 ? `jumps ${end}` : end} (in distance per time², the whole curve and the whole time each 1; the parabolic ease with these t1 and t2 accelerates at a steady ${fmt(flat, 2)} on its ramp${t1 > 0 && t2 < 1 ? 's' : ''}).`;
+}
+
 export function convergenceNote(curve: Derived['curve'], exact: number): string {
   const c = convergenceOf(curve);
   const short = c.map((x) => exact - x.sum);
@@ -537,7 +554,7 @@ export const STEPS: readonly LessonStep[] = [
       const what = {
         uniform: 'Uniform: the same speed all the way.',
         parabolicEase: 'Parabolic ease: speed up, cruise, slow down.',
-        sineEase: `Sine ease (t1 = ${fmt(p.t1, 2)}, t2 = ${fmt(p.t2, 2)}): like the parabolic ease, with the velocity ramps shaped by a quarter sine, so the acceleration starts and ends smoothly.`,
+        sineEase: sineSentence(p.t1, p.t2),
         custom: `Custom: a piecewise cubic through the ${p.handles.length} handles you drag (double-click the plot to add one) that never overshoots them (Fritsch–Carlson): it goes down where they go down, and jumps where two share a time.`,
         keyframeTiming: 'Keyframe timing: arrive at each keyframe at its handle\'s time; in between, the distance follows a piecewise cubic that never overshoots the handles.',
         constantSpeed: `Constant speed: ${fmt(p.speed, 3)} units per second, the whole way.`,

@@ -98,6 +98,8 @@ export function renderPlayback(vm: ViewModel): void {
   setText(q('spd-s'), r.spd.s);
   setText(q('spd-speed'), r.spd.speed);
   setText(q('spd-planned'), r.spd.planned);
+  // Speeds are magnitudes; the direction is said beside them (a profile that goes back walks him backwards).
+  setHidden(q('spd-backward'), !r.spd.backward);
   setHidden(q('spd-limit-wrap'), r.spd.limit === null);
   setText(q('spd-limit'), r.spd.limit ?? '');
   const ll = vm.limitLegend;

@@ -41,18 +41,27 @@ export function checkProfile(profile: SpeedProfile, options?: { samples?: number
     highest = Math.max(highest, v);
   }
   const eps = 1e-9;
-  let worstDrop = 0, dropAt = 0;
+  // The largest way back: a run of falling steps, from where the distance turns back to where it turns
+  // forward again (a single step's fall understated a return from 0.6 to 0.3 as one from 0.4544 to 0.45).
+  let worstDrop = 0, backFrom = 0, backTo = 0, runFrom = -1;
   // A step much larger than an even share is a candidate jump; bisect it to see if it shrinks.
   const candidates: number[] = [];
   const step = (i: number) => Math.abs(s[i]! - s[i - 1]!);
   for (let i = 1; i <= n; i++) {
     const d = s[i]! - s[i - 1]!;
-    if (d < -eps && d < worstDrop) { worstDrop = d; dropAt = i; }
+    if (d < 0) {
+      if (runFrom < 0) runFrom = i - 1;
+      const drop = s[runFrom]! - s[i]!;
+      if (drop > eps && drop > worstDrop) { worstDrop = drop; backFrom = runFrom; backTo = i; }
+    } else runFrom = -1;
     if (step(i) > 8 / n) candidates.push(i);
   }
-  const monotonic = !(worstDrop < 0);
+  const monotonic = !(worstDrop > 0);
   if (!monotonic) {
-    problems.push(`Not monotonic: the distance goes back from ${round(s[dropAt - 1]!)} to ${round(s[dropAt]!)} between time ${round((dropAt - 1) / n)} and ${round(dropAt / n)}, so the traveller would turn back.`);
+    // The turning points between the samples: the highest distance next to the run's start, the lowest next to its end.
+    const peak = extremum(profile, Math.max(0, backFrom - 1) / n, Math.min(n, backFrom + 1) / n, 1);
+    const trough = extremum(profile, Math.max(0, backTo - 1) / n, Math.min(n, backTo + 1) / n, -1);
+    problems.push(`Not monotonic: the distance goes back from ${round(peak[1])} to ${round(trough[1])} between time ${round(peak[0])} and ${round(trough[0])}, so the traveller would turn back.`);
   }
   candidates.sort((a, b) => step(b) - step(a));
   let continuous = true;
@@ -78,4 +87,20 @@ export function checkProfile(profile: SpeedProfile, options?: { samples?: number
     problems.push(`Not normalized: the distance runs from ${round(lowest)} to ${round(highest)}, outside 0 to 1, so the traveller would be sent off the curve (and held at its end).`);
   }
   return { monotonic, continuous, normalized: problems.length === before, problems };
+}
+
+/** [time, distance] of the largest (sign 1) or smallest (sign −1) distance on [a, b], by golden-section search. */
+function extremum(profile: SpeedProfile, a: number, b: number, sign: 1 | -1): [number, number] {
+  const g = 0.5 * (Math.sqrt(5) - 1);
+  const f = (t: number) => sign * profile.distance(t);
+  let lo = a, hi = b;
+  let x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+  for (let i = 0; i < 80 && hi - lo > 1e-12; i++) {
+    if (f1 >= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1); }
+    else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2); }
+  }
+  // The ends of the bracket too: a maximum may sit on one (a kink at a handle, the edge of time).
+  let best: [number, number] = [x1, f1];
+  for (const t of [a, b, x2]) { const v = f(t); if (v > best[1]) best = [t, v]; }
+  return [best[0], sign * best[1]];
 }

@@ -1,0 +1,31 @@
+// Issue 18's first two items, as a student meets them in step 9 ("What do these do?"): the sine ease's
+// sentence about its acceleration, and the backward readout of a profile that goes back.
+import { dispatch, expect, manualClock, openFresh, seek, shots, shown, test } from './support.js';
+
+test.beforeEach(async ({ page }) => {
+  await openFresh(page, '/#lesson/9');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 10');
+});
+
+test('the sine ease says its acceleration jumps at the ends, not that it starts and ends smoothly', async ({ page }) => {
+  await page.getByRole('button', { name: 'Sine ease', exact: true }).click();
+  const text = page.locator('#lesson-text');
+  await expect(text).toContainText('The acceleration changes smoothly where the ramps meet the cruise (at t1 and t2), but not at the ends');
+  await expect(text).toContainText('jumps from 0 to');
+  await expect(text).not.toContainText('starts and ends smoothly');
+});
+
+test('a profile that goes back: Watson walks backwards at the planned speed, said as backward, and the warning names the whole way back', async ({ page }) => {
+  await page.getByRole('button', { name: 'Non-monotonic', exact: true }).click();
+  await manualClock(page);
+  await seek(page, 2.8);
+  await expect(page.locator('#spd-backward')).toBeVisible();
+  const speed = await shown(page, '#spd-speed'), planned = await shown(page, '#spd-planned');
+  expect(speed).toBeGreaterThan(0.5);
+  expect(speed).toBe(planned);
+  await expect(page.locator('body')).toContainText('goes back from 0.6 to 0.3 between time 0.4 and 0.6');
+  await page.screenshot({ path: `${shots}/backward-readout.png` });
+  await seek(page, 1);
+  await expect(page.locator('#spd-backward')).toBeHidden();
+  await dispatch(page, { type: 'pause' });
+});
