@@ -1,13 +1,16 @@
 // Issue 18's first two items, as a student meets them in step 9 ("What do these do?"): the sine ease's
-// sentence about its acceleration, and the backward readout of a profile that goes back.
+// sentence about its acceleration, and the backward readout of a profile that goes back; and item 10, the
+// note of a pick, which Undo takes back with the lookup.
+import type { Page } from '@playwright/test';
 import { dispatch, expect, manualClock, openFresh, seek, shots, shown, test } from './support.js';
 
-test.beforeEach(async ({ page }) => {
+async function step9(page: Page): Promise<void> {
   await openFresh(page, '/#lesson/9');
   await expect(page.locator('#lesson-counter')).toHaveText('Step 9 of 10');
-});
+}
 
 test('the sine ease says its acceleration jumps at the ends, not that it starts and ends smoothly', async ({ page }) => {
+  await step9(page);
   await page.getByRole('button', { name: 'Sine ease', exact: true }).click();
   const text = page.locator('#lesson-text');
   await expect(text).toContainText('The acceleration changes smoothly where the ramps meet the cruise (at t1 and t2), but not at the ends');
@@ -16,6 +19,7 @@ test('the sine ease says its acceleration jumps at the ends, not that it starts 
 });
 
 test('a profile that goes back: Watson walks backwards at the planned speed, said as backward, and the warning names the whole way back', async ({ page }) => {
+  await step9(page);
   await page.getByRole('button', { name: 'Non-monotonic', exact: true }).click();
   await manualClock(page);
   await seek(page, 2.8);
@@ -28,4 +32,18 @@ test('a profile that goes back: Watson walks backwards at the planned speed, sai
   await seek(page, 1);
   await expect(page.locator('#spd-backward')).toBeHidden();
   await dispatch(page, { type: 'pause' });
+});
+
+test('Undo of a pick takes its note with it, so the next Undo is not one that seems to do nothing', async ({ page }) => {
+  await openFresh(page);
+  await page.getByRole('button', { name: 'Keyframe p2', exact: true }).focus();
+  await page.keyboard.press('Enter');
+  const note = page.locator('#picked');
+  await expect(note).toBeVisible();
+  await expect(note).toContainText('Picked on the curve');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(note).toBeHidden();
+  await expect(page.getByLabel('Look up arc length')).toHaveValue('0.7');
+  await page.getByRole('button', { name: 'Redo' }).click();
+  await expect(note).toBeVisible();
 });

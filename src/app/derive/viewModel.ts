@@ -358,7 +358,8 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
     lookup: {
       value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps,
-      picked: session.picked ? `Picked on the curve: arc length ${fmt(session.picked.s * d.path.length, 4)} of ${fmt(d.path.length, 4)}, so s = ${fmt(session.picked.s, 4)}.` : null,
+      // The note about a pick stays while the lookup is the picked s: Undo takes both back (it left the note).
+      picked: session.picked && doc.lookup === session.picked.s ? `Picked on the curve: arc length ${fmt(session.picked.s * d.path.length, 4)} of ${fmt(d.path.length, 4)}, so s = ${fmt(session.picked.s, 4)}.` : null,
     },
     table,
   };

@@ -61,3 +61,19 @@ describe('a profile that goes back', () => {
     expect(check.problems[0]).toMatch(/goes back from 0\.6 to 0\.3 between time 0\.4 and 0\.6/);
   });
 });
+
+describe('a point picked on the curve', () => {
+  it('its note goes with Undo, which takes the lookup back, and comes back with Redo (issue 18, item 10)', async () => {
+    const { reduce } = await import('../../../src/app/update/reduce.js');
+    const doc = withFittedView(PRESETS.lectureExact.make());
+    const d = createDerive();
+    const sizes = { curve: { width: 800, height: 500 }, profile: { width: 400, height: 200 } };
+    const picked = reduce(initialState(doc), { type: 'pick', s: 0.6564 });
+    expect(viewModel(picked, d(picked.doc), null, sizes).lookup.picked).toMatch(/s = 0\.6564/);
+    const undone = reduce(picked, { type: 'undo' });
+    expect(undone.doc.lookup).toBe(doc.lookup);
+    expect(viewModel(undone, d(undone.doc), null, sizes).lookup.picked).toBe(null);
+    const redone = reduce(undone, { type: 'redo' });
+    expect(viewModel(redone, d(redone.doc), null, sizes).lookup.picked).toMatch(/s = 0\.6564/);
+  });
+});
