@@ -34,7 +34,8 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // fast exact queries (typical import 7.2 → 10.0 kB on its own), and motion by speed and by plan, ping-pong,
 // distanceProfile and curvatureLimited (typical 7.2 → 8.4 kB on its own); together 30.1 / 11.1 kB, and
 // 31.0 / 11.5 kB after the index's wide root and faster builds, of which error messages are about 4 kB of the
-// core. These budgets are those figures with a little headroom, so that the check catches growth from here
+// core; 31.9 / 11.6 kB after graph's fitted difference and Curve.accuracy (issue 23), which leaves the core
+// about 0.1 kB of its budget. These budgets are those figures with a little headroom, so that the check catches growth from here
 // on; they are not the 16 / 8 kB that issue 11 asked for.
 const BUDGET_CORE = 32000; // the whole core
 const BUDGET_TYPICAL = 12000; // the typical import below
