@@ -61,7 +61,13 @@ describe('distanceProfile', () => {
       const p = distanceProfile(handles);
       const s = p.distance(time);
       const top = Math.max(...handles.map((h) => h[1]));
-      expect(Math.abs(p.velocity(time) - p.time * speedRef(handles, s))).toBeLessThanOrEqual(1e-9 * p.time * top);
+      // s is the distance rounded to a double: the reference is taken over the doubles next to it, which matters
+      // next to a stop, where v ∝ √(distance left) and one ulp of s moves the reference by √ulp (seed -858701128:
+      // the last handle a stop at s = 1, time 1 − 1.4e-8).
+      const near = [s, Math.max(0, s - 2 * Number.EPSILON), Math.min(1, s + 2 * Number.EPSILON)].map((x) => p.time * speedRef(handles, x));
+      const v = p.velocity(time);
+      const off = v < Math.min(...near) ? Math.min(...near) - v : v > Math.max(...near) ? v - Math.max(...near) : 0;
+      expect(off).toBeLessThanOrEqual(1e-9 * p.time * top);
       const h = 1e-7;
       if (time > 2 * h && time < 1 - 2 * h) {
         const slope = (p.distance(time + h) - p.distance(time - h)) / (2 * h);
