@@ -15,6 +15,7 @@ import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
 import { cubicPoint, norm } from '../curves/cubicCurve.js';
 import { checkInteger, checkOptions, checkSegment, clampUnit, outFor, show, typeError } from '../validate.js';
+import { carriers } from './carry.js';
 import { checkPoint } from './lookup.js';
 import { nonFinite } from './quadrature.js';
 import { checkCurve, type SampleTable } from './sampleTable.js';
@@ -97,8 +98,11 @@ export function updateArcLengthPath(path: ArcLengthPath, curve: Curve, first: nu
   }
   checkInteger(fn, 'first', first, 0, ix.count - 1);
   checkInteger(fn, 'last', last, 0, ix.count - 1);
-  return makePath(updateIndex(fn, ix, curve, first, last));
+  const next = makePath(updateIndex(fn, ix, curve, first, last));
+  for (const carry of carriers) carry(path.curve, curve, first, last);
+  return next;
 }
+
 
 /** Reads a path's private index: set by Path's static block, the only reader outside the class. */
 let indexOf: (path: Path) => PathIndex;

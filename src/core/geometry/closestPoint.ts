@@ -2,21 +2,23 @@
  * The point of a path nearest to a given point q: the global minimum of |C(t) − q| over every segment, by
  * branch and bound.
  *
- * Pieces. Each segment is cut into 16 pieces [t0, t1] of equal h = t1 − t0 (a straight one is one piece).
+ * Pieces. Each segment is cut into pieces [t0, t1] of equal h = t1 − t0 (16, a straight one 1; more in a finer index).
  * Reparameterized to τ ∈ [0, 1], a piece of a cubic C(t) = a + b·t + c·t² + d·t³ is
  *   P(τ) = A + B·τ + C·τ² + D·τ³,  A = C(t0), B = h·C′(t0), C = h²·(c + 3d·t0), D = h³·d,
  * and it lies in the convex hull of its Bézier control points b0 = A, b1 = A + B/3, b2 = A + (2B + C)/3,
  * b3 = A + B + C + D (Farin, Curves and Surfaces for CAGD, §4.3): so in their bounding box, and in the
  * capsule round the chord b0 b3 whose radius reaches b1 and b2.
  *
- * Search. A k-d tree of space (cut by the pieces' boxes) lists each piece in every leaf region its capsule
- * reaches, so leaves do not overlap: a query goes straight down to its own leaf first, stacking each side
- * it does not take with its distance from the cut, and only then looks at the stacked regions that are
- * within reach, nearest first. In a leaf the capsules within reach are taken nearest first, and each offers
- * the piece's point at q's projection on the chord, so the best distance tightens at once; a region or a
- * capsule farther than the best distance so far is never opened. A query on a large curve is mostly cache
- * misses, so what it reads is laid out to be read together: 16 bytes a node on the way down, and one record
- * a piece (capsule first, then the coefficients), numbered in the order the leaves list them.
+ * Search. A bounding-volume hierarchy over the pieces (build): its leaves in Morton order, so it is made in
+ * O(n) by a radix sort, with no copies. A query goes down nearer child first, stacking the other with the
+ * distance to its box, and never opens a box farther than the best distance so far; in a leaf, each piece's
+ * capsule is measured and offers the piece's point at q's projection on the chord, so the best distance
+ * tightens at once. A curve's first index has leaves of 4 pieces whose boxes are their run's hull, and makes
+ * a piece only when a query first reaches it: its first query costs less than building the curve's exact
+ * path. After an eighth as many queries as it has pieces, a finer index replaces it: a piece a leaf, as
+ * many pieces in a segment as keep each no longer than a few times the distance between the curve's strands
+ * (up to 32). A partial update (updateArcLengthPath) carries the index to the new curve, refitting the
+ * boxes of the changed segments and those above them (carryIndex).
  *
  * Refinement. On an opened piece the minima of |P(τ) − q|² are where the quintic
  *   f(τ) = (P − q)·P′ = f0 + f1·τ + … + f5·τ⁵,  with E = A − q:
@@ -31,11 +33,13 @@
  * three quarters of the piece, and each candidate is polished by Newton's method on the curve itself: exact
  * for curves that are smooth on the scale of a piece, but not certified.
  *
- * Everything runs in coordinates divided by a power of two at or above the curve's largest coordinate, so
- * no square overflows or underflows. Ties (distances equal to within 16 ulps of the coordinates) go to the
- * smaller s. A curve's pieces and tree are built at its first query and kept, in a WeakMap, while the curve
- * lives (curves are values: a moved keyframe makes a new curve).
+ * Everything runs in coordinates divided by a power of two at or above the largest coordinate of the
+ * segments' hulls, so no square overflows or underflows. Ties (distances equal to within 16 ulps of the
+ * coordinates) go to the smaller s, so the answer does not depend on the tree. A curve's index is built at
+ * its first query and kept, in a WeakMap, while the curve lives (curves are values: a moved keyframe makes
+ * a new curve).
  */
+import { carriers } from '../arclength/carry.js';
 import type { ArcLengthPath } from '../arclength/path.js';
 import { checkCurve } from '../arclength/sampleTable.js';
 import { CubicCurve } from '../curves/cubicCurve.js';
@@ -56,41 +60,56 @@ export interface ClosestPoint {
 
 /** Pieces per segment (one for a straight one). */
 const PIECES = 16;
-/** A leaf lists at most LEAF pieces, unless halving its region leaves a side with more than SEPARATES of them. */
-const LEAF = 12;
-const SEPARATES = 0.85;
+/** Pieces a leaf of a curve's first index holds (a run of one segment's). */
+const RUN = 4;
+/** Pieces per segment at most, in a finer index (see finer). */
+const FINEST = 32;
 /** Halvings of a piece before a cluster of roots of f is taken as one. */
 const DEPTH = 40;
 
 interface Index {
-  readonly curve: Curve;
+  /** The curve the pieces are of: a partial update carries the index to its new curve (see carryIndex). */
+  curve: Curve;
   readonly dim: number;
   readonly cubic: boolean;
-  /** 1 / the power of two all coordinates are divided by; the largest |coordinate| of any box, scaled. */
+  /** Pieces a leaf holds: RUN in a first index, 1 once it has served enough queries (see closestPoint). */
+  readonly run: number;
+  queries: number;
+  /** 1 / the power of two all coordinates are divided by; the largest |coordinate| of any segment's hull, scaled (see hullOf). */
   readonly inv: number;
-  readonly reach: number;
+  reach: number;
+  /** Per segment, the largest |coordinate| of its hull, scaled; and the segment where it is largest. */
+  readonly hulls: Float64Array;
+  widest: number;
   /**
-   * Per piece, in one run of 5·dim + 4 numbers (what the search reads of a piece, together): first what its
-   * capsule is measured with, A and the chord B + C + D (2·dim), the radius (measured round that chord), then
-   * its segment and parameter range [t0, t1], then B, C, D (3·dim) for its points.
+   * Per slot (a piece, in the order of the tree's leaves), in one run of W = 5·dim + 5 numbers (what the
+   * search reads of a piece, together): first what its capsule is measured with, A and the chord B + C + D
+   * (2·dim), the radius (measured round that chord), then its segment and parameter range [t0, t1], then
+   * B, C, D (3·dim) for its points, and last a stand-in's slack (0 for a cubic). On a cubic chain a leaf's
+   * pieces are made when a query first reaches it (filled[slot], cleared by a refit); any other curve's at
+   * the build.
    */
   readonly rec: Float64Array;
-  /**
-   * Per node, 16 bytes (small, so that the way down stays in the cache): as a float64 its cut, or a leaf's
-   * end b; as 32-bit integers (at 4i + 2 and 4i + 3) its split axis (−1 for a leaf), and its children a and
-   * a + 1, or a leaf's refs[a, b). Its region (2·dim, shrunk to what it lists) is in `regions`.
-   */
-  readonly tree: Int32Array;
-  readonly cuts: Float64Array;
-  readonly regions: Float64Array;
-  readonly refs: Int32Array;
-  /** Per piece, the query that last looked at it (a piece is listed in several leaves). */
-  readonly seen: Int32Array;
-  query: number;
-  /** The search's stack (the tree is a few dozen levels deep at most: two entries a level), and state. */
+  readonly filled: Uint8Array;
+  /** Per node, its box (2·dim: min corner, then max corner), which holds every piece below it. */
+  readonly boxes: Float64Array;
+  /** Per node, two integers: an inner node's children (a pair, k and k + 1) and 0; a leaf's first slot and its count. */
+  readonly kids: Int32Array;
+  /** Per node, its parent (−1 for the root); per slot, its leaf and its piece; per piece, its slot and segment. */
+  readonly parent: Int32Array;
+  readonly leafOf: Int32Array;
+  readonly pieceAt: Int32Array;
+  readonly slotOf: Int32Array;
+  readonly segOf: Int32Array;
+  /** Per segment, its first piece, and the count of pieces last: segmentCount + 1 numbers. */
+  readonly starts: Int32Array;
+  /** Pieces refitted since the tree was built (carryIndex gives up past half of them: the boxes grow loose). */
+  refitted: number;
+  /** The search's stack (one entry a level of the tree), its state, and room for one piece's coefficients. */
   readonly stack: Int32Array;
   readonly bounds: Float64Array;
   readonly st: Search;
+  readonly scratch: Float64Array;
 }
 
 interface Search {
@@ -108,16 +127,17 @@ interface Search {
   /** The quintic's power coefficients and Bernstein coefficients, for the piece being opened. */
   f: Float64Array;
   beta: number[];
-  /** Pieces to open: lower bound, piece, u, for each (it grows to the most a query needed, and stays); a leaf's pieces by box distance. */
+  /** Pieces to open: lower bound, slot, u, for each (it grows to the most a query needed, and stays); a leaf's pieces by capsule distance. */
   open: number[];
   near: Float64Array;
 }
 
-function newSearch(dim: number, leaf: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(3 * leaf) };
+function newSearch(dim: number): Search {
+  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(3 * RUN) };
 }
 
 const indexes = new WeakMap<Curve, Index>();
+carriers.push(carryIndex);
 
 export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoint {
   const fn = 'closestPoint';
@@ -137,9 +157,9 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
     }
   }
   let index = indexes.get(curve);
-  if (!index) indexes.set(curve, (index = build(curve)));
+  if (!index) indexes.set(curve, (index = build(curve, RUN)));
   // One search state per index, reused (a stand-in's curve runs your code, which might query again: a new one).
-  const st = index.cubic ? index.st : newSearch(dim, index.st.near.length / 3), q = st.q;
+  const st = index.cubic ? index.st : newSearch(dim), q = st.q;
   let reach = index.reach;
   for (let k = 0; k < dim; k++) {
     const v = (list[k] as number) * index.inv;
@@ -152,6 +172,9 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   st.segment = -1;
   search(index, st);
   const { segment, t } = st;
+  // A first index is quick to build and slower to search: once its queries have cost about what a finer
+  // one takes to build, the finer one replaces it.
+  if (index.run > 1 && ++index.queries > index.starts[index.starts.length - 1]! / 8) indexes.set(curve, build(curve, 1));
   // Only a custom curve whose points are not finite numbers leaves no candidate.
   if (segment < 0) throw new RangeError(`${fn}: the curve gave no finite point to measure (its point() returned NaN or ±Infinity)`);
   const at = curve.point(segment, t);
@@ -164,163 +187,385 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
 
 // ——— pieces and the tree ———
 
-function build(curve: Curve): Index {
-  const dim = curve.dimension, box2 = 2 * dim, capN = dim + 2;
-  const cubic = curve instanceof CubicCurve ? curve : null;
-  const one = new Float64Array(4 * dim + 2);
-  const counts = Array.from({ length: curve.segmentCount }, (_, k) => {
-    if (!cubic) return PIECES;
-    piece(curve, cubic, k, 0, 1, one, 0);
-    return capsule(one, 0, dim, one, 4 * dim) <= 1e-12 * Math.sqrt(one[4 * dim]!) ? 1 : PIECES;
-  });
-  const n = counts.reduce((x, y) => x + y, 0);
-  const seg = new Int32Array(n), t0 = new Float64Array(n), t1 = new Float64Array(n);
-  const coef = new Float64Array(n * 4 * dim), box = new Float64Array(n * box2), cap = new Float64Array(n * capN);
-  const scratch = new Float64Array(2);
-  let largest = 0;
-  for (let k = 0, i = 0; k < curve.segmentCount; k++) {
-    const m = counts[k]!;
-    for (let j = 0; j < m; j++, i++) {
-      seg[i] = k;
-      t0[i] = j / m;
-      t1[i] = j === m - 1 ? 1 : (j + 1) / m;
-      const c = i * 4 * dim, slack = piece(curve, cubic, k, t0[i]!, t1[i]!, coef, c);
-      for (let d = 0; d < dim; d++) {
-        const A = coef[c + d]!, B = coef[c + dim + d]!, C = coef[c + 2 * dim + d]!, D = coef[c + 3 * dim + d]!;
-        const b1 = A + B / 3, b2 = A + (2 * B + C) / 3, b3 = A + B + C + D;
-        box[i * box2 + d] = Math.min(A, b1, b2, b3) - slack;
-        box[i * box2 + dim + d] = Math.max(A, b1, b2, b3) + slack;
-        largest = Math.max(largest, Math.abs(box[i * box2 + d]!), Math.abs(box[i * box2 + dim + d]!));
-        cap[i * capN + d] = b3 - A;
-      }
-      cap[i * capN + dim + 1] = capsule(coef, c, dim, scratch, 0) + slack;
-    }
-  }
-  // Divided by a power of two at or above the largest coordinate (no lower than 2⁻¹⁰⁰⁰, whose inverse is
-  // finite): exact, and every square stays in range.
-  const scale = largest > 0 ? 2 ** Math.max(-1000, Math.ceil(Math.log2(largest))) : 1, inv = 1 / scale;
-  for (let j = 0; j < coef.length; j++) coef[j]! *= inv;
-  for (let j = 0; j < box.length; j++) box[j]! *= inv;
-  for (let i = 0; i < n; i++) {
-    for (let d = 0; d < dim; d++) cap[i * capN + d]! *= inv;
-    cap[i * capN + dim + 1]! *= inv;
-  }
+/** Numbers a slot of Index.rec holds. */
+const width = (dim: number) => 5 * dim + 5;
 
-  // The k-d tree (see the header), breadth first. A piece straddling a cut is listed on a side when its
-  // capsule reaches it: the chord clipped to that side widened by the radius (a test that may say yes
-  // wrongly, which costs a look, never no wrongly).
-  const reaches = (p: number, region: Float64Array): boolean => {
-    const c = p * 4 * dim, h = p * capN, r = cap[h + dim + 1]!;
-    let lo = 0, hi = 1;
-    for (let d = 0; d < dim && lo <= hi; d++) {
-      const from = coef[c + d]!, v = cap[h + d]!, min = region[d]! - r, max = region[dim + d]! + r;
-      if (v === 0) {
-        if (from < min || from > max) return false;
-      } else {
-        const x = (min - from) / v, y = (max - from) / v;
-        lo = Math.max(lo, Math.min(x, y));
-        hi = Math.min(hi, Math.max(x, y));
-      }
+/**
+ * The pieces of a segment: one for a straight segment of a cubic chain (its capsule has no radius), else
+ * PIECES; and, in scratch[4·dim + 1], the largest |coordinate| of the segment's hull (of a cubic, its
+ * control points', which hold it; of any other curve, its pieces' stand-ins' widened by their slack).
+ */
+function piecesOf(curve: Curve, cubic: CubicCurve | null, segment: number, scratch: Float64Array): number {
+  const dim = curve.dimension;
+  let largest = 0;
+  if (!cubic) {
+    for (let j = 0; j < PIECES; j++) {
+      const slack = piece(curve, null, segment, j / PIECES, j === PIECES - 1 ? 1 : (j + 1) / PIECES, scratch, 0);
+      largest = Math.max(largest, hullLargest(scratch, 0, dim, slack));
     }
-    return lo <= hi;
-  };
-  const regions: Float64Array[] = [], axis: number[] = [], split: number[] = [], a: number[] = [], b: number[] = [], refs: number[] = [];
-  const queue: [number, number[], Float64Array, number][] = [];
-  let depth = 0;
-  const add = (list: number[], region: Float64Array, level: number): number => {
-    depth = Math.max(depth, level);
-    // The region, shrunk to the boxes it lists.
+    scratch[4 * dim + 1] = largest;
+    return PIECES;
+  }
+  piece(curve, cubic, segment, 0, 1, scratch, 0);
+  scratch[4 * dim + 1] = hullLargest(scratch, 0, dim, 0);
+  return capsule(scratch, 0, dim, scratch, 4 * dim) <= 1e-12 * Math.sqrt(scratch[4 * dim]!) ? 1 : PIECES;
+}
+
+/**
+ * A finer index's pieces: each segment cut into about as many as it takes for a piece to be no longer than
+ * four times the distance the curve's strands are apart (its box's volume over its length: area / length in
+ * the plane; measured best on random curves of 100 to 10,000 keyframes), so that a piece's box holds few
+ * other strands — from the pieces piecesOf gives (16, or 1 where straight) up to
+ * FINEST. The length of a segment is its control polygon's, which is at least its arc length. Rewrites starts.
+ */
+function finer(curve: Curve, cubic: CubicCurve | null, starts: Int32Array, scratch: Float64Array): void {
+  const dim = curve.dimension, segments = curve.segmentCount, lengths = new Float64Array(segments);
+  const lo = new Float64Array(dim).fill(Infinity), hi = new Float64Array(dim).fill(-Infinity);
+  let total = 0;
+  for (let k = 0; k < segments; k++) {
+    piece(curve, cubic, k, 0, 1, scratch, 0);
+    let length = 0;
+    for (let i = 0; i < 3; i++) {
+      let d2 = 0;
+      for (let d = 0; d < dim; d++) {
+        const A = scratch[d]!, B = scratch[dim + d]!, C = scratch[2 * dim + d]!, D = scratch[3 * dim + d]!;
+        const b = [A, A + B / 3, A + (2 * B + C) / 3, A + B + C + D];
+        d2 += (b[i + 1]! - b[i]!) ** 2;
+        if (i === 0) for (const x of b) [lo[d], hi[d]] = [Math.min(lo[d]!, x), Math.max(hi[d]!, x)];
+      }
+      length += Math.sqrt(d2);
+    }
+    lengths[k] = length;
+    total += length;
+  }
+  // (axes along which the curve spreads: a flat curve in 3-D is a plane curve)
+  let volume = 1, axes = 0;
+  for (let d = 0; d < dim; d++) if (hi[d]! - lo[d]! > 0) [volume, axes] = [volume * (hi[d]! - lo[d]!), axes + 1];
+  const apart = axes >= 2 && total > 0 ? (volume / total) ** (1 / (axes - 1)) : Infinity;
+  const counts = new Int32Array(segments);
+  for (let k = 0; k < segments; k++) counts[k] = Math.min(FINEST, Math.max(starts[k + 1]! - starts[k]!, Math.ceil(lengths[k]! / (4 * apart)) || 0));
+  for (let k = 0; k < segments; k++) starts[k + 1] = starts[k]! + counts[k]!;
+}
+
+/** The largest |coordinate| of the control points of the coefficients at c (A, B, C, D), widened by slack. */
+function hullLargest(c: Float64Array, o: number, dim: number, slack: number): number {
+  let largest = 0;
+  for (let k = 0; k < dim; k++) {
+    const A = c[o + k]!, B = c[o + dim + k]!, C = c[o + 2 * dim + k]!, D = c[o + 3 * dim + k]!;
+    largest = Math.max(largest, Math.abs(A) + slack, Math.abs(A + B / 3) + slack, Math.abs(A + (2 * B + C) / 3) + slack, Math.abs(A + B + C + D) + slack);
+  }
+  return largest;
+}
+
+/** Piece [t0, t1] of a segment into rec at o, in the curve's own coordinates (scaleSlot divides them). */
+function fill(curve: Curve, cubic: CubicCurve | null, segment: number, t0: number, t1: number, rec: Float64Array, o: number, scratch: Float64Array): void {
+  const dim = curve.dimension, slack = piece(curve, cubic, segment, t0, t1, scratch, 0);
+  for (let k = 0; k < dim; k++) {
+    const B = scratch[dim + k]!, C = scratch[2 * dim + k]!, D = scratch[3 * dim + k]!;
+    rec[o + k] = scratch[k]!;
+    rec[o + dim + k] = B + C + D;
+    rec[o + 2 * dim + 4 + k] = B;
+    rec[o + 3 * dim + 4 + k] = C;
+    rec[o + 4 * dim + 4 + k] = D;
+  }
+  rec[o + 2 * dim] = capsule(scratch, 0, dim, scratch, 4 * dim) + slack;
+  rec[o + 2 * dim + 1] = segment;
+  rec[o + 2 * dim + 2] = t0;
+  rec[o + 2 * dim + 3] = t1;
+  rec[o + 5 * dim + 4] = slack;
+}
+
+/** The slot's coordinates (all but its segment and t range) times inv, a power of two: exact. */
+function scaleSlot(rec: Float64Array, o: number, dim: number, inv: number): void {
+  for (let j = o; j <= o + 2 * dim; j++) rec[j]! *= inv;
+  for (let j = o + 2 * dim + 4; j < o + 5 * dim + 5; j++) rec[j]! *= inv;
+}
+
+/** The power of two the coordinates are divided by, for a largest |coordinate| (no lower than 2⁻¹⁰⁰⁰, whose inverse is finite). */
+const scaleFor = (largest: number) => (largest > 0 ? 2 ** Math.max(-1000, Math.ceil(Math.log2(largest))) : 1);
+
+/** The piece at `slot`: its segment, its place j in it and the segment's count m. */
+function placeOf(index: Index, slot: number): [segment: number, j: number, m: number] {
+  const p = index.pieceAt[slot]!, k = index.segOf[p]!, first = index.starts[k]!;
+  return [k, p - first, index.starts[k + 1]! - first];
+}
+
+/**
+ * A leaf's box (scaled) into boxes at o: on a cubic chain its run's control points' (which hold those of
+ * its pieces: de Casteljau's subdivision stays inside the hull), widened by 2⁻⁵⁰ of each coordinate so that
+ * no rounding puts a piece outside it; on any other curve its pieces' (made first), widened by their slack.
+ */
+function leafBox(index: Index, curve: Curve, node: number, out: Float64Array, o: number): void {
+  const { dim, kids, inv, scratch, rec } = index, first = kids[2 * node]!, count = kids[2 * node + 1]!;
+  for (let d = 0; d < dim; d++) {
+    out[o + d] = Infinity;
+    out[o + dim + d] = -Infinity;
+  }
+  const hull = (c: Float64Array, r: number, B0: number, slack: number, widen: number) => {
     for (let d = 0; d < dim; d++) {
-      let lo = Infinity, hi = -Infinity;
-      for (let j = 0; j < list.length; j++) {
-        const o = list[j]! * box2;
-        if (box[o + d]! < lo) lo = box[o + d]!;
-        if (box[o + dim + d]! > hi) hi = box[o + dim + d]!;
-      }
-      region[d] = Math.max(region[d]!, lo);
-      region[dim + d] = Math.min(region[dim + d]!, hi);
+      const A = c[r + d]!, B = c[r + B0 + d]!, C = c[r + B0 + dim + d]!, D = c[r + B0 + 2 * dim + d]!;
+      const b1 = A + B / 3, b2 = A + (2 * B + C) / 3, b3 = A + B + C + D;
+      const lo = Math.min(A, b1, b2, b3) - slack, hi = Math.max(A, b1, b2, b3) + slack;
+      out[o + d] = Math.min(out[o + d]!, lo - widen * Math.abs(lo));
+      out[o + dim + d] = Math.max(out[o + dim + d]!, hi + widen * Math.abs(hi));
     }
-    axis.push(-1); split.push(0); a.push(0); b.push(0); regions.push(region);
-    queue.push([axis.length - 1, list, region, level]);
-    return axis.length - 1;
   };
-  add(Array.from({ length: n }, (_, i) => i), new Float64Array(box2).map((_, j) => (j < dim ? -Infinity : Infinity)), 0);
-  let listed = n, widest = 0;
-  const order: number[] = [];
-  for (let head = 0; head < queue.length; head++) {
-    const [node, list, region, level] = queue[head]!;
-    queue[head] = undefined as never;
-    // Halve across the longest axis that separates: line-like pieces crossing a region drop to about 3/4
-    // per halving, while capsules covering all of it do not drop, and copying them on would be waste.
-    // (the axes longest first, ties to the lower axis: an insertion sort into `order`)
-    for (let d = 0, i = 0; d < dim && list.length > LEAF; d++, i = d) {
-      const w = region[dim + d]! - region[d]!;
-      for (; i > 0 && region[dim + order[i - 1]!]! - region[order[i - 1]!]! < w; i--) order[i] = order[i - 1]!;
-      order[i] = d;
+  if (index.cubic) {
+    const [k, j, m] = placeOf(index, first);
+    piece(curve, curve as CubicCurve, k, j / m, j + count === m ? 1 : (j + count) / m, scratch, 0);
+    for (let i = 0; i < 4 * dim; i++) scratch[i]! *= inv;
+    hull(scratch, 0, dim, 0, 2 ** -50);
+    return;
+  }
+  const W = width(dim);
+  for (let slot = first; slot < first + count; slot++) {
+    if (!index.filled[slot]) fillSlot(index, curve, slot);
+    hull(rec, slot * W, 2 * dim + 4, rec[slot * W + 5 * dim + 4]!, 0);
+  }
+}
+
+/** An inner node's box: its children's together. */
+function union(boxes: Float64Array, node: number, a: number, dim: number): void {
+  const o = node * 2 * dim, x = a * 2 * dim, y = x + 2 * dim;
+  for (let d = 0; d < dim; d++) {
+    boxes[o + d] = Math.min(boxes[x + d]!, boxes[y + d]!);
+    boxes[o + dim + d] = Math.max(boxes[x + dim + d]!, boxes[y + dim + d]!);
+  }
+}
+
+/** A slot's piece (scaled), into its record. */
+function fillSlot(index: Index, curve: Curve, slot: number): void {
+  const [k, j, m] = placeOf(index, slot), W = width(index.dim);
+  fill(curve, index.cubic ? (curve as CubicCurve) : null, k, j / m, j === m - 1 ? 1 : (j + 1) / m, index.rec, slot * W, index.scratch);
+  scaleSlot(index.rec, slot * W, index.dim, index.inv);
+  index.filled[slot] = 1;
+}
+
+/**
+ * The index: a bounding-volume hierarchy whose leaves are runs of `run` pieces of one segment (fewer at a
+ * segment's end; one for a straight segment), in Morton order (mortonOrder), each run of leaves cut where
+ * the highest bit their codes differ in turns to 1: the cells of a quadtree (octree) over the leaves'
+ * middles, so the build is O(n) (a radix sort) and the tree follows the curve at every scale. A piece's
+ * slot is its place in that order, so a node's pieces lie together in memory. On a cubic chain a leaf's box
+ * is its run's hull, and its pieces are made when a query first reaches it; the pieces of any other curve
+ * are made here (their boxes come from them).
+ */
+function build(curve: Curve, run: number): Index {
+  const dim = curve.dimension, cubic = curve instanceof CubicCurve ? curve : null, segments = curve.segmentCount;
+  const scratch = new Float64Array(4 * dim + 2), hulls = new Float64Array(segments);
+  const starts = new Int32Array(segments + 1), groups = new Int32Array(segments + 1);
+  let largest = 0, widest = 0;
+  for (let k = 0; k < segments; k++) {
+    starts[k + 1] = starts[k]! + piecesOf(curve, cubic, k, scratch);
+    hulls[k] = scratch[4 * dim + 1]!;
+    if (hulls[k]! > largest) [largest, widest] = [hulls[k]!, k];
+  }
+  if (run === 1) finer(curve, cubic, starts, scratch);
+  for (let k = 0; k < segments; k++) groups[k + 1] = groups[k]! + Math.ceil((starts[k + 1]! - starts[k]!) / run);
+  // Divided by a power of two at or above the largest coordinate: exact, and every square stays in range.
+  const inv = 1 / scaleFor(largest);
+  for (let k = 0; k < segments; k++) hulls[k]! *= inv;
+  const n = starts[segments]!, leaves = groups[segments]!, nodes = 2 * leaves - 1, W = width(dim), box2 = 2 * dim;
+  const segOf = new Int32Array(n), pieceAt = new Int32Array(n), kids = new Int32Array(2 * nodes);
+  for (let k = 0; k < segments; k++) segOf.fill(k, starts[k]!, starts[k + 1]!);
+  const index: Index = {
+    curve, dim, cubic: !!cubic, run, queries: 0, inv, reach: largest * inv, hulls, widest, rec: new Float64Array(n * W),
+    filled: new Uint8Array(n), boxes: new Float64Array(nodes * box2), kids, parent: new Int32Array(nodes), leafOf: new Int32Array(n),
+    pieceAt, slotOf: new Int32Array(n), segOf, starts, refitted: 0, stack: new Int32Array(0), bounds: new Float64Array(0),
+    st: newSearch(dim), scratch,
+  };
+  // Each leaf's box and its middle, the key it is sorted by, made in the order of the segments at nodes
+  // 0 … leaves − 1 (their pieces in slots numbered the same way for now).
+  const runBoxes = new Float64Array(leaves * box2), key = new Float64Array(leaves * dim), first = new Int32Array(leaves);
+  for (let k = 0, g = 0; k < segments; k++) {
+    const m = starts[k + 1]! - starts[k]!;
+    for (let j = 0; j < m; j += run, g++) {
+      first[g] = starts[k]! + j;
+      kids[2 * g] = starts[k]! + j;
+      kids[2 * g + 1] = Math.min(run, m - j);
+      for (let i = 0; i < Math.min(run, m - j); i++) pieceAt[starts[k]! + j + i] = starts[k]! + j + i;
+      leafBox(index, curve, g, runBoxes, g * box2);
+      for (let d = 0; d < dim; d++) key[g * dim + d] = 0.5 * (runBoxes[g * box2 + d]! + runBoxes[g * box2 + dim + d]!);
     }
-    for (let i = 0; i < dim && list.length > LEAF && listed <= 32 * n && axis[node]! < 0; i++) {
-      const d = order[i]!, at = 0.5 * (region[d]! + region[dim + d]!);
-      if (!(at > region[d]! && at < region[dim + d]!)) continue;
-      const lower = region.slice(), upper = region.slice();
-      lower[dim + d] = upper[d] = at;
-      const below: number[] = [], above: number[] = [];
-      for (let j = 0; j < list.length; j++) {
-        const p = list[j]!, lo = box[p * box2 + d]!, hi = box[p * box2 + dim + d]!;
-        if (hi < at) below.push(p);
-        else if (lo > at) above.push(p);
-        else {
-          if (reaches(p, lower)) below.push(p);
-          if (reaches(p, upper)) above.push(p);
+  }
+  const made = cubic ? null : index.rec.slice();
+  const order = new Int32Array(leaves), codes = mortonOrder(key, dim, leaves, order);
+  const { boxes, parent, leafOf, slotOf, filled, rec } = index;
+  parent[0] = -1;
+  // Runs of leaves to cut, depth first (node, first, end, level: four numbers each), the left half first,
+  // so that leaves come in the order of their slots.
+  let todo = new Int32Array(256), top = 0, next = 1, depth = 0, slot = 0;
+  todo[top++] = 0; todo[top++] = 0; todo[top++] = leaves; todo[top++] = 0;
+  while (top > 0) {
+    const level = todo[--top]!, hi = todo[--top]!, lo = todo[--top]!, node = todo[--top]!;
+    if (level > depth) depth = level;
+    if (hi - lo === 1) {
+      const g = order[lo]!, count = Math.min(run, starts[segOf[first[g]!]! + 1]! - first[g]!);
+      kids[2 * node] = slot;
+      kids[2 * node + 1] = count;
+      for (let d = 0; d < box2; d++) boxes[node * box2 + d] = runBoxes[g * box2 + d]!;
+      for (let i = 0; i < count; i++, slot++) {
+        const p = first[g]! + i;
+        pieceAt[slot] = p;
+        slotOf[p] = slot;
+        leafOf[slot] = node;
+        if (made) {
+          for (let w = 0; w < W; w++) rec[slot * W + w] = made[p * W + w]!;
+          filled[slot] = 1;
         }
       }
-      if (Math.max(below.length, above.length) > SEPARATES * list.length) continue;
-      listed += below.length + above.length - list.length;
-      axis[node] = d;
-      split[node] = at;
-      a[node] = add(below, lower, level + 1);
-      b[node] = add(above, upper, level + 1);
+      continue;
     }
-    if (axis[node]! < 0) {
-      widest = Math.max(widest, list.length);
-      a[node] = refs.length;
-      for (let j = 0; j < list.length; j++) refs.push(list[j]!);
-      b[node] = refs.length;
+    // Cut where the highest bit in which the run's codes differ turns to 1 (they are sorted, so it turns
+    // once), or at the middle where they are all the same.
+    const c0 = codes[lo]!, c1 = codes[hi - 1]!;
+    let cut = (lo + hi) >> 1;
+    if (c0 !== c1) {
+      const bit = 1 << (31 - Math.clz32(c0 ^ c1));
+      let x = lo, y = hi - 1;
+      while (y - x > 1) {
+        const h = (x + y) >> 1;
+        if (codes[h]! & bit) y = h; else x = h;
+      }
+      cut = y;
+    }
+    const a = next;
+    next += 2;
+    kids[2 * node] = a;
+    kids[2 * node + 1] = 0;
+    parent[a] = parent[a + 1] = node;
+    if (top + 8 > todo.length) {
+      const grown = new Int32Array(2 * todo.length);
+      grown.set(todo);
+      todo = grown;
+    }
+    todo[top++] = a + 1; todo[top++] = cut; todo[top++] = hi; todo[top++] = level + 1;
+    todo[top++] = a; todo[top++] = lo; todo[top++] = cut; todo[top++] = level + 1;
+  }
+  // Inner boxes: children come after their parents, so from the last node back.
+  for (let node = nodes - 1; node >= 0; node--) if (kids[2 * node + 1] === 0) union(boxes, node, kids[2 * node]!, dim);
+  (index as { stack: Int32Array }).stack = new Int32Array(depth + 2);
+  (index as { bounds: Float64Array }).bounds = new Float64Array(depth + 2);
+  return index;
+}
+
+/**
+ * The leaves in Morton order (Morton 1966; Karras, "Maximizing parallelism in the construction of BVHs",
+ * 2012): each middle's coordinates, on the three axes where the middles spread widest (all of them in one,
+ * two or three dimensions), placed on a grid of 2^b steps across that spread (b = 30 / axes), and their bits
+ * interleaved into one 30-bit code; order is sorted by code (a radix sort: three passes of ten bits). The
+ * leaves of a run whose codes share their first bits lie in one cell of the grid's quadtree (octree), so
+ * the tree's cuts follow it. Returns the codes, in sorted order.
+ */
+function mortonOrder(key: Float64Array, dim: number, count: number, order: Int32Array): Uint32Array {
+  const lo = new Float64Array(dim).fill(Infinity), hi = new Float64Array(dim).fill(-Infinity);
+  for (let g = 0; g < count; g++) {
+    for (let d = 0; d < dim; d++) {
+      const v = key[g * dim + d]!;
+      if (v < lo[d]!) lo[d] = v;
+      if (v > hi[d]!) hi[d] = v;
     }
   }
-  // Pieces renumbered in the order the leaves list them, so that a leaf's pieces lie together in memory.
-  const id = new Int32Array(n).fill(-1);
-  let next = 0;
-  for (const p of refs) if (id[p]! < 0) id[p] = next++;
-  for (let p = 0; p < n; p++) if (id[p]! < 0) id[p] = next++;
-  for (let j = 0; j < refs.length; j++) refs[j] = id[refs[j]!]!;
-  const W = 5 * dim + 4, rec = new Float64Array(n * W);
-  for (let p = 0; p < n; p++) {
-    const o = id[p]! * W, c = p * 4 * dim;
-    for (let k = 0; k < dim; k++) {
-      const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, D = coef[c + 3 * dim + k]!;
-      rec[o + k] = coef[c + k]!;
-      rec[o + dim + k] = B + C + D;
-      rec[o + 2 * dim + 4 + k] = B;
-      rec[o + 3 * dim + 4 + k] = C;
-      rec[o + 4 * dim + 4 + k] = D;
+  const axes = Array.from({ length: dim }, (_, d) => d).sort((a, b) => (hi[b]! - lo[b]!) - (hi[a]! - lo[a]!) || a - b).slice(0, 3);
+  const bits = Math.floor(30 / axes.length), steps = 2 ** bits - 1;
+  let codes = new Uint32Array(count), spare = new Uint32Array(count), from: Int32Array = order, to: Int32Array = new Int32Array(count);
+  for (let g = 0; g < count; g++) {
+    let code = 0;
+    for (let a = 0; a < axes.length; a++) {
+      const d = axes[a]!, w = hi[d]! - lo[d]!, v = key[g * dim + d]!;
+      // (a stand-in's middle may not be finite: it goes to step 0)
+      const x = w > 0 && v >= lo[d]! ? Math.min(steps, Math.floor(((v - lo[d]!) / w) * steps)) : 0;
+      code |= spread(x, axes.length) << (axes.length - 1 - a);
     }
-    rec[o + 2 * dim] = cap[p * capN + dim + 1]!;
-    rec[o + 2 * dim + 1] = seg[p]!;
-    rec[o + 2 * dim + 2] = t0[p]!;
-    rec[o + 2 * dim + 3] = t1[p]!;
+    codes[g] = code >>> 0;
+    from[g] = g;
   }
-  const tree = new Int32Array(4 * axis.length), cuts = new Float64Array(tree.buffer), nodes = new Float64Array(axis.length * box2);
-  for (let i = 0; i < axis.length; i++) {
-    nodes.set(regions[i]!, i * box2);
-    cuts[2 * i] = axis[i]! < 0 ? b[i]! : split[i]!;
-    tree[4 * i + 2] = axis[i]!;
-    tree[4 * i + 3] = a[i]!;
+  const counts = new Int32Array(1024);
+  for (let shift = 0; shift < 30; shift += 10) {
+    counts.fill(0);
+    for (let i = 0; i < count; i++) counts[(codes[i]! >>> shift) & 1023]!++;
+    for (let i = 0, sum = 0; i < 1024; i++) {
+      const c = counts[i]!;
+      counts[i] = sum;
+      sum += c;
+    }
+    for (let i = 0; i < count; i++) {
+      const at = counts[(codes[i]! >>> shift) & 1023]!++;
+      spare[at] = codes[i]!;
+      to[at] = from[i]!;
+    }
+    [codes, spare] = [spare, codes];
+    [from, to] = [to, from];
   }
-  return {
-    curve, dim, cubic: !!cubic, inv, reach: largest * inv, rec, tree, cuts, regions: nodes,
-    refs: Int32Array.from(refs), seen: new Int32Array(n), query: 0,
-    stack: new Int32Array(2 * depth + 4), bounds: new Float64Array(2 * depth + 4), st: newSearch(dim, widest),
-  };
+  // (three passes: the sorted order ended in the other array)
+  if (from !== order) order.set(from);
+  return codes;
+}
+
+/** x's bits spread apart, with n − 1 zeros between them (n = 1, 2 or 3). */
+function spread(x: number, n: number): number {
+  if (n === 1) return x;
+  if (n === 2) {
+    x = (x | (x << 8)) & 0x00ff00ff;
+    x = (x | (x << 4)) & 0x0f0f0f0f;
+    x = (x | (x << 2)) & 0x33333333;
+    return (x | (x << 1)) & 0x55555555;
+  }
+  x = (x | (x << 16)) & 0x030000ff;
+  x = (x | (x << 8)) & 0x0300f00f;
+  x = (x | (x << 4)) & 0x030c30c3;
+  return (x | (x << 2)) & 0x09249249;
+}
+
+/**
+ * A partial update's new curve (segments first … last changed, first > last wrapping round a closed
+ * curve) takes over the old curve's index, refitted: the changed leaves' boxes made anew (and their pieces,
+ * on a cubic chain at the next query that reaches them), and the boxes above them, in O(changed pieces ×
+ * depth). The old curve then has none (a query on it builds its own again). Each segment keeps its count of
+ * pieces. Nothing is carried to another dimension, count or kind of curve, nor where the largest coordinate
+ * crosses a power of two (the scale changes), nor past half the pieces refitted since the build (the tree's
+ * shape is the old curve's: its boxes grow loose).
+ */
+function carryIndex(from: Curve, to: Curve, first: number, last: number): void {
+  const index = indexes.get(from);
+  if (!index || from === to || indexes.has(to)) return;
+  indexes.delete(from);
+  const segments = from.segmentCount, cubic = to instanceof CubicCurve ? to : null;
+  if (to.dimension !== index.dim || to.segmentCount !== segments || !!cubic !== index.cubic || to.closed !== from.closed) return;
+  const changed = first <= last ? last - first + 1 : segments - first + last + 1;
+  const { dim, starts, slotOf, leafOf, parent, kids, boxes, scratch, inv, hulls } = index;
+  const hull = new Float64Array(changed);
+  let pieces = 0, reach = 0;
+  for (let i = 0; i < changed; i++) {
+    const k = (first + i) % segments;
+    // (the segment keeps its pieces: any number of them is right, if not as quick where it is too few)
+    piecesOf(to, cubic, k, scratch);
+    hull[i] = scratch[4 * dim + 1]! * inv;
+    pieces += starts[k + 1]! - starts[k]!;
+  }
+  if ((index.refitted += pieces) > starts[segments]! / 2) return;
+  for (let i = 0; i < changed; i++) hulls[(first + i) % segments] = hull[i]!;
+  // The largest hull: a changed segment's, or, where the widest one shrank, found again among all.
+  let widest = index.widest;
+  for (let i = 0; i < changed; i++) if (hull[i]! >= hulls[widest]!) widest = (first + i) % segments;
+  if (hulls[widest]! < index.reach) for (let k = 0; k < segments; k++) if (hulls[k]! > hulls[widest]!) widest = k;
+  reach = hulls[widest]!;
+  if (scaleFor(reach / inv) !== 1 / inv) return;
+  for (let i = 0; i < changed; i++) {
+    const k = (first + i) % segments;
+    for (let p = starts[k]!; p < starts[k + 1]!; p++) {
+      const slot = slotOf[p]!, leaf = leafOf[slot]!;
+      index.filled[slot] = 0;
+      // (a leaf's pieces are one run of the segment: its box once, at its first)
+      if (p > starts[k]! && leafOf[slotOf[p - 1]!] === leaf) continue;
+      leafBox(index, to, leaf, boxes, leaf * 2 * dim);
+      for (let node = parent[leaf]!; node >= 0; node = parent[node]!) union(boxes, node, kids[2 * node]!, dim);
+    }
+  }
+  index.reach = reach;
+  index.widest = widest;
+  index.curve = to;
+  indexes.set(to, index);
 }
 
 /**
@@ -365,21 +610,24 @@ function piece(curve: Curve, cubic: CubicCurve | null, segment: number, t0: numb
  * two from the chord, as a segment); |b3 − b0|² is left in out[o].
  */
 function capsule(coef: Float64Array, c: number, dim: number, out: Float64Array, o: number): number {
-  const v = (third: number, k: number) => {
-    const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!;
-    return third === 3 ? B + C + coef[c + 3 * dim + k]! : third === 1 ? B / 3 : (2 * B + C) / 3;
-  };
-  let chord2 = 0, r2 = 0;
-  for (let k = 0; k < dim; k++) chord2 += v(3, k) ** 2;
-  for (const third of [1, 2]) {
-    let along = 0, d2 = 0;
-    for (let k = 0; k < dim; k++) along += v(third, k) * v(3, k);
-    const u = chord2 > 0 ? Math.min(1, Math.max(0, along / chord2)) : 0;
-    for (let k = 0; k < dim; k++) d2 += (v(third, k) - u * v(3, k)) ** 2;
-    r2 = Math.max(r2, d2);
+  // b1 − b0 = B/3, b2 − b0 = (2B + C)/3, b3 − b0 = B + C + D
+  let chord2 = 0, along1 = 0, along2 = 0;
+  for (let k = 0; k < dim; k++) {
+    const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, v3 = B + C + coef[c + 3 * dim + k]!;
+    chord2 += v3 * v3;
+    along1 += (B / 3) * v3;
+    along2 += ((2 * B + C) / 3) * v3;
+  }
+  const u1 = chord2 > 0 ? Math.min(1, Math.max(0, along1 / chord2)) : 0, u2 = chord2 > 0 ? Math.min(1, Math.max(0, along2 / chord2)) : 0;
+  let d1 = 0, d2 = 0;
+  for (let k = 0; k < dim; k++) {
+    const B = coef[c + dim + k]!, C = coef[c + 2 * dim + k]!, v3 = B + C + coef[c + 3 * dim + k]!;
+    const e1 = B / 3 - u1 * v3, e2 = (2 * B + C) / 3 - u2 * v3;
+    d1 += e1 * e1;
+    d2 += e2 * e2;
   }
   out[o] = chord2;
-  return Math.sqrt(r2);
+  return Math.sqrt(Math.max(d1, d2));
 }
 
 // ——— the search ———
@@ -396,41 +644,46 @@ function boxDistance(boxes: Float64Array, o: number, dim: number, q: Float64Arra
 }
 
 /**
- * Straight down to q's own leaf first, each side not taken stacked with its distance from the cut (a lower
- * bound for all it holds), so that the best distance is small before any other region is measured; then
- * every stacked region within reach, nearest side first. In a leaf, every piece listed has its box, then its
- * capsule measured (which offers a point of the piece near q); the pieces still within reach are then opened,
- * nearest capsule first, while they stay within it.
+ * Depth first, the nearer child first and the other stacked with its box's distance (a lower bound for all
+ * it holds), so that the best distance is small before any other box is measured; a box farther than the
+ * best distance so far is never opened. In a leaf, every piece has its capsule measured (which offers a
+ * point of the piece near q); the pieces still within reach are then opened, nearest capsule first, while
+ * they stay within it.
  */
 function search(index: Index, st: Search): void {
-  const { dim, tree, cuts, regions } = index, q = st.q;
-  const query = ++index.query;
+  const { dim, kids, boxes } = index, q = st.q;
   // (a stand-in's curve runs your code, which might query again: its own stack then)
   const stack = index.cubic ? index.stack : index.stack.slice(), bounds = index.cubic ? index.bounds : index.bounds.slice();
-  let top = 0, node = 0, m = 0;
-  for (let d = tree[2]!; d >= 0; d = tree[4 * node + 2]!) {
-    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
-    stack[top] = e <= 0 ? kid + 1 : kid;
-    bounds[top++] = e * e;
-    node = e <= 0 ? kid : kid + 1;
-  }
-  m = leaf(index, st, node, query, m);
-  while (top > 0) {
-    node = stack[--top]!;
-    if (bounds[top]! > st.bound) continue;
-    const lb = boxDistance(regions, node * 2 * dim, dim, q);
-    if (lb > st.bound) continue;
-    const d = tree[4 * node + 2]!;
-    if (d < 0) {
-      m = leaf(index, st, node, query, m);
-      continue;
+  let top = 0, node = 0, lb = boxDistance(boxes, 0, dim, q), m = 0;
+  for (;;) {
+    if (lb <= st.bound) {
+      const a = kids[2 * node]!, count = kids[2 * node + 1]!;
+      if (count === 0) {
+        let da = 0, db = 0;
+        if (dim === 2) {
+          // (written out for the plane, the common case: a seventh faster)
+          const x = q[0]!, y = q[1]!, o = 4 * a;
+          const ex = x < boxes[o]! ? boxes[o]! - x : x > boxes[o + 2]! ? x - boxes[o + 2]! : 0;
+          const ey = y < boxes[o + 1]! ? boxes[o + 1]! - y : y > boxes[o + 3]! ? y - boxes[o + 3]! : 0;
+          const fx = x < boxes[o + 4]! ? boxes[o + 4]! - x : x > boxes[o + 6]! ? x - boxes[o + 6]! : 0;
+          const fy = y < boxes[o + 5]! ? boxes[o + 5]! - y : y > boxes[o + 7]! ? y - boxes[o + 7]! : 0;
+          da = ex * ex + ey * ey;
+          db = fx * fx + fy * fy;
+        } else {
+          da = boxDistance(boxes, a * 2 * dim, dim, q);
+          db = boxDistance(boxes, (a + 1) * 2 * dim, dim, q);
+        }
+        stack[top] = da <= db ? a + 1 : a;
+        bounds[top++] = da <= db ? db : da;
+        node = da <= db ? a : a + 1;
+        lb = da <= db ? da : db;
+        continue;
+      }
+      m = leaf(index, st, node, m);
     }
-    // The far side first onto the stack, so that q's own is taken first.
-    const e = q[d]! - cuts[2 * node]!, kid = tree[4 * node + 3]!;
-    stack[top] = e <= 0 ? kid + 1 : kid;
-    bounds[top++] = Math.max(lb, e * e);
-    stack[top] = e <= 0 ? kid : kid + 1;
-    bounds[top++] = lb;
+    if (top === 0) break;
+    node = stack[--top]!;
+    lb = bounds[top]!;
   }
   // Nearest capsule first (an insertion sort of the triples: there are few).
   const open = st.open;
@@ -449,17 +702,16 @@ function search(index: Index, st: Search): void {
   }
 }
 
-/** A leaf's pieces not seen yet in this query: measured, and those within reach added to st.open after its first m; returns its new length. */
-function leaf(index: Index, st: Search, node: number, query: number, m: number): number {
-  const { dim, rec, refs, seen, tree, cuts } = index, q = st.q, near = st.near, open = st.open, W = 5 * dim + 4;
-  // The leaf's capsules within reach, nearest first (an insertion sort: there are at most LEAF or so), so
-  // that the first point offered is near the best and the bound is tight for the rest. A capsule's bound is
-  // (distance from q to its chord − its radius)², 0 inside; u is q's projection on the chord.
-  let count = 0;
-  for (let j = tree[4 * node + 3]!, r = cuts[2 * node]!; j < r; j++) {
-    const p = refs[j]!;
-    if (seen[p] === query) continue;
-    seen[p] = query;
+/** A leaf's pieces (made first if they are not yet): measured, and those within reach added to st.open after its first m; returns its new length. */
+function leaf(index: Index, st: Search, node: number, m: number): number {
+  const first = index.kids[2 * node]!, count = index.kids[2 * node + 1]!;
+  for (let slot = first; slot < first + count; slot++) if (!index.filled[slot]) fillSlot(index, index.curve, slot);
+  const { dim, rec } = index, q = st.q, near = st.near, open = st.open, W = width(dim);
+  // The leaf's capsules within reach, nearest first (an insertion sort of at most RUN), so that the first
+  // point offered is near the best and the bound is tight for the rest. A capsule's bound is (distance from
+  // q to its chord − its radius)², 0 inside; u is q's projection on the chord.
+  let listed = 0;
+  for (let p = first; p < first + count; p++) {
     const o = p * W;
     let along = 0, chord2 = 0, d2 = 0;
     for (let k = 0; k < dim; k++) {
@@ -474,7 +726,7 @@ function leaf(index: Index, st: Search, node: number, query: number, m: number):
     }
     const gap = Math.sqrt(d2) - rec[o + 2 * dim]!, lb = gap > 0 ? gap * gap : 0;
     if (lb > st.bound) continue;
-    let i = count;
+    let i = listed;
     for (; i > 0 && near[i - 3]! > lb; i -= 3) {
       near[i] = near[i - 3]!;
       near[i + 1] = near[i - 2]!;
@@ -483,10 +735,10 @@ function leaf(index: Index, st: Search, node: number, query: number, m: number):
     near[i] = lb;
     near[i + 1] = p;
     near[i + 2] = u;
-    count += 3;
+    listed += 3;
   }
   // Each offers its point at u (which may tighten the bound, never below its own), and is to be opened.
-  for (let i = 0; i < count && near[i]! <= st.bound; i += 3) {
+  for (let i = 0; i < listed && near[i]! <= st.bound; i += 3) {
     const p = near[i + 1]!, u = near[i + 2]!;
     candidate(index, st, p, u, false);
     open[m] = near[i]!;
@@ -513,7 +765,7 @@ function offer(st: Search, d2: number, segment: number, t: number): void {
 
 /** The segment's t at τ of a piece (its ends exactly). */
 function tAt(index: Index, p: number, tau: number): number {
-  const o = p * (5 * index.dim + 4) + 2 * index.dim, t0 = index.rec[o + 2]!, t1 = index.rec[o + 3]!;
+  const o = p * width(index.dim) + 2 * index.dim, t0 = index.rec[o + 2]!, t1 = index.rec[o + 3]!;
   return tau <= 0 ? t0 : tau >= 1 ? t1 : t0 + (t1 - t0) * tau;
 }
 
@@ -521,7 +773,7 @@ function tAt(index: Index, p: number, tau: number): number {
 function candidate(index: Index, st: Search, p: number, tau: number, polish: boolean): void {
   const dim = index.dim, q = st.q;
   if (index.cubic) {
-    const rec = index.rec, o = p * (5 * dim + 4), b = o + 2 * dim + 4;
+    const rec = index.rec, o = p * width(dim), b = o + 2 * dim + 4;
     let d2 = 0;
     for (let k = 0; k < dim; k++) {
       const e = rec[o + k]! - q[k]! + tau * (rec[b + k]! + tau * (rec[b + dim + k]! + tau * rec[b + 2 * dim + k]!));
@@ -532,7 +784,7 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
   }
   // Newton's method on F(t) = (C(t) − q)·C′(t), F′ = |C′|² + (C − q)·C″, kept inside the piece and to steps
   // that bring it nearer.
-  const { curve, inv, rec } = index, o = p * (5 * dim + 4) + 2 * dim, segment = rec[o + 1]!, ta = rec[o + 2]!, tb = rec[o + 3]!;
+  const { curve, inv, rec } = index, o = p * width(dim) + 2 * dim, segment = rec[o + 1]!, ta = rec[o + 2]!, tb = rec[o + 3]!;
   const e = (x: number) => curve.point(segment, x).map((v, k) => v * inv - q[k]!);
   const norm2 = (v: number[]) => v.reduce((s, x) => s + x * x, 0);
   let x = tAt(index, p, tau), g = e(x), d2 = norm2(g);
@@ -549,7 +801,7 @@ function candidate(index: Index, st: Search, p: number, tau: number, polish: boo
 
 /** Every interior local minimum of |P(τ) − q|² on a piece, and its ends, offered as candidates. */
 function interior(index: Index, st: Search, p: number): void {
-  const { dim, rec } = index, o = p * (5 * dim + 4), c = o + 2 * dim + 4, q = st.q;
+  const { dim, rec } = index, o = p * width(dim), c = o + 2 * dim + 4, q = st.q;
   let f0 = 0, f1 = 0, f2 = 0, f3 = 0, f4 = 0, f5 = 0;
   for (let k = 0; k < dim; k++) {
     const E = rec[o + k]! - q[k]!, B = rec[c + k]!, C = rec[c + dim + k]!, D = rec[c + 2 * dim + k]!;
