@@ -104,7 +104,7 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
     if (!isArrayLike(first)) typeError(fn, `${name}[0] must be an array of numbers`, first);
     throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
   }
-  // No closure or other allocation but the result (from the slab: callers only read it while they build).
+  // No closure or other allocation but the result (from the slab; a chain keeps it, for withKeyframe).
   const flat = float64s(count * dimension);
   for (let i = 0; i < count; i++) {
     const p = points[i];

@@ -26,11 +26,12 @@ export function bezier(controlPoints: ArrayLike<PointLike>, options?: BezierOpti
     const seg = Math.floor(index / 3);
     return [index % 3 === 0 ? seg - 1 : seg, seg];
   };
-  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected, n);
-  for (let i = 0; i < curve.segmentCount; i++) {
+  const segment = (curve: CubicCurve, pts: Float64Array, i: number) => {
     // b0, b1, b2 start at 3i·dim, one point apart; b3 is the next keyframe (b0 again at the end of a loop).
     const a = 3 * i * dim, b = ((3 * i + 3) % n) * dim;
-    for (let k = 0; k < dim; k++) putBezier(curve, i, k, flat[a + k]!, flat[a + dim + k]!, flat[a + 2 * dim + k]!, flat[b + k]!);
-  }
+    for (let k = 0; k < dim; k++) putBezier(curve, i, k, pts[a + k]!, pts[a + dim + k]!, pts[a + 2 * dim + k]!, pts[b + k]!);
+  };
+  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected, { points: flat, segment }, n);
+  for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }

@@ -24,7 +24,6 @@ import { DEFAULTS } from '../defaults.js';
 import { checkBetween, checkBoolean, checkChoice, checkOptions, flattenPoints } from '../validate.js';
 import type { PointLike } from '../types.js';
 import { CubicCurve, putHermite } from './cubicCurve.js';
-import { float64s } from '../arclength/slab.js';
 
 export interface CatmullRomOptions {
   /** 'duplicate' (default, the lecture's) or 'reflect' (three.js's) for the missing end neighbours. */
@@ -43,49 +42,57 @@ export function catmullRom(points: ArrayLike<PointLike>, options?: CatmullRomOpt
   const alpha = opts.alpha === undefined ? DEFAULTS.alpha : checkBetween(fn, 'options.alpha', opts.alpha, 0, 1);
 
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
-  // Keyframes with one virtual neighbour on each side: ext[j + 1] = p(j) for j = −1 … n.
-  const ext = float64s((n + 3) * dim);
-  ext.set(flat, dim);
-  const after = (n + 1) * dim;
-  for (let k = 0; k < dim; k++) {
-    const first = flat[k]!, second = flat[dim + k]!;
-    const last = flat[(n - 1) * dim + k]!, before = flat[(n - 2) * dim + k]!;
-    if (closed) {
-      ext[k] = last;
-      ext[after + k] = first;
-      ext[after + dim + k] = second;
-    } else if (ends === 'duplicate') {
-      ext[k] = first;
-      ext[after + k] = last;
-    } else {
-      ext[k] = 2 * first - second;
-      ext[after + k] = 2 * last - before;
-    }
-  }
-
   // Keyframe k shapes segments k − 2 … k + 1 (it is a neighbour of two, an end of two).
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 2, index + 1]);
-  for (let i = 0; i < curve.segmentCount; i++) {
-    // Indices into ext of p(i−1), p(i), p(i+1), p(i+2).
-    const j0 = i * dim, j1 = j0 + dim, j2 = j1 + dim, j3 = j2 + dim;
-    let d0 = 1, d1 = 1, d2 = 1;
-    if (alpha !== 0) {
-      d1 = knot(ext, j1, j2, dim, alpha);
-      d0 = knot(ext, j0, j1, dim, alpha);
-      d2 = knot(ext, j2, j3, dim, alpha);
-      if (!(d0 > 0)) d0 = d1;
-      if (!(d2 > 0)) d2 = d1;
-    }
-    // p1 = p2 with alpha > 0: the segment is the point p1 (m1 = m2 = 0, the limit d1 → 0).
-    const still = alpha !== 0 && !(d1 > 0);
-    for (let k = 0; k < dim; k++) {
-      const p0 = ext[j0 + k]!, p1 = ext[j1 + k]!, p2 = ext[j2 + k]!, p3 = ext[j3 + k]!;
-      const m1 = alpha === 0 ? (p2 - p0) / 2 : still ? 0 : d1 * ((p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1);
-      const m2 = alpha === 0 ? (p3 - p1) / 2 : still ? 0 : d1 * ((p2 - p1) / d1 - (p3 - p1) / (d1 + d2) + (p3 - p2) / d2);
-      putHermite(curve, i, k, p1, p2, m1, m2);
-    }
-  }
+  const segment = (curve: CubicCurve, pts: Float64Array, i: number) => catmullRomSegment(curve, pts, n, i, closed, ends, alpha);
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 2, index + 1], { points: flat, segment });
+  for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
+}
+
+/** p(i−1) … p(i+2) of the segment being made (no code of yours runs meanwhile: one for all). */
+let ext = new Float64Array(8);
+
+/**
+ * Segment i of a Catmull-Rom chain through the n keyframes in pts, from p(i−1), p(i), p(i+1), p(i+2): past
+ * an open chain's ends the neighbour is the end keyframe again ('duplicate') or its mirror image 2·p0 − p1
+ * ('reflect'); a closed chain wraps round.
+ */
+function catmullRomSegment(curve: CubicCurve, pts: Float64Array, n: number, i: number, closed: boolean, ends: string, alpha: number): void {
+  const dim = curve.dimension;
+  // Indices into src of p(i−1), p(i), p(i+1), p(i+2): the keyframes themselves inside the chain, else
+  // copies in ext with the neighbours past the ends.
+  let src = pts, j0 = (i - 1) * dim, j1 = j0 + dim, j2 = j1 + dim, j3 = j2 + dim;
+  if (i < 1 || i + 2 >= n) {
+    if (ext.length < 4 * dim) ext = new Float64Array(4 * dim);
+    for (let j = 0; j < 4; j++) {
+      const at = i - 1 + j;
+      for (let k = 0; k < dim; k++) {
+        let v: number;
+        if (closed) v = pts[((at + n) % n) * dim + k]!;
+        else if (at < 0) v = ends === 'duplicate' ? pts[k]! : 2 * pts[k]! - pts[dim + k]!;
+        else if (at >= n) v = ends === 'duplicate' ? pts[(n - 1) * dim + k]! : 2 * pts[(n - 1) * dim + k]! - pts[(n - 2) * dim + k]!;
+        else v = pts[at * dim + k]!;
+        ext[j * dim + k] = v;
+      }
+    }
+    [src, j0, j1, j2, j3] = [ext, 0, dim, 2 * dim, 3 * dim];
+  }
+  let d0 = 1, d1 = 1, d2 = 1;
+  if (alpha !== 0) {
+    d1 = knot(src, j1, j2, dim, alpha);
+    d0 = knot(src, j0, j1, dim, alpha);
+    d2 = knot(src, j2, j3, dim, alpha);
+    if (!(d0 > 0)) d0 = d1;
+    if (!(d2 > 0)) d2 = d1;
+  }
+  // p1 = p2 with alpha > 0: the segment is the point p1 (m1 = m2 = 0, the limit d1 → 0).
+  const still = alpha !== 0 && !(d1 > 0);
+  for (let k = 0; k < dim; k++) {
+    const p0 = src[j0 + k]!, p1 = src[j1 + k]!, p2 = src[j2 + k]!, p3 = src[j3 + k]!;
+    const m1 = alpha === 0 ? (p2 - p0) / 2 : still ? 0 : d1 * ((p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1);
+    const m2 = alpha === 0 ? (p3 - p1) / 2 : still ? 0 : d1 * ((p2 - p1) / d1 - (p3 - p1) / (d1 + d2) + (p3 - p2) / d2);
+    putHermite(curve, i, k, p1, p2, m1, m2);
+  }
 }
 
 /** |p(b) − p(a)|^alpha, the distance scaled by its largest coordinate first so that no square under- or overflows. */

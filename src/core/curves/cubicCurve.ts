@@ -8,20 +8,49 @@
  *   Bézier  (b0, b1, b2, b3):  a = b0, b = 3(b1 − b0), c = 3(b0 − 2b1 + b2), d = −b0 + 3b1 − 3b2 + b3
  * The end points of each segment are kept as given, so C(0) and C(1) are the keyframes to the last bit.
  */
-import type { Curve, MutablePoint } from '../types.js';
-import { checkSegment, outFor, rangeError, typeError } from '../validate.js';
+import type { Curve, MutablePoint, PointLike } from '../types.js';
+import { MAX_COORDINATE, checkBetween, checkFinite, checkList, checkSegment, outFor, rangeError, typeError } from '../validate.js';
+
+/**
+ * What a builder makes a chain from, kept so that withKeyframe can make again only the segments a moved
+ * point shapes: its input points (flat; the chain keeps its own copy) and the function that writes segment
+ * i from them, the same one the builder runs for every segment.
+ */
+export interface Source {
+  readonly points: Float64Array;
+  readonly segment: (curve: CubicCurve, points: Float64Array, i: number) => void;
+}
+
+/**
+ * The numbers of a chain, and of the versions of it that withKeyframe made: one array for all of them,
+ * holding one version's numbers at a time, its owner's. Every other version knows the version it differs
+ * from, one step nearer the owner, and its own numbers where they differ (a few segments): reading it first
+ * swaps those in along the way (Baker's rerooting of persistent arrays, "Shallow binding makes functional
+ * arrays fast", 1991), which costs what the versions between differ by, and nothing for the newest one,
+ * which is what a drag reads.
+ */
+interface Store {
+  owner: CubicCurve;
+}
 
 export class CubicCurve implements Curve {
-  /** segmentCount × 4 × dimension coefficients: [segment][a, b, c, d][coordinate]. */
-  readonly coefficients: Float64Array;
-  /** segmentCount × dimension end points, C(1) of each segment exactly. */
-  readonly ends: Float64Array;
+  readonly #coefficients: Float64Array;
+  readonly #ends: Float64Array;
+  /** The input points the chain was built from, flat (withKeyframe moves one). */
+  readonly #points: Float64Array;
+  readonly #data: Float64Array;
+  #store: Store;
+  /** While another version owns the store: the version this one differs from, where (start, length pairs into #data), and its numbers there. */
+  #next: CubicCurve | null = null;
+  #at: Int32Array | null = null;
+  #was: Float64Array | null = null;
   private scratch: number[] | undefined;
 
   /**
-   * A chain whose coefficients are still all zero, for a builder to fill with put, putHermite or putBezier.
-   * `affected` gives the unclamped range of segments a keyframe shapes; segmentRange clamps or wraps it.
-   * `keyframeCount` is the number of input points (keyframes or control points) the chain was built from.
+   * A chain whose coefficients are still all zero, for a builder to fill with source.segment (which calls
+   * put, putHermite or putBezier). `affected` gives the unclamped range of segments a keyframe shapes;
+   * segmentRange clamps or wraps it. `keyframeCount` is the number of input points (keyframes or control
+   * points) the chain was built from; the chain keeps a copy of them (source.points).
    */
   constructor(
     private readonly name: string,
@@ -29,13 +58,53 @@ export class CubicCurve implements Curve {
     readonly segmentCount: number,
     readonly closed: boolean,
     private readonly affected: (index: number) => [first: number, last: number],
+    private readonly source: Source,
     private readonly keyframeCount: number = closed ? segmentCount : segmentCount + 1,
+    store?: { data: Float64Array; owner: Store },
   ) {
-    // One allocation for both: a typed array of more than 64 bytes costs a backing store of its own.
-    const size = segmentCount * 4 * dimension;
-    const buffer = new ArrayBuffer((size + segmentCount * dimension) * 8);
-    this.coefficients = new Float64Array(buffer, 0, size);
-    this.ends = new Float64Array(buffer, size * 8, segmentCount * dimension);
+    // One allocation for all three: a typed array of more than 64 bytes costs a backing store of its own.
+    const size = segmentCount * 4 * dimension, ends = segmentCount * dimension;
+    this.#data = store ? store.data : new Float64Array(size + ends + keyframeCount * dimension);
+    this.#store = store ? store.owner : { owner: this };
+    this.#coefficients = this.#data.subarray(0, size);
+    this.#ends = this.#data.subarray(size, size + ends);
+    this.#points = this.#data.subarray(size + ends);
+    if (!store) this.#points.set(source.points.subarray(0, keyframeCount * dimension));
+  }
+
+  /** segmentCount × 4 × dimension coefficients: [segment][a, b, c, d][coordinate]. Read it when you use it: the array is shared with the versions withKeyframe makes. */
+  get coefficients(): Float64Array {
+    if (this.#store.owner !== this) this.#own();
+    return this.#coefficients;
+  }
+
+  /** segmentCount × dimension end points, C(1) of each segment exactly (shared as coefficients is). */
+  get ends(): Float64Array {
+    if (this.#store.owner !== this) this.#own();
+    return this.#ends;
+  }
+
+  /** Makes this version the store's owner: each version on the way from the owner swaps its numbers in. */
+  #own(): void {
+    const way: CubicCurve[] = [];
+    for (let v: CubicCurve = this; v.#store.owner !== v; v = v.#next!) way.push(v);
+    const data = this.#data;
+    for (let i = way.length - 1; i >= 0; i--) {
+      const older = way[i]!, newer = older.#next!, at = older.#at!, was = older.#was!;
+      for (let r = 0, w = 0; r < at.length; r += 2) {
+        for (let j = at[r]!; j < at[r]! + at[r + 1]!; j++, w++) {
+          const x = data[j]!;
+          data[j] = was[w]!;
+          was[w] = x;
+        }
+      }
+      // Now newer differs from older, there, by what `was` holds.
+      newer.#next = older;
+      newer.#at = at;
+      newer.#was = was;
+      older.#next = older.#at = older.#was = null;
+      this.#store.owner = older;
+    }
   }
 
   point<O extends MutablePoint = number[]>(segment: number, t: number, out?: O): O {
@@ -61,6 +130,49 @@ export class CubicCurve implements Curve {
     checkSegment(`${this.name}.segmentsAffectedBy`, 'index', index, this.keyframeCount);
     const [first, last] = this.affected(index);
     return segmentRange(first, last, this.segmentCount, this.closed);
+  }
+
+  /**
+   * The same chain with input point `index` (a keyframe, or a Bézier control point) at `point`: a new
+   * curve, equal to the last bit to building it again from all its points, in O(the segments that point
+   * shapes), segmentsAffectedBy(index): it makes those again and shares the rest with this one, which stays
+   * as it was (see Store). For a drag: pass the new curve and that range to updateArcLengthPath. (A chain
+   * from svgPath is a Bézier chain: its index is a control point's.)
+   */
+  withKeyframe(index: number, point: PointLike): CubicCurve {
+    const fn = `${this.name}.withKeyframe`, dim = this.dimension;
+    checkSegment(fn, 'index', index, this.keyframeCount);
+    const list = point as ArrayLike<unknown>;
+    if (!list || typeof list !== 'object' || typeof list.length !== 'number') checkList(fn, 'point', point, `an array of ${dim} numbers`);
+    if (list.length !== dim) throw new RangeError(`${fn}: point has ${list.length} coordinates, expected ${dim} like the curve`);
+    const to = new Array<number>(dim);
+    for (let k = 0; k < dim; k++) {
+      const v = list[k];
+      to[k] = typeof v === 'number' && Math.abs(v) <= MAX_COORDINATE ? v
+        : checkBetween(fn, `point[${k}]`, checkFinite(fn, `point[${k}]`, v), -MAX_COORDINATE, MAX_COORDINATE);
+    }
+    if (this.#store.owner !== this) this.#own();
+    // What this version keeps of its own: the changed segments' coefficients and ends, and the point.
+    const [first, last] = this.segmentsAffectedBy(index), count = this.segmentCount, data = this.#data;
+    const changed = first <= last ? last - first + 1 : count - first + last + 1, size = count * 4 * dim;
+    const at = new Int32Array(4 * changed + 2), was = new Float64Array(changed * 5 * dim + dim);
+    for (let i = 0, w = 0; i <= changed; i++) {
+      const k = (first + i) % count;
+      const ranges = i < changed ? [k * 4 * dim, 4 * dim, size + k * dim, dim] : [size + count * dim + index * dim, dim];
+      for (let r = 0; r < ranges.length; r += 2) {
+        at[(i < changed ? 4 * i : 4 * changed) + r] = ranges[r]!;
+        at[(i < changed ? 4 * i : 4 * changed) + r + 1] = ranges[r + 1]!;
+        for (let j = 0; j < ranges[r + 1]!; j++) was[w++] = data[ranges[r]! + j]!;
+      }
+    }
+    const next = new CubicCurve(this.name, dim, count, this.closed, this.affected, this.source, this.keyframeCount, { data, owner: this.#store });
+    this.#store.owner = next;
+    this.#next = next;
+    this.#at = at;
+    this.#was = was;
+    for (let k = 0; k < dim; k++) next.#points[index * dim + k] = to[k]!;
+    for (let i = 0; i < changed; i++) this.source.segment(next, next.#points, (first + i) % count);
+    return next;
   }
 
   /** Coordinate k of C'(t) = b + 2c·t + 3d·t² on `segment`. */

@@ -25,11 +25,12 @@ export function hermite(points: ArrayLike<PointLike>, tangents: ArrayLike<PointL
     throw new RangeError(`${fn}: tangents[0] has ${tan.dimension} coordinates, expected ${dim} like points[0]`);
   }
   // Keyframe k (and its tangent) shapes the segments on either side of it.
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index]);
   const m = tan.flat;
-  for (let i = 0; i < curve.segmentCount; i++) {
+  const segment = (curve: CubicCurve, pts: Float64Array, i: number) => {
     const a = i * dim, b = ((i + 1) % n) * dim;
-    for (let k = 0; k < dim; k++) putHermite(curve, i, k, flat[a + k]!, flat[b + k]!, m[a + k]!, m[b + k]!);
-  }
+    for (let k = 0; k < dim; k++) putHermite(curve, i, k, pts[a + k]!, pts[b + k]!, m[a + k]!, m[b + k]!);
+  };
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment });
+  for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }

@@ -16,10 +16,11 @@ export function polyline(points: ArrayLike<PointLike>, options?: PolylineOptions
   const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
   // Keyframe k is an end of the segments on either side of it.
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index]);
-  for (let i = 0; i < curve.segmentCount; i++) {
+  const segment = (curve: CubicCurve, pts: Float64Array, i: number) => {
     const a = i * dim, b = ((i + 1) % n) * dim;
-    for (let k = 0; k < dim; k++) put(curve, i, k, flat[a + k]!, flat[b + k]! - flat[a + k]!, 0, 0, flat[b + k]!);
-  }
+    for (let k = 0; k < dim; k++) put(curve, i, k, pts[a + k]!, pts[b + k]! - pts[a + k]!, 0, 0, pts[b + k]!);
+  };
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment });
+  for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }
