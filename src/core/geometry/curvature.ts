@@ -83,14 +83,18 @@ function wedge(a: ArrayLike<number>, b: ArrayLike<number>, dim: number, cube: bo
   return cube ? (root / (aa * Math.sqrt(aa))) * (mb / ma / ma) : root / Math.sqrt(aa * bb);
 }
 
+let scratch1 = new Float64Array(3), scratch2 = new Float64Array(3);
+
 /**
  * κ ≥ 0 of (segment, t): Infinity at a cusp, 0 where the curve stops on a line or is a single point
  * (see the header). Internal; trusts its arguments.
  */
 export function curvature(curve: Curve, segment: number, t: number): number {
-  const dim = curve.dimension;
-  const d1 = curve.derivative(segment, t, new Array<number>(dim));
-  const d2 = higher(2, curve, segment, t, new Array<number>(dim));
+  const dim = curve.dimension, cubic = curve instanceof CubicCurve;
+  // (a cubic chain runs no code of yours: its C′ and C″ go into arrays kept for it, not new ones)
+  if (cubic && scratch1.length < dim) [scratch1, scratch2] = [new Float64Array(dim), new Float64Array(dim)];
+  const d1 = curve.derivative(segment, t, cubic ? scratch1 : new Array<number>(dim));
+  const d2 = higher(2, curve, segment, t, cubic ? scratch2 : new Array<number>(dim));
   const k = wedge(d1, d2, dim, true);
   if (k >= 0) return k;
   if (largest(d2, dim) === 0) return 0;

@@ -72,7 +72,7 @@ export interface CurvatureLimitedPlan extends TimedProfile {
 /** How close the plan's duration is brought to the optimum's lower bound, relative. */
 const GAP = 5e-4;
 /** Rounds of halving, and pieces, after which the (valid, if slower) plan is taken as it is. */
-const ROUNDS = 24;
+const ROUNDS = 64;
 const MAX_PIECES = 1 << 21;
 
 export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedOptions): CurvatureLimitedPlan {
@@ -198,6 +198,32 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     return sh;
   };
   const flat: Line = { c0: 1, slope: 0 };
+  // κ, where a stop of C′ found only to rounding (|C′| within 1e-10 of |C″|: a zero tangent of a Hermite
+  // end, a root of the speed) counts as the stop it is: Infinity at a cusp, 0 where the curve stops on a
+  // line. Its huge finite κ (1e30 at a Hermite end with a zero tangent) would otherwise be a limit of
+  // nearly 0 over a length of one ulp, which no halving can shorten.
+  const dim = curve.dimension, cf = curve.coefficients;
+  const kappa = (seg: number, t: number): number => {
+    let v2 = 0, a2 = 0, cross = 0;
+    const o = seg * 4 * dim;
+    for (let k = 0; k < dim; k++) {
+      const v = cf[o + dim + k]! + t * (2 * cf[o + 2 * dim + k]! + 3 * t * cf[o + 3 * dim + k]!), a = 2 * cf[o + 2 * dim + k]! + 6 * t * cf[o + 3 * dim + k]!;
+      v2 += v * v;
+      a2 += a * a;
+    }
+    if (!(a2 > 0 && v2 <= 1e-20 * a2 && v2 > 0)) return curvature(curve, seg, t);
+    // C″ ∧ C‴ with C‴ = 6d, as curvature() decides at an exact stop.
+    let d2 = 0;
+    for (let k = 0; k < dim; k++) {
+      const a = 2 * cf[o + 2 * dim + k]! + 6 * t * cf[o + 3 * dim + k]!, j = 6 * cf[o + 3 * dim + k]!;
+      d2 += j * j;
+      for (let m = k + 1; m < dim; m++) {
+        const x = a * 6 * cf[o + 3 * dim + m]! - (2 * cf[o + 2 * dim + m]! + 6 * t * cf[o + 3 * dim + m]!) * j;
+        cross += x * x;
+      }
+    }
+    return cross <= 1e-24 * a2 * d2 ? 0 : Infinity;
+  };
 
   /** The limit lines of a piece from its ends and middle (see the file's header). */
   const lines = (p: Piece): void => {
@@ -228,7 +254,7 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
   };
   const make = (seg: number, ta: number, tb: number, sa: number, sb: number, ka: number, kb: number, corner: boolean): Piece => {
     const tm = 0.5 * (ta + tb);
-    const p: Piece = { seg, ta, tb, sa, sb, ka, kb, tm, sm: sOf(seg, tm, sa, sb), km: curvature(curve, seg, tm), pole: false, corner, lower: flat, upper: flat };
+    const p: Piece = { seg, ta, tb, sa, sb, ka, kb, tm, sm: sOf(seg, tm, sa, sb), km: kappa(seg, tm), pole: false, corner, lower: flat, upper: flat };
     lines(p);
     return p;
   };
@@ -255,17 +281,17 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     previous = seg;
     const shape = shapeOf(seg);
     const knots = [0, ...shape.knots, 1];
-    let ta = 0, sa = starts[seg]!, ka = curvature(curve, seg, 0);
+    let ta = 0, sa = starts[seg]!, ka = kappa(seg, 0);
     for (let i = 1; i < knots.length; i++) {
-      const tb = knots[i]!, kb = curvature(curve, seg, tb);
+      const tb = knots[i]!, kb = kappa(seg, tb);
       // Where L² crosses 1 (the lateral limit meets maxSpeed) the piece is cut, so that each part is flat or bent.
       if ((limit2(ka) - 1) * (limit2(kb) - 1) < 0) {
         let lo = ta, hi = tb;
         for (let it = 0; it < 60; it++) {
           const mid = 0.5 * (lo + hi);
-          if ((limit2(curvature(curve, seg, mid)) < 1) === (limit2(ka) < 1)) lo = mid; else hi = mid;
+          if ((limit2(kappa(seg, mid)) < 1) === (limit2(ka) < 1)) lo = mid; else hi = mid;
         }
-        const tc = 0.5 * (lo + hi), kc = curvature(curve, seg, tc), sc = sOf(seg, tc, sa, 1);
+        const tc = 0.5 * (lo + hi), kc = kappa(seg, tc), sc = sOf(seg, tc, sa, 1);
         if (tc > ta && tc < tb) {
           pieces.push(make(seg, ta, tc, sa, sc, ka, kc, corner));
           corner = false;
@@ -352,6 +378,10 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
         threshold = sorted[k]!;
         cut += 0.875 * threshold;
       }
+      // Not those far smaller than the largest, though: where one piece holds most of the excess (next to a
+      // turn so sharp that its bound needs many halvings), halving all the others would double the pieces
+      // each round for nothing.
+      threshold = Math.max(threshold, sorted[M - 1]! / 16);
       for (let j = 0; j < M; j++) if (diff[j]! >= threshold && diff[j]! > 0) split[j] = 1;
     }
     if (!ok) {
@@ -395,7 +425,9 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
   }
   // Rounding may leave the last breakpoint a hair short of 1.
   S[S.length - 1] = 1;
-  const corners = pieces.filter((p) => p.corner).map((p) => p.sa);
+  // (a corner at each end of a segment of no length, a keyframe repeated, is one corner)
+  const corners: number[] = [];
+  for (const p of pieces) if (p.corner && !(corners.length > 0 && p.sa - corners[corners.length - 1]! <= 1e-12)) corners.push(p.sa);
   return { s: Float64Array.from(S), v: Float64Array.from(V), corners };
 }
 

@@ -19,20 +19,23 @@
  */
 import type { CubicCurve } from '../curves/cubicCurve.js';
 
+/** n zeros, as a plain array: a small typed array costs several times as much to make, and these are many. */
+const zeros = (n: number): number[] => new Array<number>(n).fill(0);
+
 /** a·b of two ascending coefficient lists, added into out (long enough). */
-function mulAdd(a: ArrayLike<number>, b: ArrayLike<number>, scale: number, out: Float64Array): void {
+function mulAdd(a: ArrayLike<number>, b: ArrayLike<number>, scale: number, out: number[]): void {
   for (let i = 0; i < a.length; i++) {
     for (let j = 0; j < b.length; j++) out[i + j] = out[i + j]! + scale * a[i]! * b[j]!;
   }
 }
 
-function derivative(p: Float64Array): Float64Array {
-  const d = new Float64Array(Math.max(1, p.length - 1));
+function derivative(p: number[]): number[] {
+  const d = zeros(Math.max(1, p.length - 1));
   for (let i = 1; i < p.length; i++) d[i - 1] = i * p[i]!;
   return d;
 }
 
-function horner(p: Float64Array, t: number): number {
+function horner(p: number[], t: number): number {
   let v = 0;
   for (let i = p.length - 1; i >= 0; i--) v = v * t + p[i]!;
   return v;
@@ -44,11 +47,11 @@ function horner(p: Float64Array, t: number): number {
  * kept inside its bracket by bisection, to the last bits of x (x is measured from the slower end of a part,
  * so a sharp turn next to a near-stop is found to the precision of its small distance from it).
  */
-function signChanges(p: Float64Array, lo: number, hi: number): number[] {
+function signChanges(p: number[], lo: number, hi: number): number[] {
   let n = p.length - 1;
   while (n > 0 && p[n] === 0) n--;
   if (n === 0) return [];
-  const q = n === p.length - 1 ? p : p.subarray(0, n + 1);
+  const q = n === p.length - 1 ? p : p.slice(0, n + 1);
   const dq = derivative(q);
   const edges = [lo, ...(n > 1 ? signChanges(dq, lo, hi) : []), hi];
   const roots: number[] = [];
@@ -74,8 +77,8 @@ function signChanges(p: Float64Array, lo: number, hi: number): number[] {
 }
 
 /** D, N and P of a segment whose C′ = b + 2c·τ + 3d·τ² (coordinate k of b, c, d at k), in powers of τ. */
-function polynomials(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): { D: Float64Array; N: Float64Array; P: Float64Array } {
-  const D = new Float64Array(5), N = new Float64Array(5);
+function polynomials(dim: number, b: number[], c: number[], d: number[]): { D: number[]; N: number[]; P: number[] } {
+  const D = zeros(5), N = zeros(5);
   for (let k = 0; k < dim; k++) {
     const v = [b[k]!, 2 * c[k]!, 3 * d[k]!];
     mulAdd(v, v, 1, D);
@@ -84,7 +87,7 @@ function polynomials(dim: number, b: Float64Array, c: Float64Array, d: Float64Ar
       mulAdd(q, q, 1, N);
     }
   }
-  const P = new Float64Array(8);
+  const P = zeros(8);
   mulAdd(derivative(N), D, 1, P);
   mulAdd(N, derivative(D), -3, P);
   return { D, N, P };
@@ -95,27 +98,27 @@ function polynomials(dim: number, b: Float64Array, c: Float64Array, d: Float64Ar
  * with f = κ² = N/D³, f′ = P/D⁴, f″ = (P′D − 4PD′)/D⁵ and d/ds = D^(−1/2)·d/dt,
  *   d²(f^(−1/2))/ds² = f^(−5/2)·(3D·f′² − 2D·f·f″ + D′·f·f′) / (4D²) = f^(−5/2)·Q / (4D⁹).
  */
-function bendPolynomial(D: Float64Array, N: Float64Array, P: Float64Array): Float64Array {
-  const Q = new Float64Array(15);
+function bendPolynomial(D: number[], N: number[], P: number[]): number[] {
+  const Q = zeros(15);
   mulAdd(P, P, 3, Q);
-  const ND = new Float64Array(9);
+  const ND = zeros(9);
   mulAdd(N, D, 1, ND);
   mulAdd(ND, derivative(P), -2, Q);
-  const NP = new Float64Array(12);
+  const NP = zeros(12);
   mulAdd(N, P, 1, NP);
   mulAdd(NP, derivative(D), 9, Q);
   return Q;
 }
 
 /** A segment's coefficients divided by the largest (b, c, d of C′ per coordinate), or null for a point. */
-function scaled(curve: CubicCurve, segment: number): { b: Float64Array; c: Float64Array; d: Float64Array; m: number } | null {
+function scaled(curve: CubicCurve, segment: number): { b: number[]; c: number[]; d: number[]; m: number } | null {
   const dim = curve.dimension;
   const cf = curve.coefficients;
   const base = segment * 4 * dim;
   let m = 0;
   for (let k = dim; k < 4 * dim; k++) m = Math.max(m, Math.abs(cf[base + k]!));
   if (!(m > 0)) return null;
-  const b = new Float64Array(dim), c = new Float64Array(dim), d = new Float64Array(dim);
+  const b = zeros(dim), c = zeros(dim), d = zeros(dim);
   for (let k = 0; k < dim; k++) {
     b[k] = cf[base + dim + k]! / m;
     c[k] = cf[base + 2 * dim + k]! / m;
@@ -129,8 +132,8 @@ function scaled(curve: CubicCurve, segment: number): { b: Float64Array; c: Float
  * coefficients re-expanded about its slower end t₀: C(t₀ + τ) has C′ = b′ + 2c′τ + 3dτ² with b′ = C′(t₀),
  * c′ = c + 3d·t₀, whose small values near a stop are then leading coefficients, not differences.
  */
-function parts(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): { lo: number; hi: number; t0: number; b: Float64Array; c: Float64Array }[] {
-  const speed2 = new Float64Array(4);
+function parts(dim: number, b: number[], c: number[], d: number[]): { lo: number; hi: number; t0: number; b: number[]; c: number[] }[] {
+  const speed2 = zeros(4);
   for (let k = 0; k < dim; k++) mulAdd([b[k]!, 2 * c[k]!, 3 * d[k]!], [2 * c[k]!, 6 * d[k]!], 1, speed2);
   const cuts = [0, ...signChanges(speed2, 0, 1), 1];
   const speedAt = (t: number) => {
@@ -145,7 +148,7 @@ function parts(dim: number, b: Float64Array, c: Float64Array, d: Float64Array): 
   for (let i = 0; i + 1 < cuts.length; i++) {
     const lo = cuts[i]!, hi = cuts[i + 1]!;
     const t0 = speedAt(lo) <= speedAt(hi) ? lo : hi;
-    const bb = new Float64Array(dim), cc = new Float64Array(dim);
+    const bb = zeros(dim), cc = zeros(dim);
     for (let k = 0; k < dim; k++) {
       bb[k] = b[k]! + t0 * (2 * c[k]! + 3 * t0 * d[k]!);
       cc[k] = c[k]! + 3 * d[k]! * t0;

@@ -255,3 +255,53 @@ describe('curvatureLimited errors', () => {
     expect(plan.duration).toBeCloseTo(2 * 2 * Math.sqrt(back.length / 2), 9);
   });
 });
+
+describe('curvatureLimited on small, sharp and degenerate curves (an attacker pass found plans of 20 s and answers that changed with the table)', () => {
+  /** The plan's duration for each table size: a plan reads the exact lengths, never the table. */
+  const durations = (make: () => CubicCurve, lim: CurvatureLimitedOptions, sizes = [1, 2, 3, 4, 5, 8, 16, 64]) =>
+    sizes.map((n) => curvatureLimited(arcLengthPath(make(), { samplesPerSegment: n }), lim).duration);
+
+  it('a Hermite that stops at both ends (zero tangents): one duration at every table size, near the brute force, the limits met', () => {
+    const make = () => hermite([[1.29, 2.98], [2.16, 0.49], [3.07, 1.03]], [[0, 0], [-0.59, -0.93], [0, 0]]);
+    const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };
+    const all = durations(make, lim);
+    // 5 and 8 samples per segment planned 9.31 s (Watson standing still for 3.5 s) where the others planned 5.81 s.
+    for (const d of all) expect(Math.abs(d - all[0]!) / all[0]!).toBeLessThanOrEqual(1e-6);
+    const sm = sampleCurve(make(), 1e6), best = bruteForceDuration(sm, lim);
+    expect(Math.abs(all[0]! - best) / best).toBeLessThanOrEqual(1e-3);
+    // The reference's κ at the ends is 1.75e30, not Infinity (its C′ there is 1e-16, not 0): a stop, where
+    // the speed must be 0 as at an infinite κ. Its last samples' s differ from the path's by 5e-14, so the
+    // braking into the stop is checked to 1e-5.
+    const stops = { ...sm, kappa: Float64Array.from(sm.kappa, (k) => (k > 1e15 ? Infinity : k)) };
+    const w = worst(curvatureLimited(arcLengthPath(make(), { samplesPerSegment: 5 }), lim), stops, lim);
+    for (const ratio of [w.speed, w.lateral]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    for (const ratio of [w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-5);
+  });
+
+  it('a hairpin 1e-6 wide: near the brute force, speed and acceleration limits met', () => {
+    const make = () => catmullRom([[0, 0], [1, 0], [1, 1e-6], [2, 0]]);
+    const lim = { maxSpeed: 100, maxLateralAcceleration: 0.001, maxAcceleration: 1e6 };
+    const plan = curvatureLimited(arcLengthPath(make()), lim);
+    const sm = sampleCurve(make(), 1e6);
+    const w = worst(plan, sm, lim);
+    // Not v²κ: within 1e-5 of the turn (κ 4.6e8, peaking at 2.4e12) it reaches 1.005 of the limit, measured
+    // against the exact s as well — a known defect of the bounds next to a near-cusp (issue 24, open).
+    for (const ratio of [w.speed, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    expect(w.lateral).toBeLessThanOrEqual(1.01);
+    // The brute force's samples (1e-6 apart) miss the turn's peak (about 1e-8 wide), so it is faster than
+    // the true optimum, by more than the plan's own two bounds differ (2.9e-4): the plan is within 3e-3
+    // above it. (This plan took 18 s; it now takes tens of ms.)
+    const best = bruteForceDuration(sm, lim);
+    expect(plan.duration).toBeGreaterThanOrEqual(best * (1 - 1e-3));
+    expect(plan.duration).toBeLessThanOrEqual(best * (1 + 3e-3));
+  });
+
+  it('a keyframe repeated three times: one duration at every table size, each corner listed once', () => {
+    const make = () => catmullRom([[0, 0], [3, 1], [3, 1], [3, 1], [5, 4], [7, 2]]);
+    const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };
+    const all = durations(make, lim, [2, 4, 16]);
+    for (const d of all) expect(Math.abs(d - all[0]!) / all[0]!).toBeLessThanOrEqual(1e-6);
+    const corners = curvatureLimited(arcLengthPath(make()), lim).corners;
+    for (let i = 1; i < corners.length; i++) expect(corners[i]! - corners[i - 1]!).toBeGreaterThan(1e-9);
+  });
+});
