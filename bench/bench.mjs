@@ -15,6 +15,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { bundle, root } from './bundle.mjs';
 import { runGraphBench } from './graph.mjs';
+import { runLiveBench } from './live.mjs';
 
 const outfile = await bundle('run');
 const outdir = path.dirname(outfile);
@@ -56,4 +57,9 @@ if (!tuned) {
   const section = await runGraphBench(path.join(out, 'BENCHMARKS-graph.json'));
   appendFileSync(path.join(out, 'BENCHMARKS.md'), `\n${section}`);
   process.stdout.write(section);
+  // What an editor asks after a drag (issue 16), beside the same base core.
+  process.stderr.write('[bench] live editing: closestPoint, plans, withKeyframe, drags\n');
+  const live = await runLiveBench(path.join(out, 'BENCHMARKS-live.json'));
+  appendFileSync(path.join(out, 'BENCHMARKS.md'), `\n${live}`);
+  process.stdout.write(live);
 }

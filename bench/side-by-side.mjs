@@ -14,7 +14,8 @@ const baseDir = process.env.BASE_DIST;
 if (!baseDir) { console.error('Set BASE_DIST to the dist/ of the commit to compare with.'); process.exit(2); }
 const load = async (dir) => ({
   core: await import(pathToFileURL(path.join(dir, 'index.js')).href),
-  bytes: (await import(pathToFileURL(path.join(dir, 'arclength', 'path.js')).href)).pathBytes,
+  // (pathBytes came with the compact index; older cores have none)
+  bytes: (await import(pathToFileURL(path.join(dir, 'arclength', 'path.js')).href)).pathBytes ?? (() => NaN),
 });
 const cores = { base: await load(path.resolve(baseDir)), now: await load(here) };
 let seed = 7;

@@ -7,8 +7,8 @@
 //   3. a scratch project in os.tmpdir() that installs the tarball offline and uses it from Node ESM
 //      (`node -e`, printing a point) and from TypeScript (moduleResolution bundler and nodenext,
 //      skipLibCheck false, no DOM or Node types), where a deliberate type error must be reported;
-//   4. sizes: the whole core ≤ 32 kB min+gz; a typical import (catmullRom, arcLengthPath, motion,
-//      parabolicEase) ≤ 12 kB; `parabolicEase`
+//   4. sizes: the whole core ≤ 35 kB min+gz; a typical import (catmullRom, arcLengthPath, motion,
+//      parabolicEase) ≤ 12.5 kB; `parabolicEase`
 //      alone ≤ 1 kB; and each optional function (closestPoint, frames, bounds, spacedPoints, svgPath,
 //      svgPaths) tree-shakes away: its module is not in the typical import's bundle, and importing it as
 //      well is what adds its size (printed per function). The core with every string literal emptied is
@@ -34,11 +34,13 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // fast exact queries (typical import 7.2 → 10.0 kB on its own), and motion by speed and by plan, ping-pong,
 // distanceProfile and curvatureLimited (typical 7.2 → 8.4 kB on its own); together 30.1 / 11.1 kB, and
 // 31.0 / 11.5 kB after the index's wide root and faster builds, of which error messages are about 4 kB of the
-// core; 31.9 / 11.6 kB after graph's fitted difference and Curve.accuracy (issue 23), which leaves the core
-// about 0.1 kB of its budget. These budgets are those figures with a little headroom, so that the check catches growth from here
+// core; 31.9 / 11.6 kB after graph's fitted difference and Curve.accuracy (issue 23); 34.4 / 12.3 kB after
+// issue 16: curve.withKeyframe and the versions it shares (in every chain, so in the typical import: +0.7 kB),
+// closestPoint's bounding-volume hierarchy with its refit and finer index (+2.1 kB alone), the planner's
+// stops. These budgets are those figures with a little headroom, so that the check catches growth from here
 // on; they are not the 16 / 8 kB that issue 11 asked for.
-const BUDGET_CORE = 32000; // the whole core
-const BUDGET_TYPICAL = 12000; // the typical import below
+const BUDGET_CORE = 35000; // the whole core
+const BUDGET_TYPICAL = 12500; // the typical import below
 const BUDGET_EASE = 1000;
 const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
 /** Functions that must cost nothing unless imported, and the module each lives in. */
