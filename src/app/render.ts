@@ -15,7 +15,7 @@ import {
 } from './views/panels.js';
 import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
-import { COLORS } from './views/canvas.js';
+import { COLORS, measured } from './views/canvas.js';
 
 export interface Roots {
   curve: HTMLCanvasElement;
@@ -62,6 +62,9 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     });
     // Strokes, marks and text on the canvases scale with the page's text (presenter mode, large screens).
     const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
+    // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
+    for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot]) measured.set(c, [c.clientWidth, c.clientHeight]);
+    const box = { height: roots.table.scroller.clientHeight, top: roots.table.scroller.scrollTop };
     renderBar(vm);
     renderMessage(vm);
     renderControls(vm);
@@ -76,7 +79,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     renderLookup(vm);
     // The table scrolls to its highlighted rows when they change (not at every frame of playback).
     const moved = vm.table.highlight !== memo.highlight || state.doc !== memo.doc;
-    renderTable(roots.table, vm.table, moved);
+    renderTable(roots.table, vm.table, moved, box);
     memo.highlight = vm.table.highlight;
     memo.doc = state.doc;
     renderKeyframes(roots.keyframes, vm.keyframes);

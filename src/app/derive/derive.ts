@@ -10,6 +10,7 @@ import {
   type ArcLengthPath, type Curve, type CurvatureLimitedPlan, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
 } from 'arcpace';
 import { buildCurve } from '../model/curve.js';
+import { segmentSpeeds } from './segmentSpeeds.js';
 import { evenTimes, type Doc, type Point } from '../model/doc.js';
 
 export interface Geometry {
@@ -28,6 +29,8 @@ export interface Geometry {
   notice: string | null;
   /** How the path was made for this document: from scratch, or by updating the segments that changed. */
   rebuilt: 'full' | 'partial' | 'reused';
+  /** Each segment's least and greatest |C′| (segmentSpeeds.ts), kept through drags like the path. */
+  speeds: { low: Float64Array; high: Float64Array };
 }
 
 export interface Derived extends Geometry {
@@ -95,13 +98,15 @@ function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): 
       for (const [first, last] of ranges) path = updateArcLengthPath(path, built.curve, first, last);
       const pathTable = path.table;
       const table = displayTable(doc, built.curve, pathTable, prev.geometry, ranges);
-      return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'partial' };
+      const speeds = { low: prev.geometry.speeds.low.slice(), high: prev.geometry.speeds.high.slice() };
+      for (const [first, last] of ranges) segmentSpeeds(built.curve, speeds, first, last);
+      return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'partial', speeds };
     }
   }
   const path = arcLengthPath(built.curve, { method: doc.method, samplesPerSegment: doc.samplesPerSegment });
   const pathTable = path.table;
   const table = displayTable(doc, built.curve, pathTable, null, null);
-  return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full' };
+  return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full', speeds: segmentSpeeds(built.curve) };
 }
 
 export interface BuiltProfile {

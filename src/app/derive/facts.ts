@@ -6,6 +6,7 @@
  */
 import type { Derived } from './derive.js';
 import { maxErrorOf } from './lens.js';
+import { rawSpeed } from './segmentSpeeds.js';
 import { controlledSpeed, speedSeries } from './speed.js';
 
 /** Two figures the same to a relative 1e-6: "the same length", "one speed", as a sentence says it. */
@@ -45,19 +46,13 @@ export function segmentWiseFacts(d: Derived): SegmentWiseFacts {
   const lengths = Array.from({ length: N }, (_, k) => (d.segmentStarts[k + 1]! - d.segmentStarts[k]!) * d.path.length);
   const averages = lengths.map((l) => l / perSegment);
   // |C′(t)|·N / duration, sampled 400 times per segment and at each segment's two ends.
-  const speed = (k: number, t: number) => {
-    const v = d.curve.derivative(k, t);
-    let sum = 0;
-    for (const x of v) sum += x * x;
-    return (Math.sqrt(sum) * N) / duration;
-  };
+  const speed = (k: number, t: number) => (rawSpeed(d.curve, k, t) * N) / duration;
+  const { low, high } = d.speeds;
   let min = Infinity, max = 0;
   for (let k = 0; k < N; k++) {
-    for (let j = 0; j <= 400; j++) {
-      const v = speed(k, j / 400);
-      if (v < min) min = v;
-      if (v > max) max = v;
-    }
+    const a = (low[k]! * N) / duration, b = (high[k]! * N) / duration;
+    if (a < min) min = a;
+    if (b > max) max = b;
   }
   const atKeyframes: [number, number][] = [];
   let jump = 0;

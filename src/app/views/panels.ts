@@ -166,6 +166,9 @@ export function renderLens(vm: ViewModel): void {
 }
 
 /** The Keyframes table: editable x and y, so a teacher can type the lecture's numbers. */
+/** What each row of the keyframe table shows, as one string. */
+const keyRows = new WeakMap<Element, string>();
+
 export function renderKeyframes(body: HTMLTableSectionElement, rows: readonly KeyRow[]): void {
   while (body.rows.length > rows.length) body.lastElementChild!.remove();
   while (body.rows.length < rows.length) {
@@ -192,6 +195,12 @@ export function renderKeyframes(body: HTMLTableSectionElement, rows: readonly Ke
   }
   rows.forEach((k, i) => {
     const tr = body.rows[i]!;
+    // An unchanged row is not touched (2,000 rows read and written each frame cost about 7 ms of it).
+    // (a field whose text the user changed, say a value the app refused, is written again)
+    const sign = `${i}|${k.label}|${k.x}|${k.y}|${k.fullX}|${k.fullY}|${k.editable}|${k.removable}|${k.selected}`;
+    const [fx, fy] = [1, 2].map((c) => tr.cells[c]!.firstElementChild as HTMLInputElement);
+    if (keyRows.get(tr) === sign && fx!.value === k.x && fy!.value === k.y) return;
+    keyRows.set(tr, sign);
     tr.dataset.index = String(i);
     tr.classList.toggle('selected', k.selected);
     setText(tr.cells[0]!, k.label);

@@ -14,17 +14,18 @@ export interface TableRoots { scroller: HTMLElement; table: HTMLTableElement; co
 /** What each table body shows now (a DOM cache, keyed by the element): an unchanged window is not rebuilt. */
 const shown = new WeakMap<HTMLElement, { table: object; errors: object | null; key: string; normalized: object | null }>();
 
-export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: boolean): void {
+/** `box`: the scroller's height and scroll position, read before the frame wrote to the page (else read here). */
+export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: boolean, box?: { height: number; top: number }): void {
   const { scroller, table: el, count } = roots;
   const body = el.tBodies[0]!;
   const table = v.table;
   const rows = Math.min(table.rows, v.limit ?? Infinity);
   setText(count, v.countText);
   el.classList.toggle('with-error', !!v.errors);
-  const viewHeight = scroller.clientHeight || 300;
+  const viewHeight = (box ? box.height : scroller.clientHeight) || 300;
   // Where the scroller should be: where it is, or (following the lookup) with the highlighted rows in view.
   // It is set after the rows are in place: before, the browser would clamp it to the old content's height.
-  let scrollTop = scroller.scrollTop;
+  let scrollTop = box ? box.top : scroller.scrollTop;
   if (scrollToHighlight && v.follow && v.highlight >= 0) {
     const top = v.highlight * ROW_HEIGHT, bottom = top + 2 * ROW_HEIGHT;
     const head = 24;
@@ -35,33 +36,50 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   const key = `${first}:${last}:${v.highlight}:${rows}`;
   const before = shown.get(body);
   if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized) {
-    if (scroller.scrollTop !== scrollTop) scroller.scrollTop = scrollTop;
+    if ((box ? box.top : scroller.scrollTop) !== scrollTop) scroller.scrollTop = scrollTop;
     return;
   }
   shown.set(body, { table, errors: v.errors, key, normalized: v.normalized });
-  const frag = document.createDocumentFragment();
-  frag.append(spacer(first * ROW_HEIGHT));
-  const dim = table.dimension;
+  const dim = table.dimension, width = v.errors ? 7 : 6, inView = last - first + 1;
+  // The rows in view are written in place when the window keeps its size and columns (a drag changes the
+  // numbers, not the rows): making 30 rows of 7 cells anew each frame cost 10 ms of it.
+  const reuse = body.rows.length === inView + 2 && (inView === 0 || body.rows[1]!.cells.length === width);
+  if (!reuse) {
+    const frag = document.createDocumentFragment();
+    frag.append(spacer(0));
+    for (let r = first; r <= last; r++) {
+      const tr = document.createElement('tr');
+      for (let i = 0; i < width; i++) {
+        const td = document.createElement('td');
+        if (i === 5) td.className = 'sample';
+        if (i === 6) td.className = 'error';
+        tr.append(td);
+      }
+      frag.append(tr);
+    }
+    frag.append(spacer(0));
+    body.replaceChildren(frag);
+  }
+  setHeight(body.rows[0]!, first * ROW_HEIGHT);
+  setHeight(body.rows[inView + 1]!, Math.max(0, rows - 1 - last) * ROW_HEIGHT);
   for (let r = first; r <= last; r++) {
-    const tr = document.createElement('tr');
-    tr.dataset.row = String(r);
-    if (r === v.highlight || r === v.highlight + 1) tr.className = 'enclosing';
+    const tr = body.rows[r - first + 1]!;
+    const at = String(r);
+    if (tr.dataset.row !== at) tr.dataset.row = at;
+    const cls = r === v.highlight || r === v.highlight + 1 ? 'enclosing' : '';
+    if (tr.className !== cls) tr.className = cls;
     const normalized = v.normalized?.[r] ?? table.normalized[r]!;
-    const cells = [String(r), String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(normalized, 4),
+    const cells = [at, String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(normalized, 4),
       fmtPoint(table.samples.subarray(r * dim, r * dim + 2), 4)];
     if (v.errors) cells.push(sci(v.errors[r]!));
-    cells.forEach((text, i) => {
-      const td = document.createElement('td');
-      td.textContent = text;
-      if (i === 5) td.className = 'sample';
-      if (i === 6) td.className = 'error';
-      tr.append(td);
-    });
-    frag.append(tr);
+    for (let i = 0; i < width; i++) setText(tr.cells[i]!, cells[i]!);
   }
-  frag.append(spacer(Math.max(0, rows - 1 - last) * ROW_HEIGHT));
-  body.replaceChildren(frag);
-  if (scroller.scrollTop !== scrollTop) scroller.scrollTop = scrollTop;
+  if ((box ? box.top : scroller.scrollTop) !== scrollTop) scroller.scrollTop = scrollTop;
+}
+
+function setHeight(tr: HTMLTableRowElement, height: number): void {
+  const td = tr.cells[0]!, h = `${height}px`;
+  if (td.style.height !== h) td.style.height = h;
 }
 
 function spacer(height: number): HTMLTableRowElement {
