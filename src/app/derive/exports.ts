@@ -48,7 +48,8 @@ export function cssExport(d: Derived, steps = 100, width = 800): CssExport {
     frames.push(`  ${n((100 * i) / steps, 3)}% { translate: ${x}px ${y}px; }`);
   }
   const iterations = doc.loop ? 'infinite' : '1';
-  const title = doc.title.replace(/\*\//g, '* /');
+  // Neither a */ (which would end the comment) nor a </ (which would end a <style> the CSS is pasted into).
+  const title = doc.title.replace(/\*\//g, '* /').replace(/<\//g, '< /');
   const css = `/* arcpace: "${title}", the speed-controlled motion as CSS (${path.method} method, ${doc.profile.kind} profile, ${n(d.duration, 3)} s).
    Curve units to pixels: x' = (x - ${n(v.xmin)}) * ${n(scale)}, y' = (${n(v.ymax)} - y) * ${n(scale)}; the stage is ${width} x ${height} px.
    .arcpace-along moves along the curve with offset-path, its easing the profile s(time) as a linear() function;

@@ -263,7 +263,7 @@ export const STEPS: readonly LessonStep[] = [
       const exact = exactPath(d.curve).length;
       return [
         { p: ['Sample y = cos(x) from 0 to 2π and add up the straight distances (chords) between neighbouring samples: arclength(sᵢ) = ‖sᵢ − sᵢ₋₁‖ + arclength(sᵢ₋₁), with arclength(s₀) = 0.'] },
-        { p: [K('samples', String(d.table.rows)), ' samples, ', K('chords', String(n)), ' chords: ', K('sum', fmt(sum, 6)), '. The true length (adaptive quadrature) is ', K('exact', fmt(exact, 6)), ': the chords fall short by ', K('shortfall', fmt(exact - sum, 6)), ' (', K('shortfall-pct', fmt((100 * (exact - sum)) / exact, 3)), ' %), as a chord is never longer than the arc it cuts.'] },
+        { p: [K('samples', String(d.table.rows)), ' samples, ', K('chords', String(n)), ' chords: ', K('sum', fmt(sum, 6)), '. The true length (adaptive quadrature) is ', K('exact', fmt(exact, 6)), ': the chords fall short by ', K('shortfall', fmt(exact - sum, 6)), ' (', K('shortfall-pct', exact > 0 ? fmt((100 * (exact - sum)) / exact, 3) : '0'), ' %), as a chord is never longer than the arc it cuts.'] },
         {
           caption: 'More samples, closer to the true length',
           head: ['chords', 'summed length', 'short by'],

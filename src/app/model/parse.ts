@@ -84,7 +84,8 @@ function validate(input: unknown): { doc: Doc; note: string | null } {
     fail(d.version === undefined ? `${NOT_OURS}: it has no version number.` : `${NOT_OURS} that this app can read: its version is ${describe(d.version)}, and this app reads version 1.`);
   }
   const title = d.title === undefined ? 'Untitled' : d.title;
-  if (typeof title !== 'string' || title.length > LIMITS.title) fail(`The title must be text of at most ${LIMITS.title} characters.`);
+  // (characters as a person counts them: code points, not UTF-16 units, so 120 emoji fit)
+  if (typeof title !== 'string' || characters(title) > LIMITS.title) fail(`The title must be text of at most ${LIMITS.title} characters.`);
   const c = group(d.curve, 'curve');
   const type = oneOf(c.type, 'The curve type', CURVE_TYPES);
   const g = group(c.graph, 'graph settings (curve.graph)');
@@ -153,6 +154,13 @@ function coordView(v: unknown, edge: string): number {
 }
 
 /** Checks an already-parsed value (for example a document built in code). */
+/** Characters of a text, as code points (an emoji is one, not two UTF-16 units). */
+const characters = (text: string): number => {
+  let n = 0;
+  for (const _ of text) n++;
+  return n;
+};
+
 export function validateDocument(input: unknown, options: { repair?: boolean } = {}): Parsed {
   try {
     return { ok: true, ...validate(input) };
@@ -190,8 +198,8 @@ export function repairDocument(input: unknown): { value: unknown; changes: strin
   if (!isObj(input)) return { value: input, changes: [] };
   const changes: string[] = [];
   const d: Record<string, unknown> = { ...input };
-  if (typeof d.title === 'string' && d.title.length > LIMITS.title) {
-    d.title = d.title.slice(0, LIMITS.title);
+  if (typeof d.title === 'string' && characters(d.title) > LIMITS.title) {
+    d.title = [...d.title].slice(0, LIMITS.title).join('');
     changes.push(`Its title was cut to ${LIMITS.title} characters.`);
   }
   // Keyframes and tangents: at most the limit, coordinates within it, one tangent per keyframe.

@@ -100,6 +100,16 @@ describe('step 1: the chords close in on the true length', () => {
     expect(at(4) / at(8)).toBeLessThan(3.5);
     expect(at(2)).toBeCloseTo(at(4), 12);
   });
+
+  it('a curve of no length falls short by 0, 0 %, not NaN (issue 24)', () => {
+    const { blocks } = stepState(1, (doc) => {
+      doc.curve = { ...doc.curve, type: 'polyline' };
+      doc.keyframes = doc.keyframes.map(() => [1, 1]);
+    });
+    expect(Number(value(blocks, 'exact'))).toBe(0);
+    expect(value(blocks, 'shortfall-pct')).toBe('0');
+    expect(text(blocks)).not.toContain('NaN');
+  });
 });
 
 describe('step 3: the Catmull-Rom matrix, with the row\'s numbers', () => {

@@ -11,7 +11,8 @@ import {
   compact, decodeFromUrl, encodeForUrl, expand, parseDocument, serialize, validateDocument,
 } from '../../../src/app/model/parse.js';
 import { PRESETS, PRESET_NAMES, editedPreset, presetOf } from '../../../src/app/model/presets.js';
-import { fileName } from '../../../src/app/derive/exports.js';
+import { cssAnimation, fileName } from '../../../src/app/derive/exports.js';
+import { createDerive } from '../../../src/app/derive/derive.js';
 import { gridLines } from '../../../src/app/derive/frame.js';
 import { URL_DOC_LIMIT } from '../../../src/app/platform/address.js';
 
@@ -96,6 +97,26 @@ describe('the document gate', () => {
   it('never inserts a document\'s text as anything but text: a title is a string of limited length', () => {
     expect(error({ ...lecture(), title: 'x'.repeat(LIMITS.title + 1) })).toMatch(/at most 120 characters/);
     expect(validateDocument({ ...lecture(), title: '<img src=x onerror=alert(1)>' })).toMatchObject({ ok: true });
+  });
+
+  it('counts a title\'s characters as a person does (an emoji is one), and cuts a long one between characters (issue 24)', () => {
+    const emoji = '\u{1F600}';
+    expect(validateDocument({ ...lecture(), title: emoji.repeat(LIMITS.title) })).toMatchObject({ ok: true });
+    expect(error({ ...lecture(), title: emoji.repeat(LIMITS.title + 1) })).toMatch(/at most 120 characters/);
+    const repaired = validateDocument({ ...lecture(), title: 'a' + emoji.repeat(LIMITS.title) }, { repair: true });
+    expect(repaired.ok).toBe(true);
+    const title = repaired.ok ? repaired.doc.title : '';
+    expect([...title].length).toBe(LIMITS.title);
+    // No half of a surrogate pair is left at the cut.
+    expect(title).toBe('a' + emoji.repeat(LIMITS.title - 1));
+  });
+
+  it('keeps a title from ending the CSS export\'s comment or the <style> it is pasted into (issue 24)', () => {
+    const css = cssAnimation(createDerive()({ ...lecture(), title: 'a */ b </style><script>alert(1)</script>' }));
+    const comment = css.slice(0, css.indexOf('*/') + 2);
+    expect(comment).toContain('a * / b < /style>');
+    expect(css).not.toMatch(/<\//);
+    expect(css.indexOf('*/')).toBeGreaterThan(css.indexOf('b < /style>'));
   });
 });
 
