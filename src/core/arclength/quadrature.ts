@@ -15,7 +15,7 @@
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint } from '../types.js';
 import { show } from '../validate.js';
-import { CubicCurve, norm, speedTurningPoints } from '../curves/cubicCurve.js';
+import { CubicCurve, norm, speedTurningPoints, versionOf } from '../curves/cubicCurve.js';
 
 /** |C'(t)| of one segment. */
 export type SpeedFn = (segment: number, t: number) => number;
@@ -170,7 +170,7 @@ abstract class Lengths implements Integrator {
   protected unit = 1;
   protected readonly breaks = new Float64Array(3);
   /** The segment whose turning points `breaks` holds (found only when an integral needs them), and how many. */
-  private breakSeg = -1;
+  protected breakSeg = -1;
   private nb = 0;
   /** Pieces of a segment's rows between turning points: bounds, first panel and its error, and row. */
   private readonly pieces: number[] = [];
@@ -352,6 +352,7 @@ class CubicLengths extends Lengths {
   private src: Float64Array;
   private off = 0;
   private scratch: Float64Array | null = null;
+  private version = -1;
 
   constructor(private readonly curve: CubicCurve, name: string) {
     super(name);
@@ -429,8 +430,16 @@ class CubicLengths extends Lengths {
     return speedTurningPoints(this.curve, segment, this.breaks);
   }
 
-  /** Makes `segment` the selected one: its coefficients as they are, or scaled when they are extreme. */
+  /**
+   * Makes `segment` the selected one: its coefficients as they are, or scaled when they are extreme. Where
+   * the chain's array has changed hands since (withKeyframe's versions share one), nothing kept is trusted.
+   */
   protected select(segment: number): void {
+    const version = versionOf(this.curve);
+    if (version !== this.version) {
+      this.version = version;
+      this.seg = this.breakSeg = -1;
+    }
     if (segment === this.seg) return;
     this.seg = segment;
     const dim = this.dim;

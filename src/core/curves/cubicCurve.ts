@@ -31,7 +31,16 @@ export interface Source {
  */
 interface Store {
   owner: CubicCurve;
+  /** Times the array changed hands: a cache of a chain's numbers (quadrature.ts) is stale when this moved. */
+  swaps: number;
 }
+
+/**
+ * Makes a chain its store's owner (reading its coefficients does) and returns how many times the store has
+ * changed hands: code that keeps a chain's numbers (or the coefficients array itself) between calls checks
+ * it, since an older version's numbers are swapped in when it is read (see Store).
+ */
+export let versionOf: (curve: CubicCurve) => number;
 
 export class CubicCurve implements Curve {
   readonly #coefficients: Float64Array;
@@ -65,7 +74,7 @@ export class CubicCurve implements Curve {
     // One allocation for all three: a typed array of more than 64 bytes costs a backing store of its own.
     const size = segmentCount * 4 * dimension, ends = segmentCount * dimension;
     this.#data = store ? store.data : new Float64Array(size + ends + keyframeCount * dimension);
-    this.#store = store ? store.owner : { owner: this };
+    this.#store = store ? store.owner : { owner: this, swaps: 0 };
     this.#coefficients = this.#data.subarray(0, size);
     this.#ends = this.#data.subarray(size, size + ends);
     this.#points = this.#data.subarray(size + ends);
@@ -104,6 +113,7 @@ export class CubicCurve implements Curve {
       newer.#was = was;
       older.#next = older.#at = older.#was = null;
       this.#store.owner = older;
+      this.#store.swaps++;
     }
   }
 
@@ -167,12 +177,20 @@ export class CubicCurve implements Curve {
     }
     const next = new CubicCurve(this.name, dim, count, this.closed, this.affected, this.source, this.keyframeCount, { data, owner: this.#store });
     this.#store.owner = next;
+    this.#store.swaps++;
     this.#next = next;
     this.#at = at;
     this.#was = was;
     for (let k = 0; k < dim; k++) next.#points[index * dim + k] = to[k]!;
     for (let i = 0; i < changed; i++) this.source.segment(next, next.#points, (first + i) % count);
     return next;
+  }
+
+  static {
+    versionOf = (curve) => {
+      if (curve.#store.owner !== curve) curve.#own();
+      return curve.#store.swaps;
+    };
   }
 
   /** Coordinate k of C'(t) = b + 2c·t + 3d·t² on `segment`. */

@@ -67,6 +67,28 @@ describe('withKeyframe', () => {
     }
   });
 
+  it('leaves the old path answering for the old curve (undo), queried in turn with the new one, every method', () => {
+    const next = mulberry32(0x0bd);
+    for (const method of ['exact', 'spline', 'lerp'] as const) {
+      const keys = Array.from({ length: 30 }, () => [next() * 100, next() * 100]);
+      const c1 = catmullRom(keys), p1 = arcLengthPath(c1, { method });
+      const c2 = c1.withKeyframe(14, [500, -500]);
+      const p2 = updateArcLengthPath(p1, c2, ...c2.segmentsAffectedBy(14));
+      const moved = keys.map((p) => p.slice());
+      moved[14] = [500, -500];
+      const f1 = arcLengthPath(catmullRom(keys), { method }), f2 = arcLengthPath(catmullRom(moved), { method });
+      for (let i = 0; i < 40; i++) {
+        // In turn: each read of one version swaps the other's segments out of the shared array.
+        const s = next(), [path, fresh] = i % 2 ? [p1, f1] : [p2, f2];
+        expect(path.pointAt(s)).toEqual(fresh.pointAt(s));
+        expect(path.sAt(13, s)).toBe(fresh.sAt(13, s));
+        expect(path.curvatureAt(s)).toBe(fresh.curvatureAt(s));
+      }
+      expect(p1.length).toBe(f1.length);
+      expect(p2.length).toBe(f2.length);
+    }
+  });
+
   it('moves a Bézier chain\'s control points, keyframes and handles, open and closed', () => {
     const next = mulberry32(0xbe2);
     for (const closed of [false, true]) {
