@@ -522,3 +522,20 @@ test('in a small window, keyframes panned far off the canvas do not make the pag
   await page.getByRole('button', { name: 'Keyframe p4', exact: true }).focus();
   expect(await width()).toBeLessThanOrEqual(Math.max(0, before));
 });
+
+test('the Sample table shrinking under a scrolled-down view while it plays draws again (no exception frame after frame)', async ({ page }) => {
+  // Found in review: with a lookup set and the playback running, the table does not jump to its highlight, so
+  // its old scroll position can lie below a table made much shorter.
+  await dispatch(page, { type: 'samplesPerSegment', value: 64 });
+  await dispatch(page, { type: 'lookup', value: 0.3 });
+  await dispatch(page, { type: 'play' });
+  const scroller = page.locator('#table-scroll');
+  await scroller.evaluate((el) => { el.scrollTop = el.scrollHeight; });
+  await expect.poll(() => scroller.evaluate((el) => el.scrollTop)).toBeGreaterThan(2000);
+  await dispatch(page, { type: 'samplesPerSegment', value: 1 });
+  // The rows in view once the browser has clamped the scroll position (the console-error check of every
+  // test also holds: no TypeError frame after frame).
+  await expect(page.locator('#sample-table tbody tr[data-row]').first()).toBeVisible();
+  await expect(page.locator('#row-count')).toHaveText(/rows/);
+  await dispatch(page, { type: 'pause' });
+});

@@ -40,7 +40,8 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     return;
   }
   shown.set(body, { table, errors: v.errors, key, normalized: v.normalized });
-  const dim = table.dimension, width = v.errors ? 7 : 6, inView = last - first + 1;
+  // (none in view where the table shrank below the scroller's old position: the browser clamps it after)
+  const dim = table.dimension, width = v.errors ? 7 : 6, inView = Math.max(0, last - first + 1);
   // The rows in view are written in place when the window keeps its size and columns (a drag changes the
   // numbers, not the rows): making 30 rows of 7 cells anew each frame cost 10 ms of it.
   const reuse = body.rows.length === inView + 2 && (inView === 0 || body.rows[1]!.cells.length === width);

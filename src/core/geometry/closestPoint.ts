@@ -336,7 +336,9 @@ function union(boxes: Float64Array, node: number, a: number, dim: number): void 
 /** A slot's piece (scaled), into its record. */
 function fillSlot(index: Index, curve: Curve, slot: number): void {
   const [k, j, m] = placeOf(index, slot), W = width(index.dim);
-  fill(curve, index.cubic ? (curve as CubicCurve) : null, k, j / m, j === m - 1 ? 1 : (j + 1) / m, index.rec, slot * W, index.scratch);
+  // (a stand-in's curve runs your code, which might query again: its own scratch then)
+  const scratch = index.cubic ? index.scratch : new Float64Array(index.scratch.length);
+  fill(curve, index.cubic ? (curve as CubicCurve) : null, k, j / m, j === m - 1 ? 1 : (j + 1) / m, index.rec, slot * W, scratch);
   scaleSlot(index.rec, slot * W, index.dim, index.inv);
   index.filled[slot] = 1;
 }
@@ -528,7 +530,8 @@ function spread(x: number, n: number): number {
  */
 function carryIndex(from: Curve, to: Curve, first: number, last: number): void {
   const index = indexes.get(from);
-  if (!index || from === to || indexes.has(to)) return;
+  // (the same curve again: a second range of one edit, refitted in place)
+  if (!index || (from !== to && indexes.has(to))) return;
   indexes.delete(from);
   const segments = from.segmentCount, cubic = to instanceof CubicCurve ? to : null;
   if (to.dimension !== index.dim || to.segmentCount !== segments || !!cubic !== index.cubic || to.closed !== from.closed) return;
@@ -551,11 +554,15 @@ function carryIndex(from: Curve, to: Curve, first: number, last: number): void {
   if (hulls[widest]! < index.reach) for (let k = 0; k < segments; k++) if (hulls[k]! > hulls[widest]!) widest = k;
   reach = hulls[widest]!;
   if (scaleFor(reach / inv) !== 1 / inv) return;
+  // Every changed piece is marked first: a stand-in's leaf box is made from its pieces, all of them new.
+  for (let i = 0; i < changed; i++) {
+    const k = (first + i) % segments;
+    for (let p = starts[k]!; p < starts[k + 1]!; p++) index.filled[slotOf[p]!] = 0;
+  }
   for (let i = 0; i < changed; i++) {
     const k = (first + i) % segments;
     for (let p = starts[k]!; p < starts[k + 1]!; p++) {
       const slot = slotOf[p]!, leaf = leafOf[slot]!;
-      index.filled[slot] = 0;
       // (a leaf's pieces are one run of the segment: its box once, at its first)
       if (p > starts[k]! && leafOf[slotOf[p - 1]!] === leaf) continue;
       leafBox(index, to, leaf, boxes, leaf * 2 * dim);

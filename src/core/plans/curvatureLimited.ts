@@ -212,17 +212,22 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
       a2 += a * a;
     }
     if (!(a2 > 0 && v2 <= 1e-20 * a2 && v2 > 0)) return curvature(curve, seg, t);
-    // C″ ∧ C‴ with C‴ = 6d, as curvature() decides at an exact stop.
-    let d2 = 0;
+    // C″ ∧ C‴ with C‴ = 6d, as curvature() decides at an exact stop; and C′ ∧ C″, since a C′ across C″ (a
+    // turn in the width of a rounding) is a sharp bend, not a line: 0 only where both vanish.
+    let d2 = 0, turn = 0;
     for (let k = 0; k < dim; k++) {
       const a = 2 * cf[o + 2 * dim + k]! + 6 * t * cf[o + 3 * dim + k]!, j = 6 * cf[o + 3 * dim + k]!;
+      const v = cf[o + dim + k]! + t * (2 * cf[o + 2 * dim + k]! + 3 * t * cf[o + 3 * dim + k]!);
       d2 += j * j;
       for (let m = k + 1; m < dim; m++) {
-        const x = a * 6 * cf[o + 3 * dim + m]! - (2 * cf[o + 2 * dim + m]! + 6 * t * cf[o + 3 * dim + m]!) * j;
+        const am = 2 * cf[o + 2 * dim + m]! + 6 * t * cf[o + 3 * dim + m]!;
+        const x = a * 6 * cf[o + 3 * dim + m]! - am * j;
+        const y = v * am - (cf[o + dim + m]! + t * (2 * cf[o + 2 * dim + m]! + 3 * t * cf[o + 3 * dim + m]!)) * a;
         cross += x * x;
+        turn += y * y;
       }
     }
-    return cross <= 1e-24 * a2 * d2 ? 0 : Infinity;
+    return cross <= 1e-24 * a2 * d2 && turn <= 1e-24 * v2 * a2 ? 0 : Infinity;
   };
 
   /** The limit lines of a piece from its ends and middle (see the file's header). */
@@ -313,7 +318,9 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     const infA = p.ka === Infinity, infB = p.kb === Infinity;
     if (!infA && !infB) { resolved.push(p); return; }
     const outer = infA ? p.kb : p.ka;
-    const h = depth < 200 && !(outer < Infinity && ramp2 * (p.sb - p.sa) * outer <= lat) ? half(p) : null;
+    // (a piece with a stop at both ends lies between two stops, within a stop found to rounding: the ramps
+    // from rest at its ends limit it; halving it would halve both halves, 2^200 pieces)
+    const h = depth < 200 && !(infA && infB) && !(outer < Infinity && ramp2 * (p.sb - p.sa) * outer <= lat) ? half(p) : null;
     if (!h) {
       p.pole = true;
       lines(p);
@@ -414,7 +421,11 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
   const w = best.w;
   const S: number[] = [pieces[0]!.sa], V: number[] = [Math.sqrt(w[0]!)];
   const push = (s: number, w2: number) => {
-    if (s > S[S.length - 1]!) { S.push(s); V.push(Math.sqrt(Math.max(0, w2))); }
+    const v = Math.sqrt(Math.max(0, w2)), last = S.length - 1;
+    // Two stops a rounding apart (the ends of a stop found to rounding: 1e-16 of the length) are one stop:
+    // at speed 0 at both ends, a stretch between them would take forever.
+    if (v === 0 && V[last] === 0 && s - S[last]! <= 1e-12) S[last] = Math.max(S[last]!, s);
+    else if (s > S[last]!) { S.push(s); V.push(v); }
   };
   for (let j = 0; j < pieces.length; j++) {
     const p = pieces[j]!;

@@ -3,7 +3,7 @@
 // curve's first one after enough queries.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { arcLengthPath, bezier, catmullRom, closestPoint, hermite, polyline, updateArcLengthPath, type CubicCurve } from 'arcpace';
+import { arcLengthPath, bezier, catmullRom, closestPoint, hermite, polyline, updateArcLengthPath, type Curve, type CubicCurve } from 'arcpace';
 import { mulberry32, randomKeyframes } from '../../../bench/curves.js';
 
 type Make = (points: number[][]) => CubicCurve;
@@ -95,6 +95,43 @@ describe('closestPoint after updateArcLengthPath', () => {
       path = updateArcLengthPath(path, curve, ...curve.segmentsAffectedBy(2));
       for (const q of [[0.5, 0.5], [x, 0], [-3, 2 * x]]) same(closestPoint(path, q), closestPoint(arcLengthPath(catmullRom(keys)), q), path.length, Math.max(x, 3));
     }
+  });
+
+  it('refits every range when one edit updates the same new curve twice (two keyframes moved: found in review)', () => {
+    const P = Array.from({ length: 40 }, (_, i) => [i, Math.sin(i)]);
+    let path = arcLengthPath(catmullRom(P));
+    closestPoint(path, [0, 0]);
+    const Q = P.map((p) => p.slice());
+    Q[5] = [5, 20];
+    Q[30] = [30, 20];
+    const moved = catmullRom(Q);
+    for (const k of [5, 30]) path = updateArcLengthPath(path, moved, ...moved.segmentsAffectedBy(k));
+    const fresh = arcLengthPath(catmullRom(Q));
+    for (const q of [[30, 19.5], [5, 19.5], [17, 0]]) same(closestPoint(path, q), closestPoint(fresh, q), path.length, 40);
+  });
+
+  it('refits a curve that is not a cubic chain from its new pieces only (a leaf holds four: found in review)', () => {
+    // Quadratic segments through your own Curve: searched through stand-ins, whose boxes come from the pieces.
+    const make = (segs: number[][][]): Curve => ({
+      dimension: 2, segmentCount: segs.length, closed: false,
+      point: (k: number, t: number, out: number[] = [0, 0]) => {
+        const [p, q, r] = segs[k]!;
+        for (let d = 0; d < 2; d++) out[d] = (1 - t) * (1 - t) * p![d]! + 2 * (1 - t) * t * q![d]! + t * t * r![d]!;
+        return out;
+      },
+      derivative: (k: number, t: number, out: number[] = [0, 0]) => {
+        const [p, q, r] = segs[k]!;
+        for (let d = 0; d < 2; d++) out[d] = 2 * (1 - t) * (q![d]! - p![d]!) + 2 * t * (r![d]! - q![d]!);
+        return out;
+      },
+      segmentsAffectedBy: (i: number) => [Math.max(0, i - 1), Math.min(segs.length - 1, i)],
+    }) as Curve;
+    const A = [[[0, 0], [0.5, 0], [1, 0]], [[-3, 0], [-3, 100], [-3, 200]]];
+    const B = [[[0, 0], [0, 50], [0, 100]], [[-3, 0], [-3, 100], [-3, 200]]];
+    const pA = arcLengthPath(make(A));
+    closestPoint(pA, [0, 0]);
+    const pB = updateArcLengthPath(pA, make(B), 0, 0);
+    for (const q of [[-1, 95], [0.5, 50], [-2, 10]]) same(closestPoint(pB, q), closestPoint(arcLengthPath(make(B)), q), pB.length, 200);
   });
 
   it('answers the same before and after a curve\'s finer index replaces its first one', () => {

@@ -305,3 +305,51 @@ describe('curvatureLimited on small, sharp and degenerate curves (an attacker pa
     for (let i = 1; i < corners.length; i++) expect(corners[i]! - corners[i - 1]!).toBeGreaterThan(1e-9);
   });
 });
+
+describe('curvatureLimited on a fuzz of small degenerate curves (issue 24)', () => {
+  it('plans every one: a finite duration (or a named error), the same at 4 and 5 samples per segment, the limits met at samples', { timeout: 120_000 }, () => {
+    // Keyframes and tangents from a few values that make trouble: 0, 1e-10 (a stop found only to rounding),
+    // repeats; the limits from far apart (a hairpin taken at 0.01 units per second, an acceleration of 1e6).
+    const value = fc.constantFrom(0, 1, -1, 1e-10, 2.5, 4);
+    const point = fc.tuple(value, value);
+    const curveOf = fc.oneof(
+      fc.tuple(fc.array(point, { minLength: 2, maxLength: 5 }), fc.array(point, { minLength: 5, maxLength: 5 }))
+        .map(([p, m]) => hermite(p, p.map((_, i) => m[i]!))),
+      fc.tuple(fc.array(point, { minLength: 2, maxLength: 5 }), fc.constantFrom(0, 0.5, 1), fc.boolean())
+        .map(([p, alpha, closed]) => catmullRom(p, { alpha, closed: closed && p.length > 2 })),
+      fc.array(point, { minLength: 4, maxLength: 4 }).map((p) => bezier(p)),
+    );
+    const limits = fc.record({
+      maxSpeed: fc.constantFrom(0.01, 1.2, 100), maxLateralAcceleration: fc.constantFrom(0.001, 0.5, 50), maxAcceleration: fc.constantFrom(0.01, 1, 1e6),
+    });
+    let planned = 0;
+    fc.assert(fc.property(curveOf, limits, (curve, lim) => {
+      const plans = [4, 5].map((n) => {
+        try {
+          return curvatureLimited(arcLengthPath(curve, { samplesPerSegment: n }), lim);
+        } catch (e) {
+          expect(e).toBeInstanceOf(RangeError);
+          return null;
+        }
+      });
+      if (!plans[0] || !plans[1]) return;
+      planned++;
+      for (const p of plans) expect(Number.isFinite(p!.duration) && p!.duration >= 0).toBe(true);
+      expect(Math.abs(plans[0].duration - plans[1].duration)).toBeLessThanOrEqual(1e-6 * plans[0].duration);
+      // Speed and dv/dt at 20,000 distances along the path itself (its own s: the plan is linear in v² over
+      // s between its breakpoints, so no chord of it is steeper than the limit). v²κ is left to the tests
+      // above, whose reference handles stops: here κ next to a stop found to rounding is rounding too.
+      const plan = plans[0], L = plan.path.length, n = 20000;
+      if (!(L > 0)) return;
+      let previous = plan.speedAt(0);
+      for (let i = 1; i <= n; i++) {
+        const v = plan.speedAt((i / n) * L), a = (v * v - previous * previous) / (2 * (L / n));
+        expect(v).toBeLessThanOrEqual(lim.maxSpeed * (1 + 1e-9));
+        expect(a).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
+        expect(-a).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
+        previous = v;
+      }
+    }), { numRuns: 150 });
+    expect(planned).toBeGreaterThan(50);
+  });
+});
