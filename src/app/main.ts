@@ -15,6 +15,7 @@ import { decodeFromUrl } from './model/parse.js';
 import { docParam, reloaded } from './platform/address.js';
 import { fadeMessages, startClock } from './platform/clock.js';
 import { followFullscreen, wasPresenting } from './platform/fullscreen.js';
+import { browserJournal } from './platform/journal.js';
 import { persist, startState } from './platform/persistence.js';
 import { browserStorage, tabId, tabStorage } from './platform/storage.js';
 import { createRenderer, type Roots } from './render.js';
@@ -41,9 +42,12 @@ async function boot(): Promise<void> {
     keyframes: byId<HTMLTableElement>('keyframes').tBodies[0]!,
     table: { scroller: byId('table-scroll'), table: byId<HTMLTableElement>('sample-table'), count: byId('row-count') },
   };
-  const storage = tabStorage(browserStorage(), tabId());
+  const kv = browserStorage(), journal = browserJournal();
+  const storage = tabStorage(kv, tabId());
   const [start, segment, speed, outline] = await Promise.all([
-    startState(storage, docParam(), reloaded()),
+    // Records the browser was killed before it wrote to localStorage come back from the journal first
+    // (while the sprites load: the page is ready no later than it was).
+    journal.restore(kv).then(() => startState(storage, docParam(), reloaded())),
     loadImage('/watson-segment.svg'), loadImage('/watson-speed.svg'), loadImage('/watson-segment-outline.svg'),
   ]);
   const sprites: Sprites = { segment, speed, outline };
@@ -54,7 +58,7 @@ async function boot(): Promise<void> {
 
   fadeMessages(store);
   for (const action of start.messages) store.dispatch(action);
-  persist(store, storage);
+  persist(store, storage, window, journal);
   const clock = startClock(store, () => derive(store.getState().doc).duration);
   followFullscreen(store);
   if (wasPresenting()) store.dispatch({ type: 'presenter', on: true });

@@ -103,3 +103,63 @@ test('a stored record with its view and times out of range opens repaired, says 
   await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
   await expect(message).not.toContainText('repaired');
 });
+
+test('an edit survives the browser being killed straight after it, for a document too big for the address (issue 24)', async ({ baseURL }) => {
+  // Chromium writes localStorage to disk lazily: edits made 0–3 s before a kill were lost 5 times in 5. The
+  // journal (IndexedDB, src/app/platform/journal.ts) has them on disk when its transaction completes.
+  // (Without it, waiting instead for the edit to be in localStorage before the kill, the app reopened the
+  // 5-keyframe example: the 1,500 keyframes and the edit were both lost.)
+  const { chromium } = await import('@playwright/test');
+  const { existsSync, mkdtempSync, rmSync } = await import('node:fs');
+  const { execFileSync } = await import('node:child_process');
+  const os = await import('node:os');
+  const dir = mkdtempSync(`${os.tmpdir()}/arcpace-kill-`);
+  const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
+  const launch = () => chromium.launchPersistentContext(dir, { ...(executablePath ? { executablePath } : {}), args: ['--no-sandbox', '--disable-gpu'] });
+  try {
+    let ctx = await launch();
+    let page = ctx.pages()[0] ?? await ctx.newPage();
+    await page.goto(baseURL!);
+    await page.waitForFunction(() => !!window.__arcpace?.vm());
+    // 1,500 keyframes of a random walk: far more than the 6,000 characters an address may hold.
+    await page.evaluate(() => {
+      const h = window.__arcpace!, s = h.state();
+      let x = 0, y = 0, a = 0, seed = 3;
+      const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+      const keys: [number, number][] = [];
+      for (let i = 0; i < 1500; i++) { a += (rnd() - 0.5) * 1.2; x += 10 * Math.cos(a); y += 10 * Math.sin(a); keys.push([x, y]); }
+      h.dispatch({ type: 'load', doc: { ...s.doc, keyframes: keys, tangents: keys.map(() => [1, 0] as [number, number]), curve: { ...s.doc.curve, type: 'catmullRom' } } });
+    });
+    await page.waitForTimeout(300);
+    const moved = await page.evaluate(() => {
+      const h = window.__arcpace!;
+      h.dispatch({ type: 'moveKeyframe', index: 700, point: [12345, 6789] });
+      return h.state().doc.keyframes[700];
+    });
+    expect(moved).toEqual([12345, 6789]);
+    // Until the journal holds the edit (its transaction has completed), then the browser is killed at once.
+    await expect.poll(() => page.evaluate(() => new Promise<boolean>((resolve) => {
+      const req = indexedDB.open('arcpace');
+      req.onsuccess = () => {
+        try {
+          const all = req.result.transaction('work').objectStore('work').getAll();
+          all.onsuccess = () => { resolve((all.result as string[]).some((t) => t.includes('12345'))); req.result.close(); };
+          all.onerror = () => resolve(false);
+        } catch { resolve(false); }
+      };
+      req.onerror = () => resolve(false);
+    }))).toBe(true);
+    expect(new URL(page.url()).searchParams.get('doc') ?? '').not.toContain('12345');
+    execFileSync('pkill', ['-KILL', '-f', `user-data-dir=${dir}`]);
+    await ctx.close().catch(() => {});
+    ctx = await launch();
+    page = ctx.pages()[0] ?? await ctx.newPage();
+    await page.goto(baseURL!);
+    await page.waitForFunction(() => !!window.__arcpace?.vm());
+    expect(await page.evaluate(() => window.__arcpace!.state().doc.keyframes.length)).toBe(1500);
+    expect(await page.evaluate(() => window.__arcpace!.state().doc.keyframes[700])).toEqual([12345, 6789]);
+    await ctx.close();
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});

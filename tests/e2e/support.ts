@@ -33,7 +33,12 @@ export async function clearStorage(page: Page): Promise<void> {
   await page.goto('/');
   await ready(page);
   await expect.poll(() => page.evaluate(() => new URLSearchParams(location.search).has('doc'))).toBe(true);
-  await page.evaluate(() => { localStorage.clear(); sessionStorage.clear(); });
+  await page.evaluate(() => {
+    localStorage.clear();
+    sessionStorage.clear();
+    // The journal's copies too (src/app/platform/journal.ts): deleted once this page's connection closes.
+    indexedDB.deleteDatabase('arcpace');
+  });
 }
 
 /** Opens the app with no saved work. */

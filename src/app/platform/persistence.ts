@@ -12,6 +12,7 @@ import { initialState, type AppState } from '../model/session.js';
 import type { Store } from '../store.js';
 import type { Action } from '../update/actions.js';
 import { showDocInAddress, URL_DOC_LIMIT } from './address.js';
+import type { Journal } from './journal.js';
 import { capKept, WORK_PREFIX, type TabStorage, type WorkRecord } from './storage.js';
 
 export const defaultDoc = (): Doc => withFittedView(PRESETS.lectureExact.make());
@@ -130,7 +131,13 @@ function readOwn(storage: TabStorage): { own: WorkRecord | null; ownDoc: Doc | n
  * Saves every committed document of the user's own (not a lesson step's, not a drag's moves), updates the
  * address a moment later (browsers limit how often it may change), and watches other tabs' saves.
  */
-export function persist(store: Store, storage: TabStorage, events: Pick<Window, 'addEventListener'> = window): void {
+export function persist(store: Store, storage: TabStorage, events: Pick<Window, 'addEventListener'> = window, journal?: Journal): void {
+  // Each record saved is copied to the journal too (journal.ts), where a killed browser keeps it.
+  const copy = () => {
+    if (!journal) return;
+    const { key, text, live } = storage.journalEntry();
+    if (text !== null) void journal.put(key, text, live);
+  };
   let savedDoc: Doc = store.getState().doc;
   let timer = 0;
   let pending: Doc | null = null;
@@ -144,6 +151,7 @@ export function persist(store: Store, storage: TabStorage, events: Pick<Window, 
     addressDoc = inAddress ? doc : null;
     const r = storage.save(doc, { url: inAddress });
     if (!r.ok) store.dispatch({ type: 'saveFailed', error: r.error });
+    else copy();
   };
   // The address is brought up to date at start too: after a reload straight after an edit it still holds the
   // copy from before the edit.
@@ -155,6 +163,7 @@ export function persist(store: Store, storage: TabStorage, events: Pick<Window, 
     if (state.lesson || state.gesture || state.doc === savedDoc) return;
     savedDoc = state.doc;
     const r = storage.save(state.doc);
+    if (r.ok) copy();
     store.dispatch(r.ok ? { type: 'saved' } : { type: 'saveFailed', error: r.error });
     pending = state.doc;
     window.clearTimeout(timer);

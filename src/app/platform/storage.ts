@@ -100,6 +100,8 @@ export interface TabStorage {
   parse(text: string): Doc | null;
   /** Whether a storage key is another tab's work record. */
   isOtherTab(key: string | null): boolean;
+  /** This tab's record as the journal (journal.ts) keeps it: its key, its text, and every record key there is now. */
+  journalEntry(): { key: string; text: string | null; live: string[] };
   /**
    * Copies this tab's record, unread, to a key of its own (arcpace.unreadable.…), so no save overwrites it,
    * and removes it from this tab's key unless `keep`. Returns the key it went to, or null.
@@ -157,6 +159,11 @@ export function tabStorage(kv: KV, tab: string, now: () => number = Date.now): T
       return p.ok ? p.doc : null;
     },
     isOtherTab: (k) => !!k && k.startsWith(WORK_PREFIX) && k !== key,
+    journalEntry() {
+      let text: string | null = null;
+      try { text = kv.getItem(key); } catch { /* blocked */ }
+      return { key, text, live: recordKeys(kv) };
+    },
     setAside(keep = false) {
       try {
         const text = kv.getItem(key);
