@@ -341,14 +341,15 @@ describe('curvatureLimited on a fuzz of small degenerate curves (issue 24)', () 
       // above, whose reference handles stops: here κ next to a stop found to rounding is rounding too.
       const plan = plans[0], L = plan.path.length, n = 20000;
       if (!(L > 0)) return;
-      let previous = plan.speedAt(0);
+      let previous = plan.speedAt(0), fastest = 0, steepest = 0;
       for (let i = 1; i <= n; i++) {
         const v = plan.speedAt((i / n) * L), a = (v * v - previous * previous) / (2 * (L / n));
-        expect(v).toBeLessThanOrEqual(lim.maxSpeed * (1 + 1e-9));
-        expect(a).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
-        expect(-a).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
+        fastest = Math.max(fastest, v);
+        steepest = Math.max(steepest, Math.abs(a));
         previous = v;
       }
+      expect(fastest).toBeLessThanOrEqual(lim.maxSpeed * (1 + 1e-9));
+      expect(steepest).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
     }), { numRuns: 150 });
     expect(planned).toBeGreaterThan(50);
   });
