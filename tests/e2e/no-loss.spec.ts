@@ -105,13 +105,13 @@ test('a stored record with its view and times out of range opens repaired, says 
 });
 
 test('an edit survives the browser being killed straight after it, for a document too big for the address (issue 24)', async ({ baseURL }) => {
+  test.skip(process.platform !== 'linux', 'finds the browser\'s processes to kill through /proc, which only Linux has');
   // Chromium writes localStorage to disk lazily: edits made 0–3 s before a kill were lost 5 times in 5. The
   // journal (IndexedDB, src/app/platform/journal.ts) has them on disk when its transaction completes.
   // (Without it, waiting instead for the edit to be in localStorage before the kill, the app reopened the
   // 5-keyframe example: the 1,500 keyframes and the edit were both lost.)
   const { chromium } = await import('@playwright/test');
   const { existsSync, mkdtempSync, rmSync } = await import('node:fs');
-  const { execFileSync } = await import('node:child_process');
   const os = await import('node:os');
   const dir = mkdtempSync(`${os.tmpdir()}/arcpace-kill-`);
   const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
@@ -150,7 +150,17 @@ test('an edit survives the browser being killed straight after it, for a documen
       req.onerror = () => resolve(false);
     }))).toBe(true);
     expect(new URL(page.url()).searchParams.get('doc') ?? '').not.toContain('12345');
-    execFileSync('pkill', ['-KILL', '-f', `user-data-dir=${dir}`]);
+    // SIGKILL to every process of that browser (found by its profile directory in /proc: no tool needed).
+    const { readdirSync, readFileSync } = await import('node:fs');
+    let killed = 0;
+    for (const pid of readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
+      let cmd = '';
+      try { cmd = readFileSync(`/proc/${pid}/cmdline`, 'utf8'); } catch { continue; }
+      if (cmd.includes(`--user-data-dir=${dir}`)) {
+        try { process.kill(Number(pid), 'SIGKILL'); killed++; } catch { /* gone already */ }
+      }
+    }
+    expect(killed).toBeGreaterThan(0);
     await ctx.close().catch(() => {});
     ctx = await launch();
     page = ctx.pages()[0] ?? await ctx.newPage();
