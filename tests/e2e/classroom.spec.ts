@@ -238,3 +238,50 @@ test('step 10, beyond the lecture: the tightest bend, its limit and the plan\'s 
   const plan = curvatureLimited(lecturePath, { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 });
   await expect(val('plan-duration')).toHaveText(plan.duration.toFixed(3));
 });
+
+test('under a touch screen\'s coarse pointer every handle, button and checkbox is at least 44 px to hit (issue 18)', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+  const page = await context.newPage();
+  await page.goto('/');
+  await expect.poll(() => page.evaluate(() => window.__arcpace?.vm() != null)).toBe(true);
+  expect(await page.evaluate(() => matchMedia('(pointer: coarse)').matches)).toBe(true);
+  const small = await page.evaluate(() => {
+    const out: string[] = [];
+    const shown = (el: Element) => { const r = el.getBoundingClientRect(); return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden'; };
+    for (const b of document.querySelectorAll<HTMLElement>('button:not(.handle), select, .file-button')) {
+      if (!shown(b)) continue;
+      const r = b.getBoundingClientRect();
+      if (r.width < 44 - 0.5 || r.height < 44 - 0.5) out.push(`${b.getAttribute('aria-label') ?? b.textContent?.trim()} ${r.width.toFixed(0)}×${r.height.toFixed(0)}`);
+    }
+    for (const c of document.querySelectorAll<HTMLInputElement>('input[type="checkbox"]')) {
+      if (!shown(c)) continue;
+      const target = c.closest('label') ?? c, r = target.getBoundingClientRect();
+      if (r.height < 44 - 0.5) out.push(`checkbox ${c.id || c.name} ${r.width.toFixed(0)}×${r.height.toFixed(0)}`);
+    }
+    // A handle takes a touch anywhere within 20 px of its centre (the point a finger lands on).
+    for (const h of document.querySelectorAll<HTMLElement>('.handle')) {
+      if (!shown(h)) continue;
+      const r = h.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;
+      for (const [dx, dy] of [[20, 0], [-20, 0], [0, 20], [0, -20], [14, 14]]) {
+        const at = document.elementFromPoint(x + dx, y + dy);
+        if (at !== h && !h.contains(at) && !(at instanceof HTMLElement && at.classList.contains('handle'))) out.push(`${h.getAttribute('aria-label')} misses (${dx}, ${dy}): ${at?.tagName}#${at?.id}`);
+      }
+    }
+    return out;
+  });
+  expect(small).toEqual([]);
+  await page.screenshot({ path: `${shots}/touch-1280x800.png` });
+  // A touch 14 px off p3 grabs it: the keyframe moves, the view does not pan.
+  const p3 = page.getByRole('button', { name: 'Keyframe p3', exact: true });
+  const box = (await p3.boundingBox())!;
+  const before = await page.evaluate(() => ({ view: window.__arcpace!.state().doc.view, p3: window.__arcpace!.state().doc.keyframes[3] }));
+  const cx = box.x + box.width / 2 + 14, cy = box.y + box.height / 2;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 30, cy + 20, { steps: 4 });
+  await page.mouse.up();
+  const after = await page.evaluate(() => ({ view: window.__arcpace!.state().doc.view, p3: window.__arcpace!.state().doc.keyframes[3] }));
+  expect(after.view).toEqual(before.view);
+  expect(after.p3).not.toEqual(before.p3);
+  await context.close();
+});
