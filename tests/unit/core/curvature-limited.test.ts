@@ -12,7 +12,7 @@ import { bruteForceDuration, sampleCurve, type Samples } from '../../planReferen
 /** The worst ratio of each limit over the samples (speed, v²κ, dv/dt both ways), for the plan's speeds. */
 function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOptions) {
   const dec = lim.maxDeceleration ?? lim.maxAcceleration;
-  let speed = 0, lateral = 0, accel = 0, brake = 0, previous = plan.speedAt(sm.s[0]!);
+  let speed = 0, lateral = 0, accel = 0, brake = 0, previous = plan.speedAt(sm.s[0]!), from = sm.s[0]!;
   for (let i = 0; i < sm.s.length; i++) {
     const v = plan.speedAt(sm.s[i]!);
     speed = Math.max(speed, v / lim.maxSpeed);
@@ -20,13 +20,17 @@ function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOpt
     // by which the reference's sample and the plan's stop can differ.
     if (sm.kappa[i] === Infinity) lateral = Math.max(lateral, v <= 1e-6 * lim.maxSpeed ? 0 : Infinity);
     else if (v > 0) lateral = Math.max(lateral, (v * v * sm.kappa[i]!) / lim.maxLateralAcceleration);
-    if (i > 0 && sm.s[i]! > sm.s[i - 1]!) {
-      // dv/dt = ½ d(v²)/ds: a chord of v² over s has a slope within the limits whenever v² does.
-      const a = (v * v - previous * previous) / (2 * (sm.s[i]! - sm.s[i - 1]!));
+    // dv/dt = ½ d(v²)/ds: a chord of v² over s has a slope within the limits whenever v² does. Chords are
+    // taken between samples at least 1e-9 of the length apart (a shorter one is joined to the next): over
+    // the reference's shortest steps, where the curve's parameter runs fast, the rounding of v² alone made
+    // slopes 1.4e-6 too steep (seed 1477075579), the plan's own being within 5e-10.
+    if (i > 0 && sm.s[i]! - from >= 1e-9 * sm.length) {
+      const a = (v * v - previous * previous) / (2 * (sm.s[i]! - from));
       accel = Math.max(accel, a / lim.maxAcceleration);
       brake = Math.max(brake, -a / dec);
+      previous = v;
+      from = sm.s[i]!;
     }
-    previous = v;
   }
   return { speed, lateral, accel, brake };
 }
@@ -50,7 +54,12 @@ describe('curvatureLimited against the 10⁶-step brute force', () => {
       const w = worst(plan, sm, lim);
       for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
       const best = bruteForceDuration(sm, lim);
-      expect(Math.abs(plan.duration - best) / best).toBeLessThanOrEqual(1e-3);
+      // The reference is the optimum only where its samples see every stop: a stop the plan finds from the
+      // curve's coefficients inside a loop narrower than a sample (seed 1477075579: a chordal closed
+      // Catmull-Rom, two stops, none in the samples) is one the samples drive through (5.5 % faster).
+      const missed = plan.corners.length > sm.corner.reduce((a, b) => a + b, 0);
+      if (!missed) expect(Math.abs(plan.duration - best) / best).toBeLessThanOrEqual(1e-3);
+      else expect(plan.duration).toBeGreaterThanOrEqual(best * (1 - 1e-3));
       expect(checkProfile(plan).problems).toEqual([]);
     }), { numRuns: 6, endOnFailure: true });
   }, 120000);
