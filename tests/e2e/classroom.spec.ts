@@ -262,7 +262,7 @@ test('under a touch screen\'s coarse pointer every handle, button and checkbox i
     for (const h of document.querySelectorAll<HTMLElement>('.handle')) {
       if (!shown(h)) continue;
       const r = h.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;
-      for (const [dx, dy] of [[20, 0], [-20, 0], [0, 20], [0, -20], [14, 14]]) {
+      for (const [dx, dy] of [[20, 0], [-20, 0], [0, 20], [0, -20], [14, 14]] as [number, number][]) {
         const at = document.elementFromPoint(x + dx, y + dy);
         if (at !== h && !h.contains(at) && !(at instanceof HTMLElement && at.classList.contains('handle'))) out.push(`${h.getAttribute('aria-label')} misses (${dx}, ${dy}): ${at?.tagName}#${at?.id}`);
       }
