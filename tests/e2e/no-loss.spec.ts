@@ -105,20 +105,38 @@ test('a stored record with its view and times out of range opens repaired, says 
 });
 
 test('an edit survives the browser being killed straight after it, for a document too big for the address (issue 24)', async ({ baseURL }) => {
-  test.skip(process.platform !== 'linux', 'finds the browser\'s processes to kill through /proc, which only Linux has');
   // Chromium writes localStorage to disk lazily: edits made 0–3 s before a kill were lost 5 times in 5. The
   // journal (IndexedDB, src/app/platform/journal.ts) has them on disk when its transaction completes.
   // (Without it, waiting instead for the edit to be in localStorage before the kill, the app reopened the
   // 5-keyframe example: the 1,500 keyframes and the edit were both lost.)
   const { chromium } = await import('@playwright/test');
   const { existsSync, mkdtempSync, rmSync } = await import('node:fs');
+  const { spawn } = await import('node:child_process');
   const os = await import('node:os');
   const dir = mkdtempSync(`${os.tmpdir()}/arcpace-kill-`);
-  const executablePath = ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
-  const launch = () => chromium.launchPersistentContext(dir, { ...(executablePath ? { executablePath } : {}), args: ['--no-sandbox', '--disable-gpu'] });
+  const executable = process.env.PLAYWRIGHT_CHROMIUM_EXECUTABLE_PATH
+    ?? ['/usr/lib/chromium/chromium', '/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p)) ?? chromium.executablePath();
+  // The browser is started here, not by Playwright, so that its process is ours to kill (on any system);
+  // Playwright drives it through its DevTools endpoint.
+  const running: import('node:child_process').ChildProcess[] = [];
+  const launch = async () => {
+    const proc = spawn(executable, ['--headless=new', '--no-sandbox', '--disable-gpu', '--no-first-run', `--user-data-dir=${dir}`, '--remote-debugging-port=0', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'] });
+    running.push(proc);
+    const endpoint = await new Promise<string>((resolve, reject) => {
+      let text = '';
+      proc.stderr!.on('data', (chunk: Buffer) => {
+        text += chunk.toString();
+        const m = /DevTools listening on (ws:\/\/\S+)/.exec(text);
+        if (m) resolve(m[1]!);
+      });
+      proc.on('exit', () => reject(new Error(`the browser exited: ${text.slice(0, 400)}`)));
+    });
+    const browser = await chromium.connectOverCDP(endpoint);
+    const ctx = browser.contexts()[0]!;
+    return { proc, browser, page: ctx.pages()[0] ?? await ctx.newPage() };
+  };
   try {
-    let ctx = await launch();
-    let page = ctx.pages()[0] ?? await ctx.newPage();
+    let { proc, browser, page } = await launch();
     await page.goto(baseURL!);
     await page.waitForFunction(() => !!window.__arcpace?.vm());
     // 1,500 keyframes of a random walk: far more than the 6,000 characters an address may hold.
@@ -130,7 +148,6 @@ test('an edit survives the browser being killed straight after it, for a documen
       for (let i = 0; i < 1500; i++) { a += (rnd() - 0.5) * 1.2; x += 10 * Math.cos(a); y += 10 * Math.sin(a); keys.push([x, y]); }
       h.dispatch({ type: 'load', doc: { ...s.doc, keyframes: keys, tangents: keys.map(() => [1, 0] as [number, number]), curve: { ...s.doc.curve, type: 'catmullRom' } } });
     });
-    await page.waitForTimeout(300);
     const moved = await page.evaluate(() => {
       const h = window.__arcpace!;
       h.dispatch({ type: 'moveKeyframe', index: 700, point: [12345, 6789] });
@@ -150,26 +167,24 @@ test('an edit survives the browser being killed straight after it, for a documen
       req.onerror = () => resolve(false);
     }))).toBe(true);
     expect(new URL(page.url()).searchParams.get('doc') ?? '').not.toContain('12345');
-    // SIGKILL to every process of that browser (found by its profile directory in /proc: no tool needed).
-    const { readdirSync, readFileSync } = await import('node:fs');
-    let killed = 0;
-    for (const pid of readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
-      let cmd = '';
-      try { cmd = readFileSync(`/proc/${pid}/cmdline`, 'utf8'); } catch { continue; }
-      if (cmd.includes(`--user-data-dir=${dir}`)) {
-        try { process.kill(Number(pid), 'SIGKILL'); killed++; } catch { /* gone already */ }
-      }
-    }
-    expect(killed).toBeGreaterThan(0);
-    await ctx.close().catch(() => {});
-    ctx = await launch();
-    page = ctx.pages()[0] ?? await ctx.newPage();
+    // SIGKILL to the browser: no shutdown, nothing flushed.
+    const gone = new Promise((resolve) => proc.once('exit', resolve));
+    proc.kill('SIGKILL');
+    await gone;
+    await browser.close().catch(() => {});
+    ({ proc, browser, page } = await launch());
     await page.goto(baseURL!);
     await page.waitForFunction(() => !!window.__arcpace?.vm());
     expect(await page.evaluate(() => window.__arcpace!.state().doc.keyframes.length)).toBe(1500);
     expect(await page.evaluate(() => window.__arcpace!.state().doc.keyframes[700])).toEqual([12345, 6789]);
-    await ctx.close();
+    await browser.close();
   } finally {
-    rmSync(dir, { recursive: true, force: true });
+    // Whatever is still running is stopped before its profile is removed.
+    for (const p of running) if (p.exitCode === null && p.signalCode === null) {
+      const gone = new Promise((resolve) => p.once('exit', resolve));
+      p.kill('SIGKILL');
+      await gone;
+    }
+    rmSync(dir, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
   }
 });
