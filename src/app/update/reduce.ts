@@ -7,6 +7,7 @@ import { fitDocView, withFittedView } from '../model/curve.js';
 import { panView, sanitizeView, zoomView, type Doc } from '../model/doc.js';
 import { validateDocument } from '../model/parse.js';
 import type { AppState, Message, Session } from '../model/session.js';
+import { actionError } from './check.js';
 import { EDIT_TYPES, type Action, type Edit, type ViewAction } from './actions.js';
 import { edit } from './edit.js';
 import { commit, dragBegin, dragCancel, dragCommit, dragStart, redo, undo } from './history.js';
@@ -58,6 +59,9 @@ function closeLesson(state: AppState): AppState {
 }
 
 export function reduce(state: AppState, action: Action): AppState {
+  // An action of the wrong shape (from the test door or a console) is refused and said, never half applied.
+  const wrong = actionError(action);
+  if (wrong) return withSession(state, say(state.session, `${wrong} Nothing was changed.`, 'error'));
   // A drag is a gesture: while it lasts, nothing else edits the document (Escape cancels it).
   if (state.gesture && EDIT_TYPES.has(action.type)) return state;
   return withinRules(state, settle(state, apply(state, action)), action);

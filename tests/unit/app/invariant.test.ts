@@ -12,6 +12,7 @@ import { PRESETS, PRESET_NAMES } from '../../../src/app/model/presets.js';
 import { initialState, type AppState } from '../../../src/app/model/session.js';
 import { STEPS } from '../../../src/app/lesson/steps.js';
 import type { Action, Edit, NumberField, ViewAction } from '../../../src/app/update/actions.js';
+import { actionError } from '../../../src/app/update/check.js';
 import { reduce } from '../../../src/app/update/reduce.js';
 
 /** A smooth random walk of `n` keyframes with the keyframe-timing profile (the issue's 2,000-keyframe import). */
@@ -161,6 +162,9 @@ describe('the reducer never makes a document the app would refuse to reopen', ()
         let s = initialState(start);
         steps.forEach((step, i) => {
           const a = typeof step === 'function' ? step(s) : step;
+          // Every well-typed action passes the shape check (an index of 0.5 is a number but not an index: refused).
+          const wrong = actionError(a);
+          if (wrong !== null && !/ is 0\.5, not an integer/.test(wrong)) expect(wrong).toBe(null);
           s = reduce(s, a);
           actions++;
           const label = `action ${i} (${a.type})`;
@@ -206,9 +210,12 @@ describe('the two repros of the defect', () => {
 
 describe('the check itself', () => {
   it('a document outside the rules made by the reducer throws in tests, naming the action and the rule', () => {
-    // Another tab's document is taken as it is (it was read through the rules); one that is not shows the check.
+    // Another tab's document is taken as it is (it was read through the rules, and the action's shape check
+    // refuses one that is not); one put in the state past both shows the check.
     const bad: Doc = { ...withFittedView(PRESETS.lecture.make()), duration: 1e9 };
-    const s = reduce(initialState(withFittedView(PRESETS.lecture.make())), { type: 'otherTabSaved', doc: bad });
+    const start = initialState(withFittedView(PRESETS.lecture.make()));
+    expect(reduce(start, { type: 'otherTabSaved', doc: bad }).session.persistence.otherTab).toBe(null);
+    const s = { ...start, session: { ...start.session, persistence: { ...start.session.persistence, otherTab: bad } } };
     expect(() => reduce(s, { type: 'takeOtherTab' })).toThrow(/takeOtherTab.*The duration must be from 0.5 to 600/);
   });
 });
