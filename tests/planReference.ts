@@ -8,7 +8,7 @@ import type { CubicCurve } from 'arcpace';
 
 export interface Limits { maxSpeed: number; maxLateralAcceleration: number; maxAcceleration: number; maxDeceleration?: number; startSpeed?: number; endSpeed?: number }
 
-export interface Samples { s: Float64Array; kappa: Float64Array; corner: Uint8Array; length: number }
+export interface Samples { s: Float64Array; kappa: Float64Array; corner: Uint8Array; length: number; /** Each sample's segment and t. */ seg: Uint32Array; t: Float64Array }
 
 const GX = [-0.906179845938664, -0.5384693101056831, 0, 0.5384693101056831, 0.906179845938664];
 const GW = [0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891];
@@ -31,9 +31,18 @@ export function sampleCurve(curve: CubicCurve, n: number): Samples {
     for (let i = 0; i < dim; i++) sum += d1[i]! * d1[i]!;
     return Math.sqrt(sum);
   };
-  const arc = (k: number, a: number, b: number) => {
-    let sum = 0;
-    for (let g = 0; g < 5; g++) sum += GW[g]! * speed(k, 0.5 * (a + b) + 0.5 * (b - a) * GX[g]!);
+  // Five-point Gauss on each step, and on its halves where the speed varies by more than 2x across the step:
+  // at a turn narrower than a step (the 1e-6 hairpin's tip, |C′| 1e-6 between speeds of 0.1) one rule put
+  // the samples' s 4e-10 off, where κ changes fivefold in 3e-10.
+  const arc = (k: number, a: number, b: number, depth = 0): number => {
+    let sum = 0, lo = Infinity, hi = 0;
+    for (let g = 0; g < 5; g++) {
+      const v = speed(k, 0.5 * (a + b) + 0.5 * (b - a) * GX[g]!);
+      sum += GW[g]! * v;
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+    }
+    if (depth < 40 && lo < 0.5 * hi) return arc(k, a, 0.5 * (a + b), depth + 1) + arc(k, 0.5 * (a + b), b, depth + 1);
     return 0.5 * (b - a) * sum;
   };
   const lengths: number[] = [];
@@ -43,7 +52,7 @@ export function sampleCurve(curve: CubicCurve, n: number): Samples {
     lengths.push(l);
   }
   const total = lengths.reduce((x, y) => x + y, 0);
-  const s: number[] = [], kappa: number[] = [], corner: number[] = [];
+  const s: number[] = [], kappa: number[] = [], corner: number[] = [], segs: number[] = [], ts: number[] = [];
   let along = 0, last: number[] | null = null;
   for (let k = 0; k < curve.segmentCount; k++) {
     if (!(lengths[k]! > 1e-12 * total)) continue;
@@ -67,6 +76,8 @@ export function sampleCurve(curve: CubicCurve, n: number): Samples {
         continue;
       }
       s.push(along);
+      segs.push(k);
+      ts.push(t);
       kappa.push(kap);
       corner.push(0);
     }
@@ -74,7 +85,7 @@ export function sampleCurve(curve: CubicCurve, n: number): Samples {
     const len = Math.hypot(...d1);
     last = d1.map((v) => (len > 0 ? v / len : 0));
   }
-  return { s: Float64Array.from(s), kappa: Float64Array.from(kappa), corner: Uint8Array.from(corner), length: along };
+  return { s: Float64Array.from(s), kappa: Float64Array.from(kappa), corner: Uint8Array.from(corner), length: along, seg: Uint32Array.from(segs), t: Float64Array.from(ts) };
 }
 
 /** The optimum's duration by the sampled passes. */

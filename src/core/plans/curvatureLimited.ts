@@ -426,6 +426,15 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     // at speed 0 at both ends, a stretch between them would take forever.
     if (v === 0 && V[last] === 0 && s - S[last]! <= 1e-12) S[last] = Math.max(S[last]!, s);
     else if (s > S[last]!) { S.push(s); V.push(v); }
+    // A breakpoint that rounds onto the last one (a ramp of 1e-20 onto a limit line, on a piece 1e-12 long
+    // next to a sharp turn) keeps the smaller speed: the two are one point of the envelope, which is concave
+    // on each piece, so with the larger one the straight run on to the next breakpoint could pass above a
+    // convex limit (by 0.5 % of v²κ at the 1e-6 hairpin's turn, where adjacent tangents do not meet).
+    else {
+      V[last] = Math.min(V[last]!, v);
+      // (and a stop that lands so is one stop with one a rounding before it, as above)
+      if (V[last] === 0 && last > 0 && V[last - 1] === 0 && S[last]! - S[last - 1]! <= 1e-12) { S[last - 1] = S[last]!; S.pop(); V.pop(); }
+    }
   };
   for (let j = 0; j < pieces.length; j++) {
     const p = pieces[j]!;

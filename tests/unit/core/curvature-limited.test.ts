@@ -4,17 +4,23 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  arcLengthPath, bezier, catmullRom, checkProfile, curvatureLimited, graph, hermite, motion, polyline,
+  type ArcLengthPath, arcLengthPath, bezier, catmullRom, checkProfile, curvatureLimited, graph, hermite, motion, polyline,
   type CubicCurve, type CurvatureLimitedOptions, type CurvatureLimitedPlan,
 } from 'arcpace';
 import { bruteForceDuration, sampleCurve, type Samples } from '../../planReference.js';
 
-/** The worst ratio of each limit over the samples (speed, v²κ, dv/dt both ways), for the plan's speeds. */
-function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOptions) {
+/**
+ * The worst ratio of each limit over the samples (speed, v²κ, dv/dt both ways), for the plan's speeds. With
+ * `exact`, each sample's s is the path's own s of the sample's t (where a user's object is when the plan
+ * puts it there) instead of the reference's sum, which is off by up to 6e-14 of the length: next to a
+ * turn 1e-8 wide, where κ changes by a factor of five in 3e-10, that alone reads as 1.6 % of v²κ.
+ */
+function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOptions, exact?: ArcLengthPath) {
   const dec = lim.maxDeceleration ?? lim.maxAcceleration;
-  let speed = 0, lateral = 0, accel = 0, brake = 0, previous = plan.speedAt(sm.s[0]!), from = sm.s[0]!;
+  const sOf = exact ? (i: number) => exact.sAt(sm.seg[i]!, sm.t[i]!) * exact.length : (i: number) => sm.s[i]!;
+  let speed = 0, lateral = 0, accel = 0, brake = 0, previous = plan.speedAt(sOf(0)), from = sOf(0);
   for (let i = 0; i < sm.s.length; i++) {
-    const v = plan.speedAt(sm.s[i]!);
+    const v = plan.speedAt(sOf(i));
     speed = Math.max(speed, v / lim.maxSpeed);
     // Where κ is infinite (a stop or cusp) the speed must be 0, to within the ramp from rest over the 1e-14
     // by which the reference's sample and the plan's stop can differ.
@@ -24,12 +30,12 @@ function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOpt
     // taken between samples at least 1e-9 of the length apart (a shorter one is joined to the next): over
     // the reference's shortest steps, where the curve's parameter runs fast, the rounding of v² alone made
     // slopes 1.4e-6 too steep (seed 1477075579), the plan's own being within 5e-10.
-    if (i > 0 && sm.s[i]! - from >= 1e-9 * sm.length) {
-      const a = (v * v - previous * previous) / (2 * (sm.s[i]! - from));
+    if (i > 0 && sOf(i) - from >= 1e-9 * sm.length) {
+      const a = (v * v - previous * previous) / (2 * (sOf(i) - from));
       accel = Math.max(accel, a / lim.maxAcceleration);
       brake = Math.max(brake, -a / dec);
       previous = v;
-      from = sm.s[i]!;
+      from = sOf(i);
     }
   }
   return { speed, lateral, accel, brake };
@@ -287,22 +293,74 @@ describe('curvatureLimited on small, sharp and degenerate curves (an attacker pa
     for (const ratio of [w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-5);
   });
 
-  it('a hairpin 1e-6 wide: near the brute force, speed and acceleration limits met', () => {
+  it('a hairpin 1e-6 wide: near the brute force, every limit met, at the turn too', () => {
     const make = () => catmullRom([[0, 0], [1, 0], [1, 1e-6], [2, 0]]);
     const lim = { maxSpeed: 100, maxLateralAcceleration: 0.001, maxAcceleration: 1e6 };
-    const plan = curvatureLimited(arcLengthPath(make()), lim);
+    const path = arcLengthPath(make());
+    const plan = curvatureLimited(path, lim);
     const sm = sampleCurve(make(), 1e6);
-    const w = worst(plan, sm, lim);
-    // Not v²κ: within 1e-5 of the turn (κ 4.6e8, peaking at 2.4e12) it reaches 1.005 of the limit, measured
-    // against the exact s as well — a known defect of the bounds next to a near-cusp (issue 24, open).
-    for (const ratio of [w.speed, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
-    expect(w.lateral).toBeLessThanOrEqual(1.01);
+    const w = worst(plan, sm, lim, path);
+    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    // The turn itself (κ from 4.6e8 to 2.4e12 within 1e-5 of it), 2·10⁵ steps of 1e-9 in t, κ computed
+    // here from the coefficients: v²κ reached 1.005 of the limit at κ 3.4e9, where two breakpoints of the
+    // plan fell on one double and the larger speed was kept. At the peak one ulp of s (1.1e-16 of the
+    // length) moves κ by up to 7e-4 of itself, so no plan in doubles can say where within an ulp it is: the
+    // speed at s(t) is held to the smallest κ within 2 ulps of s either side.
+    const c = make().coefficients, o = 8;
+    const kappa = (t: number) => {
+      const x1 = c[o + 2]! + t * (2 * c[o + 4]! + 3 * t * c[o + 6]!), y1 = c[o + 3]! + t * (2 * c[o + 5]! + 3 * t * c[o + 7]!);
+      const x2 = 2 * c[o + 4]! + 6 * t * c[o + 6]!, y2 = 2 * c[o + 5]! + 6 * t * c[o + 7]!;
+      return { k: Math.abs(x1 * y2 - y1 * x2) / (x1 * x1 + y1 * y1) ** 1.5, speed: Math.hypot(x1, y1) };
+    };
+    let turn = 0, strict = 0;
+    for (let i = 0; i <= 200_000; i++) {
+      const t = 0.7886 + i * 1e-9, { k, speed } = kappa(t);
+      const v = plan.speedAt(path.sAt(1, t) * path.length);
+      const dt = (2 * Number.EPSILON * 0.6) / (speed / path.length);
+      const least = Math.min(k, kappa(t - dt).k, kappa(t + dt).k);
+      strict = Math.max(strict, (v * v * k) / lim.maxLateralAcceleration);
+      turn = Math.max(turn, (v * v * least) / lim.maxLateralAcceleration);
+    }
+    expect(turn).toBeGreaterThan(0.5);
+    expect(turn).toBeLessThanOrEqual(1 + 1e-6);
+    expect(strict).toBeLessThanOrEqual(1 + 1e-3);
     // The brute force's samples (1e-6 apart) miss the turn's peak (about 1e-8 wide), so it is faster than
     // the true optimum, by more than the plan's own two bounds differ (2.9e-4): the plan is within 3e-3
     // above it. (This plan took 18 s; it now takes tens of ms.)
     const best = bruteForceDuration(sm, lim);
     expect(plan.duration).toBeGreaterThanOrEqual(best * (1 - 1e-3));
     expect(plan.duration).toBeLessThanOrEqual(best * (1 + 3e-3));
+  });
+
+  it('a hairpin 1e-3 wide and 1e6 long (near-stops at both of its keyframes): every limit met against the exact s', () => {
+    // The attacker pass measured v²κ at 1.19 of the limit here. At the stop at 2e6 one ulp of s is 4.7e-10,
+    // more than the near-stop's whole width (5e-14), so κ read back through s (path.curvatureAt) is the
+    // stop's 2e13 one ulp after it; through t, as here, it is where the curve is.
+    const make = () => catmullRom([[0, 0], [1e6, 0], [0, 1e-3], [1e6, 1e-3]]);
+    const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };
+    const path = arcLengthPath(make());
+    const plan = curvatureLimited(path, lim);
+    const sm = sampleCurve(make(), 1e6);
+    const w = worst(plan, sm, lim, path);
+    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    expect(plan.corners).toEqual([2e6]);
+    expect(Number.isFinite(plan.duration)).toBe(true);
+    const best = bruteForceDuration(sm, lim);
+    expect(Math.abs(plan.duration - best) / best).toBeLessThanOrEqual(1e-3);
+  });
+
+  it('1-D Hermites at 1e-140 scale: a finite duration every time (the attacker pass saw an infinite one)', () => {
+    // Keyframes and tangents from values at 1e-140 with zeros, unit values and 1e-300 among them: the lengths
+    // run from 0 to 1, so a duration of 1e-70 s sits beside one of seconds.
+    const P = [0, 1e-140, 2e-140, -1e-140, 3e-140, 1], M = [0, 1e-140, -1e-140, 1e-150, -2e-140, 1e-300, 1];
+    const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };
+    fc.assert(fc.property(fc.array(fc.tuple(fc.constantFrom(...P), fc.constantFrom(...M)), { minLength: 2, maxLength: 4 }), (keys) => {
+      const path = arcLengthPath(hermite(keys.map(([p]) => [p]), keys.map(([, m]) => [m])));
+      const plan = curvatureLimited(path, lim);
+      expect(Number.isFinite(plan.duration)).toBe(true);
+      // Never faster than the top speed, nor than accelerating all the way to the middle and braking after.
+      expect(plan.duration).toBeGreaterThanOrEqual(Math.max(path.length / lim.maxSpeed, 2 * Math.sqrt(path.length / lim.maxAcceleration)) * (1 - 1e-9));
+    }), { numRuns: 2000 });
   });
 
   it('a keyframe repeated three times: one duration at every table size, each corner listed once', () => {
