@@ -188,3 +188,24 @@ test('an edit survives the browser being killed straight after it, for a documen
     rmSync(dir, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
   }
 });
+
+test('ill-typed actions through the test door are refused and said; the work is as it was, and survives a reload', async ({ page }) => {
+  await page.getByLabel('p1 y').fill('0.5');
+  await page.getByLabel('p1 y').press('Enter');
+  await saved(page);
+  const before = JSON.stringify((await appState(page)).doc);
+  const bad: unknown[] = [
+    { type: 'moveKeyframe', index: 1, point: 'abc' }, { type: 'keyframeField', index: 1, axis: 1, text: 7 },
+    { type: 'profile', profile: null }, { type: 'load', doc: { keyframes: [] } }, { type: 'curveType', value: 'spiral' },
+    { type: 'dragMove', edit: { type: 'moveKeyframe', index: 1, point: [1, '2'] } }, { type: 'teleport' }, null,
+  ];
+  for (const a of bad) {
+    await page.evaluate((x) => window.__arcpace!.dispatch(x as never), a);
+    await expect(page.locator('#message')).toContainText('Nothing was changed.');
+  }
+  await expect(page.locator('#message')).toContainText('An action must be an object with a type, not null.');
+  expect(JSON.stringify((await appState(page)).doc)).toBe(before);
+  await page.reload();
+  await ready(page);
+  await expect(page.getByLabel('p1 y')).toHaveValue('0.5');
+});
