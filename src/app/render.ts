@@ -74,7 +74,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     drawProfile(roots.profile, vm.profile.plot, vm.profile.frame, vm.profile.playhead, ui);
     renderHandles(roots.profileHandles, vm.profile.handles, false);
     drawVelocity(roots.velocity, vm.profile.plot, vm.profile.playhead, ui);
-    drawSpeedPlot(roots.speedPlot, vm.speedPlot.series, vm.speedPlot.playhead, ui);
+    drawSpeedPlot(roots.speedPlot, vm.speedPlot.series, vm.speedPlot.playhead, ui, vm.speedPlot.show, vm.speedPlot.seconds);
     renderProfileText(vm);
     renderLookup(vm);
     // The table scrolls to its highlighted rows when they change (not at every frame of playback).

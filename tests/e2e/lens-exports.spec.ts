@@ -37,6 +37,12 @@ test('the lens: error column, colour legend, ripple, and samples needed that mee
     for (const eps of ['0.001', '0.000001']) {
       await setEps(page, eps);
       await expect(page.locator('#lens-needed')).toHaveAttribute('data-for', `${method} ${Number(eps)}`);
+      // The exact method's positions do not come from the rows: where 1 is enough, the lens says any count is.
+      if (method === 'exact' && (await text(page, 'lens-needed')).startsWith('any')) {
+        await expect(page.locator('#lens-needed')).toHaveText('any (the exact method does not use the rows)');
+        expect(await value(page, 'lens-max')).toBeLessThanOrEqual(Number(eps));
+        continue;
+      }
       await expect(page.locator('#lens-needed')).toHaveText(/^\d+$/);
       const n = Number(await text(page, 'lens-needed'));
       const apply = page.getByRole('button', { name: 'Use that many samples' });

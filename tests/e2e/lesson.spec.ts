@@ -173,8 +173,8 @@ test('step 7: both Watsons; the speed-controlled one keeps length / duration', a
   await expect(page.getByLabel('Segment-wise Watson')).toBeVisible();
   await expect(page.getByLabel('Speed-controlled Watson')).toBeVisible();
   // The lecture's own setting is one click away, and the step says why its Watson wobbles.
-  await page.getByRole('button', { name: 'Method 2 (the lecture\'s)' }).click();
-  await expect(page.getByRole('button', { name: 'Method 2 (the lecture\'s)' })).toHaveAttribute('aria-pressed', 'true');
+  await page.getByRole('button', { name: 'Method 2', exact: true }).click();
+  await expect(page.getByRole('button', { name: 'Method 2', exact: true })).toHaveAttribute('aria-pressed', 'true');
   await expect.poll(async () => Number(await val(page, 'controlled-ripple-pct').textContent())).toBeGreaterThan(10);
   await expect(page.locator('#lesson-text')).toContainText('Watson wobbles');
   await page.getByRole('button', { name: 'Exact method' }).click();

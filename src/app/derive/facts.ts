@@ -144,3 +144,15 @@ export function chordFacts(d: Derived): { error: number; offCurve: boolean } {
   const error = maxErrorOf(d.path);
   return { error, offCurve: error > 1e-9 * d.path.length };
 }
+
+/**
+ * The lowest speed limit along the curve, one number wherever it is shown (the limit legend, step 10): 0 at a
+ * corner or cusp, where the plan stops; else min(v_max, √(a_lat / κ)) at the tightest bend.
+ */
+export function lowestLimit(d: Derived): number | null {
+  const plan = d.plan;
+  if (!plan) return null;
+  if (plan.corners.length > 0) return 0;
+  const k = tightestBend(d).kappa;
+  return k > 0 ? Math.min(plan.limits.maxSpeed, Math.sqrt(plan.limits.maxLateralAcceleration / k)) : plan.limits.maxSpeed;
+}

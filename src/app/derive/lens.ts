@@ -7,6 +7,7 @@
 import { arcLengthPath, type ArcLengthPath, type Curve } from 'arcpace';
 import type { Derived } from './derive.js';
 import { exactPath } from './reference.js';
+import { positionRate, RIPPLE_STEPS } from './speed.js';
 
 /** How many s values the error is measured at: s = i / (COUNT − 1). */
 export const LENS_SAMPLES = 2000;
@@ -27,7 +28,7 @@ export interface Lens {
   relative: number;
   /** Error of the chosen method at each displayed table row's normalized s. */
   rowErrors: Float64Array;
-  /** (max − min) / mean of the distance travelled per frame under the uniform profile, over `frames` frames. */
+  /** (max − min) / mean of the true speed under the uniform profile, at `frames` equal steps of time (the speed plot's own). */
   ripple: number;
   frames: number;
   /** Colours of the curve pieces between consecutive exact points. */
@@ -113,28 +114,17 @@ export function lens(d: Derived): Lens {
     exact.pointAt(s, q);
     rowErrors[r] = Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!);
   }
-  // Speed ripple: the speed-controlled Watson under the uniform profile, by the distance it truly travels
-  // each frame along the path it follows. Methods 2 and exact move along the curve, so that is arc length
-  // (the exact sAt of where the method puts Watson; a straight line between frames would cut every bend and
-  // report a ripple that is not there).
-  // 60 frames a second, at least 240 and at most 3600 (a 600-second playback would be 36 000 lookups).
-  const frames = Math.min(3600, Math.max(240, Math.round(d.duration * 60)));
-  // Method 1's distance along its chords at s is s × the chords' total, by construction: it keeps an even
-  // speed (off the curve, which its position error shows).
-  const along = d.path.method === 'lerp'
-    ? (s: number): number => s * d.path.length
-    : (s: number): number => {
-      const at = d.path.paramAt(s);
-      return exact.sAt(at.segment, at.t) * exact.length;
-    };
+  // Speed ripple: the speed-controlled Watson's true speed under the uniform profile, by the one definition the
+  // speed plot's caption uses too (speedSeries, controlledFacts): |dP/ds| where the method puts him (speed.ts),
+  // at the same RIPPLE_STEPS + 1 equal steps of time. Under the uniform profile s is the time's fraction, so
+  // the duration only scales it. (Distances per frame averaged the peaks away: 60.7 % against the caption's
+  // 63.2 %, and the exact method's constant speed read as a rounding, "6.36e-15 of itself".)
   let lo = Infinity, hi = 0, total = 0;
-  let before = along(0);
-  for (let i = 1; i <= frames; i++) {
-    const now = along(i / frames);
-    const v = now - before;
-    before = now;
+  for (let i = 0; i <= RIPPLE_STEPS; i++) {
+    const v = positionRate(d, Math.min(i / RIPPLE_STEPS, 1 - 1e-9));
     lo = Math.min(lo, v); hi = Math.max(hi, v); total += v;
   }
+  const frames = RIPPLE_STEPS + 1;
   const mean = total / frames;
   const ripple = mean > 0 ? (hi - lo) / mean : 0;
   const scale = maxError > 0 ? maxError : 1;

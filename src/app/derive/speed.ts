@@ -83,8 +83,11 @@ export interface SpeedSeries {
 
 const series = new WeakMap<Derived['controlled'], SpeedSeries>();
 
+/** Steps of time of the speed plot, its caption's figures and the lens's ripple (one definition for all three). */
+export const RIPPLE_STEPS = 480;
+
 /** Both true speeds at `count` + 1 equal times over the duration, for the Speed over time plot. */
-export function speedSeries(d: Derived, count = 480): SpeedSeries {
+export function speedSeries(d: Derived, count = RIPPLE_STEPS): SpeedSeries {
   const known = series.get(d.controlled);
   if (known && known.controlled.length === count + 1) return known;
   const plan = d.plan;

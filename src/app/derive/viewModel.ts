@@ -2,7 +2,7 @@
  * Every number and sentence a view shows, computed from the state, the derived data and the elements'
  * sizes. The views only put these on the page.
  */
-import { locate, paramAt, pointAtLerp, type SampleTable } from 'arcpace';
+import { closestPoint, locate, paramAt, pointAtLerp, type SampleTable } from 'arcpace';
 import { keyLetter, maxSamplesPerSegment, timedByCurve, type Doc } from '../model/doc.js';
 import { editedPreset, presetOf } from '../model/presets.js';
 import type { AppState, Message } from '../model/session.js';
@@ -11,9 +11,25 @@ import type { Derived } from './derive.js';
 import { count, fmt, fmtPoint, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
-import { alike, chordFacts, controlledFacts, segmentWiseFacts } from './facts.js';
+import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
+import { exactPath } from './reference.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
+
+/** The legend of the lecture's printed samples, with their largest distance from the curve on screen (memoized per curve and table). */
+const printedLegends = new WeakMap<object, { table: SampleTable; text: string }>();
+function printedSamplesLegend(d: Derived, table: SampleTable): string {
+  const kept = printedLegends.get(d.curve);
+  if (kept && kept.table === table) return kept.text;
+  const path = exactPath(d.curve);
+  let off = 0;
+  for (let r = 0; r < table.rows; r++) off = Math.max(off, closestPoint(path, table.samples.subarray(r * table.dimension, (r + 1) * table.dimension)).distance);
+  const text = off < 5e-5
+    ? 'the lecture\'s printed samples (on the curve)'
+    : `the lecture's printed samples: estimates for its slides, up to ${fmt(off, 3)} off the curve`;
+  printedLegends.set(d.curve, { table, text });
+  return text;
+}
 
 export interface Sizes {
   curve: { width: number; height: number };
@@ -48,6 +64,11 @@ export interface TableView {
   countText: string;
   /** The Normalized column to show instead of the table's own (the lecture's printed one), or null. */
   normalized: readonly number[] | null;
+  /**
+   * The Normalized column is not known yet: the table is being built row by row, and only its last row holds
+   * the total that every row is divided by. Its cells show a dash.
+   */
+  pending: boolean;
 }
 
 export interface LensView {
@@ -104,12 +125,15 @@ export interface ViewModel {
   handles: Handle[];
   dense: boolean;
   legend: { ticks: boolean; segment: boolean; speed: boolean };
+  /** What the dots on the curve are: the table's samples, or the lecture's printed ones (and how far off the curve). */
+  samplesLegend: string;
   lens: LensView | null;
   playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean; durationFixed: boolean };
   readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string; backward: boolean; limit: string | null } };
   /** Slow in bends: the limit's range for the curve's colours (their legend). */
   limitLegend: { lo: string; hi: string; ramp: string } | null;
-  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string };
+  /** `show`: the lines drawn (a lesson step that has not met the speed-controlled Watson shows only the segment-wise one). */
+  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string; show: { segment: boolean; speed: boolean }; seconds: number };
   profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
   lookup: { value: string; follow: boolean; steps: string[]; picked: string | null };
   table: TableView;
@@ -194,7 +218,7 @@ export function lookupSteps(d: Derived, table: SampleTable, s: number): { steps:
 function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView {
   const base = {
     max: sci(L.maxError), maxValue: L.maxError, rel: sci(L.relative), mean: sci(L.meanError), ripple: fmt(100 * L.ripple, 3),
-    rippleNote: `(uniform profile, ${L.frames} equal time steps)`, rippleFor: `${d.doc.method} ${d.doc.samplesPerSegment}`,
+    rippleNote: `(uniform profile, true speed at ${L.frames} equal steps of time)`, rippleFor: `${d.doc.method} ${d.doc.samplesPerSegment}`,
     legendHi: sci(L.maxError), ramp: rampOf(),
   };
   // The search builds many tables: not while a drag is under way.
@@ -202,7 +226,8 @@ function lensView(d: Derived, L: Lens, eps: number, dragging: boolean): LensView
   const need = samplesNeeded(d.curve, d.doc.method, eps);
   return {
     ...base,
-    needed: need.n === null ? `more than ${need.tried}` : String(need.n),
+    // The exact method's positions do not come from the table's rows: any count is enough when 1 is.
+    needed: need.n === null ? `more than ${need.tried}` : d.doc.method === 'exact' && need.n === 1 ? 'any (the exact method does not use the rows)' : String(need.n),
     neededFor: `${d.doc.method} ${eps}`,
     neededError: sci(need.error),
     neededErrorValue: need.error,
@@ -283,11 +308,12 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const lookup = lookupSteps(d, d.table, lookupS);
   let table: TableView;
   if (lessonV?.rowLimit !== null && lessonV?.rowLimit !== undefined) {
-    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null };
+    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null, pending: lessonV.rowLimit < shownTable.rows };
   } else if (lessonV?.table) {
-    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized };
+    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized, pending: false };
   } else {
-    table = { table: shownTable, highlight: lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null };
+    // (a lesson step that shows no lookup highlights no rows: nothing on screen would say why those two)
+    table = { table: shownTable, highlight: overlay && !overlay.lookup ? -1 : lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null, pending: false };
   }
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
   table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
@@ -339,6 +365,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     handles: [...keyHandles, ...tangentHandles],
     dense: doc.keyframes.length > 40,
     legend: drawn,
+    samplesLegend: lessonV?.table ? printedSamplesLegend(d, lessonV.table) : 'samples',
     lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
     playback: {
       playing: session.playing, time, duration: d.duration, loop: doc.loop,
@@ -353,8 +380,9 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
         limit: d.plan ? fmt(d.plan.limitAt(d.controlled.distanceAt(playT)), 3) : null,
       },
     },
-    limitLegend: scene.limits ? { lo: fmt(scene.limits.lo, 2), hi: fmt(scene.limits.hi, 2), ramp: rampOf() } : null,
-    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d) },
+    // The legend's low end is step 10's number (lowestLimit), at its digits: not the least of the 600 colour samples.
+    limitLegend: scene.limits ? { lo: fmt(lowestLimit(d) ?? scene.limits.lo, 4), hi: fmt(scene.limits.hi, 3), ramp: rampOf() } : null,
+    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration },
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
     lookup: {
       value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps,

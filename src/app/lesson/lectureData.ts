@@ -40,3 +40,13 @@ export const LECTURE_ROWS_WITH_ENDS: readonly PrintedRow[] = (() => {
   });
   return out;
 })();
+
+/** For each row of the table with segment ends, the lecture's number of its sample (s0 … s16): an end row repeats the next segment's first. */
+export const LECTURE_SAMPLE_WITH_ENDS: readonly number[] = (() => {
+  const out: number[] = [];
+  LECTURE_ROWS.forEach((row, i) => {
+    if (i > 0 && row.segment !== LECTURE_ROWS[i - 1]!.segment) out.push(i);
+    out.push(i);
+  });
+  return out;
+})();

@@ -5,7 +5,7 @@
  * lecture's printed table (lectureData.ts). No DOM here: the views render what this describes.
  */
 import {
-  locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, sineEase, type SampleTable,
+  arcLengthPath, locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, sineEase, type SampleTable,
 } from 'arcpace';
 import type { Derived } from '../derive/derive.js';
 import { alike, chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
@@ -17,7 +17,7 @@ import { buildCurve } from '../model/curve.js';
 import { fitView, type Doc, type Point } from '../model/doc.js';
 import { PRESETS } from '../model/presets.js';
 import type { Action } from '../update/actions.js';
-import { LECTURE_NORMALIZED, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS } from './lectureData.js';
+import { LECTURE_NORMALIZED, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS, LECTURE_SAMPLE_WITH_ENDS } from './lectureData.js';
 
 export interface LessonContext {
   /** Normalized time of the playhead, 0 … 1. */
@@ -141,6 +141,34 @@ export function sineSentence(t1: number, t2: number): string {
   const joins = t1 < t2 ? 'where the ramps meet the cruise (at t1 and t2)' : 'where the two ramps meet (there is no cruise)';
   return `${head} The acceleration changes smoothly ${joins}, but not at the ends: it ${start}, and ${t2 < 1 ? `jumps ${end}` : end} (in distance per time², the whole curve and the whole time each 1; the parabolic ease with these t1 and t2 accelerates at a steady ${fmt(flat, 2)} on its ramp${t1 > 0 && t2 < 1 ? 's' : ''}).`;
 }
+
+/**
+ * What the lecture's slide says of a row, against the row computed here: a value that agrees to the four
+ * decimals shown is said to agree (row 0 is p0 at arc length 0; a keyframe row's sample is the keyframe),
+ * the others are the slide's estimates, with the computed value beside them.
+ */
+export function lectureRowNote(lec: { arcLength: number; sample: readonly number[] }, arc: number, at: ArrayLike<number>): Part[] {
+  const same = (a: number, b: number) => fmt(a, 4) === fmt(b, 4);
+  const arcSame = same(lec.arcLength, arc), sampleSame = same(lec.sample[0]!, at[0]!) && same(lec.sample[1]!, at[1]!);
+  const says = ['The lecture\'s slide gives this row as arc length ', fmt(lec.arcLength, 4), ' and sample ', fmtPoint(lec.sample, 4)];
+  if (arcSame && sampleSame) return [...says, ': both as computed here.'];
+  if (sampleSame) return [...says, ': the sample as computed here (the curve passes through its keyframes), the arc length an estimate for the slide (computed: ', fmt(arc, 4), ').'];
+  if (arcSame) return [...says, ': the arc length as computed here, the sample an estimate for the slide (computed: ', fmtPoint(at, 4), ').'];
+  return [...says, ': estimates made for the slide, not computed values (computed: ', fmt(arc, 4), ' and ', fmtPoint(at, 4), ').'];
+}
+
+/**
+ * How steady a speed is, in words: the same at every step of time to rounding (fastest − slowest under 1e-9 of
+ * the mean), or by how many per cent it varies.
+ */
+function steadily(ripple: number): Part[] {
+  if (ripple === 0) return [', the same at every moment (fastest − slowest: ', K('controlled-ripple', '0'), ')'];
+  if (ripple < 1e-9) return [', the same at every moment to rounding (fastest − slowest: ', K('controlled-ripple', sci(ripple)), ' of the speed)'];
+  return [', varying by ', K('controlled-ripple', sci(ripple)), ' of itself (', fmt(100 * ripple, 2), ' %)'];
+}
+
+/** A finer table to compare with: 16 samples per segment, or twice as many as `n` from 16 on. */
+const finer = (n: number): number => (n < 16 ? 16 : 2 * n);
 
 export function convergenceNote(curve: Derived['curve'], exact: number): string {
   const c = convergenceOf(curve);
@@ -298,7 +326,7 @@ export const STEPS: readonly LessonStep[] = [
         { caption: 'Segment-wise playback, from the core', head: ['segment', 'length', 'time (s)', 'average speed'], rows },
         { p: [...range, ...ratio] },
         continuity(d, f),
-        { note: ['Press Play. The ghost trail marks where he is at equal steps of time: far apart where he runs, close together where he crawls. The plot below the canvas is his true speed.'] },
+        { note: ['Press Play. The ghost trail marks where he is at equal steps of time: far apart where he runs, close together where he crawls. The plot below the canvas is his true speed, in units/s, over the seconds of the playback.'] },
       ];
     },
   },
@@ -325,7 +353,7 @@ export const STEPS: readonly LessonStep[] = [
       const c = t.segment[r]!;
       const blocks: Block[] = [
         { p: ['4 samples per segment, so dt = 1/4 = 0.25. For each segment, for each sample: evaluate the curve, measure the chord from the previous sample, and add it to the arc length so far.'] },
-        { p: ['Row ', K('row', String(r)), ' of ', String(t.rows), ': segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = ',
+        { p: ['Row ', K('row', String(r)), ' (rows are numbered from 0 to ', String(t.rows - 1), '): segment ', K('segment', String(c)), ', t = ', K('t', fmt(t.t[r]!, 2)), '; sample s', String(r), ' = ',
           ...(lectureKind(d.doc) ? ['CatmullRom(', influences(c, d.keyframes.length), '; ', fmt(t.t[r]!, 2), ') = '] : ['the curve\'s segment ', String(c), ' at t = ', fmt(t.t[r]!, 2), ': ']),
           K('sample', fmtPoint(sample(t, r), 4)), '.'] },
         lectureKind(d.doc) ? matrixForm(d, c, t.t[r]!)
@@ -337,8 +365,9 @@ export const STEPS: readonly LessonStep[] = [
         blocks.push({ p: ['Chord ‖s', String(r), ' − s', String(r - 1), '‖ = ', K('chord', fmt(chord, 4)), '; arc length = ', fmt(t.arcLength[r - 1]!, 4), ' + ', fmt(chord, 4), ' = ', K('arc', fmt(t.arcLength[r]!, 4)), '.'] });
       }
       const lec = LECTURE_ROWS[r];
-      if (lec) blocks.push({ note: ['The lecture\'s slide gives this row as arc length ', fmt(lec.arcLength, 4), ' and sample ', fmtPoint(lec.sample, 4), ': "example estimates", not computed values.'] });
-      if (shown === t.rows) blocks.push({ p: ['The table is complete: the last row holds the total, ', K('total', fmt(t.totalLength, 4)), '.'] });
+      if (lec) blocks.push({ note: lectureRowNote(lec, t.arcLength[r]!, sample(t, r)) });
+      if (shown === t.rows) blocks.push({ p: ['The table is complete: the last row holds the total, ', K('total', fmt(t.totalLength, 4)), '. Only now can each row be divided by it: the Normalized column (the next step).'] });
+      else blocks.push({ note: ['The Normalized column stays empty until the last row: it divides each arc length by the total, which only the last row holds.'] });
       return blocks;
     },
   },
@@ -388,18 +417,19 @@ export const STEPS: readonly LessonStep[] = [
         printedRule(),
         { p: ['Inverse lerp, where 0.7 sits between them: t = (v − v0) / (v1 − v0) = (0.7 − ', fmt(v0, 4), ') / (', fmt(v1, 4), ' − ', fmt(v0, 4), ') = ', fmt(s - v0, 4), ' / ', fmt(v1 - v0, 4), ' ≈ ', K('printed-fraction', fmt(fRounded, 4)), '.'] },
         { p: ['Lerp the two samples: p = (1 − t)·s', String(i), ' + t·s', String(i + 1), ' = ', fmt(1 - fRounded, 4), '·', fmtPoint(sample(P, i), 3), ' + ', fmt(fRounded, 4), '·', fmtPoint(sample(P, i + 1), 3), ' ≈ ', K('printed-point', fmtPoint(pRounded, 2)), '.'] },
-        { note: ['From the lecture\'s own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), '), unrounded, the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ' and pointAtLerp gives ', K('printed-point-exact', fmtPoint(pl, 4)), ': still (4.21, 1.24) to two places.'] },
+        { note: ['From the lecture\'s own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), '), unrounded, the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ' and the lerp gives ', K('printed-point-exact', fmtPoint(pl, 4)), ': still (4.21, 1.24) to two places.'] },
         {
-          caption: 'The same steps on the real Catmull-Rom table (4 samples per segment)',
+          caption: 'The same steps, unrounded (4 samples per segment)',
           head: ['', 'lecture\'s table', 'real table'],
           rows: [
             ['rows', `${i}, ${i + 1}`, K('real-rows', `${real.index} and ${real.index + 1}`)],
-            ['fraction', fmt(fRounded, 4), K('real-fraction', fmt(real.fraction, 4))],
+            // The lecture's column unrounded, as the note above gives it (one figure for one point on screen).
+            ['fraction', fmt(f, 4), K('real-fraction', fmt(real.fraction, 4))],
             ['total length', fmt(P.totalLength, 4), fmt(R.totalLength, 4)],
-            ['point', fmtPoint(pRounded, 4), K('real-point', fmtPoint(rl, 4))],
+            ['point', fmtPoint(pl, 4), K('real-point', fmtPoint(rl, 4))],
           ],
         },
-        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pRounded[0]! - rl[0]!, pRounded[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), ...missSays] },
+        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pl[0]! - rl[0]!, pl[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), ...missSays] },
       ];
     },
   },
@@ -432,9 +462,9 @@ export const STEPS: readonly LessonStep[] = [
       return [
         { p: ['Method 2 keeps the curve: the table also stores each segment\'s end (its t = 1 row repeats the next segment\'s first sample), ', String(P.rows), ' rows in all.'] },
         { note: ['The lecture prints this table with its arc lengths already divided by the total, so here the Arc length column runs from 0 to 1, like Normalized.'] },
-        { p: ['The lookup is the same: 0.7 lies between rows ', K('rows', `${i} and ${i + 1}`), ', fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
+        { p: ['The lookup is the same: 0.7 lies between rows ', K('rows', `${i} and ${i + 1}`), ' (the lecture\'s samples s', String(LECTURE_SAMPLE_WITH_ENDS[i]), ' and s', String(LECTURE_SAMPLE_WITH_ENDS[i + 1]), '), fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
         { note: ['The lecture prints t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), ', from the fraction rounded to ', fmt(fRounded, 4), ' first.'] },
-        { p: ['Then evaluate the lecture\'s Catmull-Rom curve on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, LECTURE_KEYS), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (pointAtSpline: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
+        { p: ['Then evaluate the lecture\'s Catmull-Rom curve on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, LECTURE_KEYS), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (the core\'s Method 2 on this table: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
         {
           caption: 'The same on the real table, and the exact answer',
           head: ['', 't′', 'point'],
@@ -446,7 +476,7 @@ export const STEPS: readonly LessonStep[] = [
         },
         { note: off < 5e-5
           ? ['t′ still comes from a lerp between rows; on this curve it agrees with the exact t′ to four decimals.']
-          : ['t′ still comes from a lerp between rows, so with ', String(d.doc.samplesPerSegment), ' samples per segment it is off by ', fmt(off, 4), ' in t; more samples per segment bring it closer (try the accuracy lens).'] },
+          : ['t′ still comes from a lerp between rows, so with ', String(d.doc.samplesPerSegment), ' samples per segment it is off by ', K('t-prime-off', fmt(off, 4)), ' in t; more samples per segment bring it closer: with ', String(finer(d.doc.samplesPerSegment)), ' it is off by ', K('t-prime-off-finer', fmt(Math.abs(arcLengthPath(d.curve, { method: 'spline', samplesPerSegment: finer(d.doc.samplesPerSegment) }).paramAt(s).t - ep.t), 4)), '.'] },
       ];
     },
   },
@@ -461,7 +491,7 @@ export const STEPS: readonly LessonStep[] = [
       label: 'Look up s by',
       buttons: [
         { label: 'Exact method', action: { type: 'method', value: 'exact' }, pressed: d.doc.method === 'exact' },
-        { label: 'Method 2 (the lecture\'s)', action: { type: 'method', value: 'spline' }, pressed: d.doc.method === 'spline' },
+        { label: 'Method 2', action: { type: 'method', value: 'spline' }, pressed: d.doc.method === 'spline' },
         { label: 'Method 1', action: { type: 'method', value: 'lerp' }, pressed: d.doc.method === 'lerp' },
       ],
     }],
@@ -482,8 +512,8 @@ export const STEPS: readonly LessonStep[] = [
             : 'Method 2 finds t′ by a straight line between two rows, and on this curve arc length grows in a straight line with t inside each row, so Watson keeps his speed. Where the speed along the curve changes inside a row, he would wobble.',
           ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
         : method === 'lerp'
-          ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s (it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself), steady, ', ...(chords.offCurve ? ['but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(chords.error, 4)), ' from where the exact method puts him.'] : ['along the chords between samples, which here are the curve itself (', K('lerp-error', fmt(chords.error, 4)), ' from the exact position).']), ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
-          : { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s; it varies by ', K('controlled-ripple', sci(c.ripple)), ' of itself). Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] };
+          ? { p: ['Speed-controlled, by Method 1 on the table of ', String(n), ' samples per segment: ', K('controlled-speed', fmt(v, 4)), ' units/s', ...steadily(c.ripple), ', ', ...(chords.offCurve ? ['but along the chords between samples, not the curve: up to ', K('lerp-error', fmt(chords.error, 4)), ' from where the exact method puts him.'] : ['along the chords between samples, which here are the curve itself (', K('lerp-error', fmt(chords.error, 4)), ' from the exact position).']), ' Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] }
+          : { p: ['Speed-controlled: ', K('controlled-speed', fmt(v, 4)), ' units/s everywhere (length ', fmt(d.path.length, 4), ' / ', fmt(d.duration, 1), ' s)', ...steadily(c.ripple), '. Segment-wise: from ', K('min-speed', fmt(lo, 2)), ' to ', K('max-speed', fmt(hi, 2)), ' units/s.'] };
       const wobbly = method === 'spline' && wobbles;
       const flat = wobbly ? 'one that wobbles from row to row (speed-controlled, Method 2)' : 'one flat line (speed-controlled)';
       const orange = segSteady ? 'a second flat line: on this curve the segment-wise Watson keeps one speed too'
@@ -590,11 +620,12 @@ export const STEPS: readonly LessonStep[] = [
       const blocks: Block[] = [
         { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
         {
-          caption: 'the plan, with w = v²',
+          caption: 'the plan, in w = v² (a steady acceleration a makes w grow by 2·a per unit of distance: a straight line)',
           lines: [
-            ['v(s) ≤ min(v_max, √(a_lat / κ(s)))', '   the limit at each point'],
-            ['v² ≤ v_prev² + 2·a_acc·Δs', '   forward: it cannot speed up faster'],
-            ['v² ≤ v_next² + 2·a_dec·Δs', '   backward: it must brake in time'],
+            ['w(s) ≤ min(v_max², a_lat / κ(s))', '   the limit at each point'],
+            ['w ≤ w_prev + 2·a_acc·Δs', '   forward: it cannot speed up faster'],
+            ['w ≤ w_next + 2·a_dec·Δs', '   backward: it must brake in time'],
+            ['v = √w', '   the speed'],
           ],
         },
       ];

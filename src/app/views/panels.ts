@@ -90,6 +90,9 @@ export function renderPlayback(vm: ViewModel): void {
   q('duration').title = p.durationFixed ? 'Set by the speed and the curve\'s length' : '';
   setChecked(q<HTMLInputElement>('loop'), p.loop);
   const r = vm.readouts;
+  // A Watson the curve does not draw (a lesson step before he is introduced) has no card either.
+  setHidden(document.querySelector<HTMLElement>('.wspd-card')!, !vm.legend.speed);
+  setHidden(document.querySelector<HTMLElement>('.wseg-card')!, !vm.legend.segment);
   setText(q('seg-segment'), r.seg.segment);
   setText(q('seg-t'), r.seg.t);
   setText(q('seg-speed'), r.seg.speed);
@@ -112,6 +115,9 @@ export function renderPlayback(vm: ViewModel): void {
   }
   setText(q('speed-caption-seg'), vm.speedPlot.segmentWise);
   setText(q('speed-caption-spd'), vm.speedPlot.controlled);
+  setHidden(q('speed-caption-seg-wrap'), !vm.speedPlot.show.segment);
+  setHidden(q('speed-caption-spd-wrap'), !vm.speedPlot.show.speed);
+  setText(q('samples-legend'), vm.samplesLegend);
   for (const el of document.querySelectorAll<HTMLElement>('.legend [data-legend]')) {
     setHidden(el, !vm.legend[el.dataset.legend as keyof ViewModel['legend']]);
   }

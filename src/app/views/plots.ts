@@ -2,13 +2,14 @@
  * The speed profile s(t), the velocity v(t) below it, and both Watsons' true speed over the loop. They paint
  * what the view model gives them; the plots' axes come from the canvas's size.
  */
-import { fmt } from '../derive/format.js';
+import { fmt, plain } from '../derive/format.js';
 import { gridLines, plotFrame, type PlotFrame } from '../derive/frame.js';
 import type { SpeedSeries } from '../derive/speed.js';
 import type { ProfilePlot } from '../derive/viewModel.js';
 import { COLORS, surface } from './canvas.js';
 
-function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks: { values: number[]; digits: number }, ui: number): void {
+/** `seconds`: the x axis is time, 0 to that many seconds, labelled in seconds (else the fraction 0 to 1). */
+function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks: { values: number[]; digits: number }, ui: number, seconds?: number): void {
   ctx.strokeStyle = COLORS.grid;
   ctx.fillStyle = COLORS.muted;
   ctx.font = `${11 * ui}px system-ui, sans-serif`;
@@ -20,7 +21,10 @@ function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks
   for (let i = 0; i <= 4; i++) {
     const t = i / 4;
     ctx.beginPath(); ctx.moveTo(f.x(t), f.y(f.lo)); ctx.lineTo(f.x(t), f.y(f.hi)); ctx.stroke();
-    ctx.fillText(String(t), f.x(t) - 6 * ui, f.y(f.lo) + 14 * ui);
+    const label = seconds === undefined ? String(t) : `${plain(t * seconds, 2)}${i === 4 ? ' s' : ''}`;
+    // The last label ends at the plot's right edge, inside the canvas.
+    const x = i === 4 ? f.x(t) - ctx.measureText(label).width : f.x(t) - 6 * ui;
+    ctx.fillText(label, x, f.y(f.lo) + 14 * ui);
   }
   ctx.fillStyle = COLORS.ink;
   ctx.fillText(yLabel, f.x(0) + 4, f.pad.t + 10 * ui);
@@ -72,21 +76,23 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
   playhead(ctx, f, time, ui);
 }
 
-export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number): void {
+/** `show`: which Watsons' lines to draw (and scale the axis for). */
+export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number, show = { segment: true, speed: true }, seconds?: number): void {
   const { ctx, width, height } = surface(canvas);
   let hi = 0;
-  for (const s of [series.segmentWise, series.controlled, series.limit ?? []]) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
+  const drawn = [show.segment ? series.segmentWise : [], show.speed ? series.controlled : [], show.speed ? series.limit ?? [] : []];
+  for (const s of drawn) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
   hi = hi > 0 ? hi * 1.1 : 1;
   const f = plotFrame(width, height, 0, hi, { l: 40 * ui, r: 10, t: 8, b: 18 * ui });
-  axes(ctx, f, 'true speed (units/s) over time', gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui);
-  line(ctx, f, series.segmentWise, COLORS.wseg, 2 * ui);
-  if (series.limit) {
+  axes(ctx, f, 'true speed (units/s) over time', gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui, seconds);
+  if (show.segment) line(ctx, f, series.segmentWise, COLORS.wseg, 2 * ui);
+  if (series.limit && show.speed) {
     // The speed limit where the speed-controlled Watson is, dashed: his speed stays under it.
     ctx.save();
     ctx.setLineDash([6 * ui, 4 * ui]);
     line(ctx, f, series.limit, COLORS.ink, 1.5 * ui);
     ctx.restore();
   }
-  line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
+  if (show.speed) line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
   playhead(ctx, f, time, ui);
 }

@@ -12,7 +12,7 @@ const OVERSCAN = 8;
 export interface TableRoots { scroller: HTMLElement; table: HTMLTableElement; count: HTMLElement }
 
 /** What each table body shows now (a DOM cache, keyed by the element): an unchanged window is not rebuilt. */
-const shown = new WeakMap<HTMLElement, { table: object; errors: object | null; key: string; normalized: object | null }>();
+const shown = new WeakMap<HTMLElement, { table: object; errors: object | null; key: string; normalized: object | null; pending: boolean }>();
 
 /** `box`: the scroller's height and scroll position, read before the frame wrote to the page (else read here). */
 export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: boolean, box?: { height: number; top: number }): void {
@@ -35,11 +35,11 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   const last = Math.min(rows - 1, Math.ceil((scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
   const key = `${first}:${last}:${v.highlight}:${rows}`;
   const before = shown.get(body);
-  if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized) {
+  if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized && before.pending === v.pending) {
     if ((box ? box.top : scroller.scrollTop) !== scrollTop) scroller.scrollTop = scrollTop;
     return;
   }
-  shown.set(body, { table, errors: v.errors, key, normalized: v.normalized });
+  shown.set(body, { table, errors: v.errors, key, normalized: v.normalized, pending: v.pending });
   // (none in view where the table shrank below the scroller's old position: the browser clamps it after)
   const dim = table.dimension, width = v.errors ? 7 : 6, inView = Math.max(0, last - first + 1);
   // The rows in view are written in place when the window keeps its size and columns (a drag changes the
@@ -70,7 +70,7 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const cls = r === v.highlight || r === v.highlight + 1 ? 'enclosing' : '';
     if (tr.className !== cls) tr.className = cls;
     const normalized = v.normalized?.[r] ?? table.normalized[r]!;
-    const cells = [at, String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), fmt(normalized, 4),
+    const cells = [at, String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), v.pending ? '—' : fmt(normalized, 4),
       fmtPoint(table.samples.subarray(r * dim, r * dim + 2), 4)];
     if (v.errors) cells.push(sci(v.errors[r]!));
     for (let i = 0; i < width; i++) setText(tr.cells[i]!, cells[i]!);

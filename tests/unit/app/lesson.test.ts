@@ -174,7 +174,7 @@ describe('step 7 and the speed plot\'s caption', () => {
     expect(text(blocks)).not.toMatch(/one flat line/);
     // The buttons say which method is on, and switch it.
     const buttons = STEPS[6]!.controls!(d, { time: 0, rows: 1 })[0]!;
-    expect(buttons.kind === 'buttons' && buttons.buttons.map((b) => [b.label, !!b.pressed])).toEqual([['Exact method', false], ['Method 2 (the lecture\'s)', true], ['Method 1', false]]);
+    expect(buttons.kind === 'buttons' && buttons.buttons.map((b) => [b.label, !!b.pressed])).toEqual([['Exact method', false], ['Method 2', true], ['Method 1', false]]);
   });
 
   it('step 7 with Method 1: steady along the chords, and how far from the exact position', () => {
