@@ -47,3 +47,37 @@ test('Undo of a pick takes its note with it, so the next Undo is not one that se
   await page.getByRole('button', { name: 'Redo' }).click();
   await expect(note).toBeVisible();
 });
+
+test('Ctrl+Z in a number field is the app\'s Undo: the field and the table agree (issue 18, item 11)', async ({ page }) => {
+  await openFresh(page);
+  const field = page.getByRole('spinbutton', { name: 'Samples per segment' });
+  const start = await field.inputValue();
+  const rows = () => page.evaluate(() => window.__arcpace!.state().doc.samplesPerSegment);
+  const count = page.locator('#row-count');
+  const before = (await count.textContent())!;
+  await field.fill('8');
+  await field.press('Enter');
+  await expect.poll(rows).toBe(8);
+  await expect(count).not.toHaveText(before);
+  const eight = (await count.textContent())!;
+  // Still in the field: Ctrl+Z undoes the document's change, and the field shows it.
+  await field.press('Control+z');
+  await expect.poll(rows).toBe(Number(start));
+  await expect(field).toHaveValue(start);
+  await expect(count).toHaveText(before);
+  // Ctrl+Shift+Z redoes it, in the field too.
+  await field.press('Control+Shift+z');
+  await expect.poll(rows).toBe(8);
+  await expect(field).toHaveValue('8');
+  await expect(count).toHaveText(eight);
+  // Typing not yet entered: the first Ctrl+Z puts back what the document holds, and changes nothing else.
+  await field.pressSequentially('6');
+  await expect(field).toHaveValue('86');
+  await field.press('Control+z');
+  await expect(field).toHaveValue('8');
+  expect(await rows()).toBe(8);
+  // The next one undoes the document.
+  await field.press('Control+z');
+  await expect.poll(rows).toBe(Number(start));
+  await expect(field).toHaveValue(start);
+});

@@ -1,5 +1,5 @@
 /**
- * Keys that work anywhere on the page: Ctrl/⌘+Z undo, Ctrl/⌘+Shift+Z or Ctrl+Y redo, Space to play and
+ * Keys that work anywhere on the page: Ctrl/⌘+Z undo, Ctrl/⌘+Shift+Z or Ctrl+Y redo (in a field too: the app's, not the browser's), Space to play and
  * pause (except where Space already means something: a box to tick, a button, a field), P for presenter
  * mode, and keeping focus
  * on the page when a control disables or hides itself.
@@ -12,9 +12,19 @@ export function mountShortcuts(ctx: AppContext): void {
     if (store.getState().gesture) return;
     const target = e.target as HTMLElement;
     const typing = target instanceof HTMLInputElement && target.type !== 'checkbox' && target.type !== 'range';
-    if ((e.ctrlKey || e.metaKey) && !typing && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
+    if ((e.ctrlKey || e.metaKey) && (e.key === 'z' || e.key === 'Z' || e.key === 'y')) {
+      // Always the app's Undo, in a field too (the browser's own would change the field's text behind the
+      // document's back: field 4, table still 8 per segment). In a field with typing not yet entered, Undo
+      // first puts back what the document holds; the next one undoes the document.
       e.preventDefault();
-      store.dispatch({ type: e.key === 'y' || e.shiftKey ? 'redo' : 'undo' });
+      const redo = e.key === 'y' || e.shiftKey;
+      const field = typing ? (target as HTMLInputElement) : null;
+      if (field && field.dataset.editing === '1') {
+        if (!redo && field.dataset.committed !== undefined) field.value = field.dataset.committed;
+        if (!redo) delete field.dataset.editing;
+        return;
+      }
+      store.dispatch({ type: redo ? 'redo' : 'undo' });
     } else if (e.key === ' ' && !target.closest('input:not([type=range]), select, textarea, button, a, [contenteditable]')) {
       e.preventDefault();
       store.dispatch({ type: 'togglePlay', duration: ctx.derive(store.getState().doc).duration });

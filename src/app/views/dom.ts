@@ -9,6 +9,8 @@ export function setText(el: Element, value: string): void {
 }
 
 export function setValue(el: HTMLInputElement | HTMLSelectElement, value: string): void {
+  // What the document holds, kept for Ctrl+Z during typing (shortcuts.ts puts it back).
+  if (el.dataset.committed !== value) el.dataset.committed = value;
   if (el.dataset.editing === '1') return;
   if (el.value !== value) el.value = value;
 }
