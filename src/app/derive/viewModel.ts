@@ -115,6 +115,8 @@ export interface ViewModel {
   controls: {
     curveType: string; ends: string; endsDisabled: boolean; closed: boolean; closedDisabled: boolean;
     spp: string; sppMax: number; sppSlider: string; segmentEnds: boolean; method: string; profileKind: string;
+    /** Under the exact method: that the samples per segment set the table only (null otherwise). */
+    sppNote: string | null;
     lensOn: boolean; notice: string; stats: string;
     /** The physical profiles' fields: none, the speed alone (constant speed), or the speed and its limits. */
     physical: 'none' | 'speed' | 'limits'; speed: string; maxLateral: string; maxAccel: string;
@@ -152,6 +154,23 @@ export function profileHandleSpecs(d: Derived): ProfileHandleSpec[] {
     return d.timingHandles.map(([t, s], k, all) => ({ name: `Profile handle p${k}`, t, s, cls: 'timing', fixed: k === 0 || k === all.length - 1 }));
   }
   return [];
+}
+
+/**
+ * Neighbouring profile handles drawn on top of each other (the ease's t2 dragged onto t1): both are marked
+ * `stacked`, drawn as a double ring, and their titles say that two lie there and that the top one moves first.
+ * Handles are in order of t, so only neighbours can meet: O(handles).
+ */
+export const STACK_PX = 12;
+function stackHandles(hs: Handle[]): void {
+  for (let i = 0; i + 1 < hs.length; i++) {
+    const a = hs[i]!, b = hs[i + 1]!;
+    if (Math.hypot(a.x - b.x, a.y - b.y) >= STACK_PX) continue;
+    for (const [h, other] of [[a, b], [b, a]] as const) {
+      if (!h.cls.includes('stacked')) h.cls = `${h.cls} stacked`.trim();
+      h.title += `; ${other.name} is in the same place (a drag here moves ${b.name}, the one on top)`;
+    }
+  }
 }
 
 /** The s(t) plot's vertical range: [0, 1], widened to what a custom profile reaches. */
@@ -290,7 +309,9 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const keyHandles: Handle[] = doc.keyframes.map((k, i) => {
     const [x, y] = frame.toScreen(k[0], k[1]);
     const name = `Keyframe p${i}`;
-    return { name, x, y, kind: 'key', index: i, title: `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})`, selected: session.selected === i, disabled: !editable, cls: '' };
+    // A graph's keyframes are points of y = f(x), set by its x range and segments: drawn as fixed points, not handles.
+    const title = editable ? `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})` : `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)}), a point of the graph; it follows the graph's x range and segments, and cannot be dragged`;
+    return { name, x, y, kind: 'key', index: i, title, selected: session.selected === i, disabled: !editable, cls: editable ? '' : 'fixed' };
   });
   const tangentHandles: Handle[] = doc.curve.type !== 'hermite' ? [] : doc.keyframes.map((k, i) => {
     const m = doc.tangents[i]!;
@@ -304,6 +325,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     name: h.name, x: pf.x(h.t), y: pf.y(h.s), kind: 'profile', index: i, title: `${h.name}: t = ${fmt(h.t, 3)}, s = ${fmt(h.s, 3)}`,
     selected: false, disabled: !!h.fixed, cls: h.cls,
   }));
+  stackHandles(profileHandles);
 
   const lookup = lookupSteps(d, d.table, lookupS);
   let table: TableView;
@@ -344,6 +366,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       closed: doc.curve.closed,
       closedDisabled: doc.curve.type === 'graph',
       spp: String(doc.samplesPerSegment),
+      sppNote: doc.method === 'exact' ? 'The exact method places Watson by quadrature, not by the rows: samples per segment change the table only. Under Method 1 or 2 they change his motion.' : null,
       sppMax: maxSamplesPerSegment(doc.keyframes.length),
       sppSlider: String(Math.min(64, doc.samplesPerSegment)),
       segmentEnds: doc.segmentEnds,

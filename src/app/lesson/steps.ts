@@ -7,7 +7,7 @@
 import {
   arcLengthPath, locate, parabolicEase, paramAt, pointAtLerp, pointAtSpline, sampleTableFromRows, sineEase, type SampleTable,
 } from 'arcpace';
-import type { Derived } from '../derive/derive.js';
+import { createDerive, type Derived } from '../derive/derive.js';
 import { alike, chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
 import { fmt, fmtPoint, sci } from '../derive/format.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
@@ -165,6 +165,25 @@ function steadily(ripple: number): Part[] {
   if (ripple === 0) return [', the same at every moment (fastest − slowest: ', K('controlled-ripple', '0'), ')'];
   if (ripple < 1e-9) return [', the same at every moment to rounding (fastest − slowest: ', K('controlled-ripple', sci(ripple)), ' of the speed)'];
   return [', varying by ', K('controlled-ripple', sci(ripple)), ' of itself (', fmt(100 * ripple, 2), ' %)'];
+}
+
+/** Method 2's wobble for this document at 4, 8 and 16 samples per segment (memoized by document). */
+const method2Ripples = new WeakMap<Doc, number[]>();
+const RIPPLE_COUNTS = [4, 8, 16] as const;
+
+/**
+ * Under the exact method more samples per segment change nothing Watson does (it does not read the rows):
+ * said, with what they do under Method 2, measured on this curve by the caption's own definition.
+ */
+function samplesNote(d: Derived): Block {
+  let r = method2Ripples.get(d.doc);
+  if (!r) {
+    r = RIPPLE_COUNTS.map((n) => controlledFacts(createDerive()({ ...d.doc, method: 'spline', samplesPerSegment: n })).ripple);
+    method2Ripples.set(d.doc, r);
+  }
+  const pct = r.map((x, i) => [K(`m2-ripple-${RIPPLE_COUNTS[i]}`, fmt(100 * x, 1)), ' % at ', String(RIPPLE_COUNTS[i])]);
+  return { note: ['More samples per segment do not smooth this Watson: the exact method does not read the table\'s rows, so he is as steady at 4 as at 16. They matter under Method 2, whose wobble here is ',
+    ...pct[0]!, ', ', ...pct[1]!, ' and ', ...pct[2]!, ' samples per segment.'] };
 }
 
 /** A finer table to compare with: 16 samples per segment, or twice as many as `n` from 16 on. */
@@ -521,6 +540,7 @@ export const STEPS: readonly LessonStep[] = [
       return [
         { p: ['Both Watsons cover the whole curve in ', fmt(d.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
         controlled,
+        ...(method === 'exact' ? [samplesNote(d)] : []),
         { note: ['Press Play and watch the two ghost trails: the green circles are ', wobbly ? 'nearly evenly spaced' : 'evenly spaced', segSteady ? ', and so are the orange squares here.' : ', the orange squares are not.', ' The speed plot shows ', flat, ' and ', orange, '.'] },
       ];
     },

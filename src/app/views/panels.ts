@@ -64,6 +64,8 @@ export function renderControls(vm: ViewModel): void {
   setValue(q<HTMLInputElement>('spp-range'), c.sppSlider);
   setChecked(q<HTMLInputElement>('segment-ends'), c.segmentEnds);
   setValue(q<HTMLSelectElement>('method'), c.method);
+  setHidden(q('spp-note'), c.sppNote === null);
+  setText(q('spp-note'), c.sppNote ?? '');
   setValue(q<HTMLSelectElement>('profile-kind'), c.profileKind);
   setChecked(q<HTMLInputElement>('lens'), c.lensOn);
   setHidden(q('physical'), c.physical === 'none');

@@ -160,3 +160,54 @@ describe('words', () => {
     expect(atStep(5).vm.table.highlight).toBeGreaterThanOrEqual(0);
   });
 });
+
+describe('more samples per segment, under the exact method (item 12)', () => {
+  it('step 7 says they do not change this Watson, and what they do under Method 2, measured', () => {
+    const { blocks, d } = atStep(7);
+    expect(d.doc.method).toBe('exact');
+    const r = [4, 8, 16].map((n) => Number(value(blocks, `m2-ripple-${n}`)));
+    expect(r[0]).toBeGreaterThan(r[1]!);
+    expect(r[1]).toBeGreaterThan(r[2]!);
+    const at4 = controlledFacts(createDerive()({ ...d.doc, method: 'spline', samplesPerSegment: 4 })).ripple;
+    expect(r[0]).toBeCloseTo(100 * at4, 1);
+    expect(text(blocks)).toMatch(/the exact method does not read the table's rows/);
+    expect(text(atStep(7, 1, (doc) => { doc.method = 'spline'; }).blocks)).not.toMatch(/does not read the table's rows/);
+  });
+
+  it('the controls say so beside Samples per segment under the exact method only', () => {
+    const doc = withFittedView(PRESETS.lectureExact.make());
+    expect(viewModel(initialState(doc), createDerive()(doc), null, SIZES).controls.sppNote).toMatch(/samples per segment change the table only/);
+    const spline = { ...doc, method: 'spline' as const };
+    expect(viewModel(initialState(spline), createDerive()(spline), null, SIZES).controls.sppNote).toBe(null);
+  });
+});
+
+describe('handles (items 14 and 15)', () => {
+  it('a graph\'s keyframes are fixed points, said so, not handles', () => {
+    const doc = withFittedView(PRESETS.cos.make());
+    expect(doc.curve.type).toBe('graph');
+    const keys = viewModel(initialState(doc), createDerive()(doc), null, SIZES).handles.filter((h) => h.kind === 'key');
+    expect(keys.length).toBeGreaterThan(1);
+    for (const h of keys) {
+      expect(h.disabled).toBe(true);
+      expect(h.cls).toBe('fixed');
+      expect(h.title).toMatch(/cannot be dragged/);
+    }
+    const own = withFittedView(PRESETS.lectureExact.make());
+    expect(viewModel(initialState(own), createDerive()(own), null, SIZES).handles.filter((h) => h.kind === 'key').every((h) => !h.disabled && h.cls === '')).toBe(true);
+  });
+
+  it('t2 dragged onto t1: both handles say there are two, and only then', () => {
+    const base = withFittedView(PRESETS.lectureExact.make());
+    const at = (t1: number, t2: number) => {
+      const doc = { ...base, profile: { ...base.profile, kind: 'parabolicEase' as const, t1, t2 } };
+      return viewModel(initialState(doc), createDerive()(doc), null, SIZES).profile.handles;
+    };
+    const apart = at(0.3, 0.7);
+    expect(apart.map((h) => h.cls)).toEqual(['', '']);
+    const together = at(0.5, 0.5);
+    expect(together.map((h) => h.cls)).toEqual(['stacked', 'stacked']);
+    expect(together[0]!.title).toMatch(/Profile handle t2 is in the same place/);
+    expect(together[1]!.title).toMatch(/Profile handle t1 is in the same place/);
+  });
+});
