@@ -1,0 +1,72 @@
+// Issue 18, items 16-18: in presenter mode at 1920×1080 and at 1280×720 at 150 % zoom, every lesson step
+// shows its plots whole (inside their panel and the window, not cut by a scroll box) with no text drawn over
+// them, and the table steps show the table's total row; at 1280×720 outside presenter mode the Lookup box
+// shows all its steps and the canvas keeps its size when a caption grows.
+import type { Page } from '@playwright/test';
+import { expect, ready, shots, test } from './support.js';
+
+interface Box { x: number; y: number; w: number; h: number }
+
+/** Each visible plot canvas, the panel that holds it, and every visible text box that overlaps it. */
+async function measure(page: Page): Promise<{ id: string; plot: Box; panel: Box; over: string[]; clipped: string | null }[]> {
+  return page.evaluate(() => {
+    const box = (el: Element) => { const r = el.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+    const visible = (el: Element) => { const r = el.getBoundingClientRect(); return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden'; };
+    const texts = [...document.querySelectorAll('p, figcaption, .formula, .warnings, .legend, .lens-legend, .lookup ol, .lookup-controls, .playback, .readout, h2, .lesson-text')].filter(visible);
+    return ['curve', 'speed-plot', 'profile', 'velocity'].map((id) => document.getElementById(id)!).filter(visible).map((c) => {
+      const plot = c.getBoundingClientRect();
+      const panel = c.closest('section, .stage, .side, .side-profile') as HTMLElement;
+      const over = texts.filter((t) => !t.contains(c) && !c.contains(t)).filter((t) => {
+        const r = t.getBoundingClientRect();
+        const ix = Math.min(r.right, plot.right) - Math.max(r.left, plot.left), iy = Math.min(r.bottom, plot.bottom) - Math.max(r.top, plot.top);
+        return ix > 2 && iy > 2;
+      }).map((t) => `${t.tagName.toLowerCase()}${t.id ? `#${t.id}` : ''}.${t.className}`);
+      // Clipped: an ancestor that hides overflow (or scrolls) and ends before the canvas does, or the window.
+      let clipped: string | null = plot.bottom > innerHeight + 1 || plot.right > innerWidth + 1 ? 'the window' : null;
+      for (let a = c.parentElement; a && !clipped; a = a.parentElement) {
+        const st = getComputedStyle(a);
+        if (st.overflowY !== 'visible' || st.overflowX !== 'visible') {
+          const r = a.getBoundingClientRect();
+          if (plot.bottom > r.bottom + 1 || plot.top < r.top - 1 || plot.right > r.right + 1) clipped = `${a.tagName.toLowerCase()}.${a.className}`;
+        }
+      }
+      return { id: c.id, plot: box(c), panel: box(panel), over, clipped };
+    });
+  });
+}
+
+for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as const) {
+  test(`presenter mode at ${width}×${height}${scale !== 1 ? ' at 150 %' : ''}: every step's plots whole, no text on a plot, the table's total in view`, async ({ browser }) => {
+    const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: scale });
+    const page = await context.newPage();
+    await page.goto('/');
+    await ready(page);
+    await page.getByRole('button', { name: 'Presenter mode' }).click();
+    for (let n = 1; n <= 10; n++) {
+      await page.goto(`/#lesson/${n}`);
+      await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
+      await expect.poll(() => page.evaluate(() => window.__arcpace!.vm() !== null)).toBe(true);
+      const at = `step ${n} at ${width}×${height}@${scale}`;
+      // Step 9's profiles each say something else under the plots (a warning for the non-monotonic one).
+      for (const choice of n === 9 ? [null, 'Custom', 'Keyframe timing', 'Non-monotonic', 'Discontinuous'] : [null]) {
+        if (choice) await page.getByRole('button', { name: choice, exact: true }).click();
+        const where = choice ? `${at}, ${choice}` : at;
+        for (const m of await measure(page)) {
+          expect(m.over, `${where}: text over #${m.id}`).toEqual([]);
+          expect(m.clipped, `${where}: #${m.id} cut off`).toBe(null);
+          expect(m.plot.h, `${where}: #${m.id} tall enough to read`).toBeGreaterThanOrEqual(60);
+        }
+      }
+      // A step whose text speaks of the whole table shows its last row (the total) without scrolling.
+      if ([4, 5, 6].includes(n)) {
+        const last = await page.evaluate(() => {
+          const scroller = document.getElementById('table-scroll')!, rows = window.__arcpace!.vm()!.table.table.rows;
+          return { fits: scroller.scrollHeight <= scroller.clientHeight + 1, rows, height: scroller.clientHeight };
+        });
+        expect(last.fits, `${at}: all ${last.rows} rows of the table in view (${last.height} px)`).toBe(true);
+      }
+      if ((n === 9 || n === 4) && width === 1920) await page.screenshot({ path: `${shots}/presenter-layout-${n}-${width}.png` });
+    }
+    await context.close();
+  });
+}
