@@ -95,12 +95,12 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     const width = Math.max(1920, roots.curve.clientWidth);
     const aspect = roots.curve.clientHeight / Math.max(1, roots.curve.clientWidth);
     const height = Math.round(width * Math.min(0.75, Math.max(0.4, aspect)));
-    const legend = 64;
     const vm = build(s, () => ({ width, height }));
     const canvas = document.createElement('canvas');
     canvas.width = width;
-    canvas.height = height + legend;
     const ctx = canvas.getContext('2d')!;
+    const legend = drawLegend(ctx, 0, height, width, vm, false);
+    canvas.height = height + legend;
     ctx.fillStyle = '#ffffff';
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     paint(ctx, width, height, { frame: vm.frame, scene: vm.scene, sprites, ui: 2, background: '#ffffff' });
@@ -115,38 +115,73 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
       ctx.fill();
       ctx.stroke();
     }
-    drawLegend(ctx, 0, height, width, legend, vm);
+    drawLegend(ctx, 0, height, width, vm);
     return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
   };
 
   return { render, last: () => memo.vm, frames, png };
 }
 
-/** The legend under an exported PNG: what each colour and mark means, and what the document is. */
-function drawLegend(ctx: CanvasRenderingContext2D, x: number, y: number, width: number, height: number, vm: ViewModel): void {
+/**
+ * The legend under an exported PNG: what each colour and mark means, and what the document is. Its entries
+ * wrap onto as many lines as the width needs, and so does the document's title and figures (a long title
+ * was cut off at the right edge: "Lect…"). With `draw` false it only measures: returns the height it takes.
+ */
+function drawLegend(ctx: CanvasRenderingContext2D, x: number, y: number, width: number, vm: ViewModel, draw = true): number {
+  const PAD = 24, ROW = 40, LINE = 30;
+  ctx.font = '600 24px system-ui, sans-serif';
+  type Entry = { mark: (cx: number, mid: number) => void; text: string; width: number };
+  const bar = (color: string) => (cx: number, mid: number) => { ctx.fillStyle = color; ctx.fillRect(cx, mid - 4, 30, 8); };
+  const entries: Entry[] = [];
+  const add = (mark: Entry['mark'], text: string) => entries.push({ mark, text, width: 40 + ctx.measureText(text).width });
+  add((cx, mid) => { ctx.fillStyle = COLORS.seg0; ctx.fillRect(cx, mid - 4, 14, 8); ctx.fillStyle = COLORS.seg1; ctx.fillRect(cx + 16, mid - 4, 14, 8); }, 'segments');
+  if (vm.legend.ticks) add((cx, mid) => { ctx.fillStyle = '#3a4350'; ctx.fillRect(cx + 13, mid - 12, 4, 24); }, 'equal arc length');
+  if (vm.legend.segment) add(bar(COLORS.wseg), 'segment-wise Watson (□ every 1/24 of the time)');
+  if (vm.legend.speed) add(bar(COLORS.wspd), 'speed-controlled Watson (○ every 1/24)');
+  // Entries in rows, each row as wide as fits.
+  const rows: Entry[][] = [[]];
+  let used = 0;
+  for (const e of entries) {
+    if (used > 0 && used + e.width > width - 2 * PAD) { rows.push([]); used = 0; }
+    rows[rows.length - 1]!.push(e);
+    used += e.width + 36;
+  }
+  // The document's title and figures, wrapped at spaces (a word longer than the line is broken where it must be).
+  ctx.font = '20px system-ui, sans-serif';
+  const about: string[] = [];
+  let line = '';
+  for (const word of `${vm.bar.title} · ${vm.controls.stats}`.split(' ')) {
+    const next = line ? `${line} ${word}` : word;
+    if (line && ctx.measureText(next).width > width - 2 * PAD) { about.push(line); line = word; } else line = next;
+    while (ctx.measureText(line).width > width - 2 * PAD && line.length > 1) {
+      let cut = line.length - 1;
+      while (cut > 1 && ctx.measureText(line.slice(0, cut)).width > width - 2 * PAD) cut--;
+      about.push(line.slice(0, cut));
+      line = line.slice(cut);
+    }
+  }
+  if (line) about.push(line);
+  const height = PAD / 2 + rows.length * ROW + about.length * LINE + PAD / 2;
+  if (!draw) return height;
   ctx.fillStyle = '#ffffff';
   ctx.fillRect(x, y, width, height);
   ctx.strokeStyle = '#d7dce2';
   ctx.lineWidth = 2;
   ctx.beginPath(); ctx.moveTo(x, y + 1); ctx.lineTo(x + width, y + 1); ctx.stroke();
-  ctx.font = '600 24px system-ui, sans-serif';
   ctx.textBaseline = 'middle';
-  const mid = y + height / 2;
-  let cx = x + 24;
-  const item = (draw: () => void, text: string) => {
-    draw();
-    cx += 40;
-    ctx.fillStyle = COLORS.ink;
-    ctx.fillText(text, cx, mid);
-    cx += ctx.measureText(text).width + 36;
-  };
-  const bar = (color: string) => () => { ctx.fillStyle = color; ctx.fillRect(cx, mid - 4, 30, 8); };
-  item(() => { ctx.fillStyle = COLORS.seg0; ctx.fillRect(cx, mid - 4, 14, 8); ctx.fillStyle = COLORS.seg1; ctx.fillRect(cx + 16, mid - 4, 14, 8); }, 'segments');
-  if (vm.legend.ticks) item(() => { ctx.fillStyle = '#3a4350'; ctx.fillRect(cx + 13, mid - 12, 4, 24); }, 'equal arc length');
-  if (vm.legend.segment) item(bar(COLORS.wseg), 'segment-wise Watson (□ every 1/24 of the time)');
-  if (vm.legend.speed) item(bar(COLORS.wspd), 'speed-controlled Watson (○ every 1/24)');
+  ctx.font = '600 24px system-ui, sans-serif';
+  rows.forEach((row, i) => {
+    const mid = y + PAD / 2 + i * ROW + ROW / 2;
+    let cx = x + PAD;
+    for (const e of row) {
+      e.mark(cx, mid);
+      ctx.fillStyle = COLORS.ink;
+      ctx.fillText(e.text, cx + 40, mid);
+      cx += e.width + 36;
+    }
+  });
   ctx.fillStyle = COLORS.muted;
   ctx.font = '20px system-ui, sans-serif';
-  const about = `${vm.bar.title} · ${vm.controls.stats}`;
-  ctx.fillText(about, Math.max(cx, x + width - ctx.measureText(about).width - 24), mid);
+  about.forEach((text, i) => ctx.fillText(text, x + PAD, y + PAD / 2 + rows.length * ROW + i * LINE + LINE / 2));
+  return height;
 }

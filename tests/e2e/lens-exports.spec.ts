@@ -188,3 +188,31 @@ test('the lens compares the exact method with an independent solve, never with i
   await expect(page.locator('#lens-ripple')).toHaveAttribute('data-for', 'exact 31');
   expect(await value(page, 'lens-max')).toBeGreaterThan(0);
 });
+
+test('Export PNG with the longest title: the legend\'s entries and the title each have their own lines, none runs off the right edge (issue 18, item 19)', async ({ page }) => {
+  const measure = async () => {
+    const { bytes } = await downloaded(page, 'Export PNG');
+    return page.evaluate(async (b64) => {
+      const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const c = document.createElement('canvas');
+      c.width = img.width; c.height = img.height;
+      const ctx = c.getContext('2d')!;
+      ctx.drawImage(img, 0, 0);
+      // Dark pixels in the last 16 px columns of the legend strip (its bottom 80 rows): text that reached the edge.
+      const data = ctx.getImageData(img.width - 16, img.height - 80, 16, 80).data;
+      let edge = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! < 140 && data[i + 1]! < 140 && data[i + 2]! < 140) edge++;
+      return { height: img.height, edge };
+    }, Buffer.from(bytes).toString('base64'));
+  };
+  const short = await measure();
+  const doc = await page.evaluate(() => window.__arcpace!.state().doc);
+  // As long as a title may be (120 characters), in wide letters.
+  const title = 'WWWW Lecture example with the longest title the app allows, written in wide letters to fill the line WWWWWWWWWWWWWWWWWW'.slice(0, 120);
+  await page.evaluate((d) => window.__arcpace!.dispatch({ type: 'load', doc: d }), { ...doc, title });
+  await expect.poll(() => page.evaluate(() => window.__arcpace!.state().doc.title)).toBe(title);
+  const long = await measure();
+  expect(long.height).toBeGreaterThanOrEqual(short.height);
+  expect(long.edge).toBe(0);
+  expect(short.edge).toBe(0);
+});

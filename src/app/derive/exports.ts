@@ -6,6 +6,7 @@
  */
 import type { Derived } from './derive.js';
 import { editedPreset } from '../model/presets.js';
+import { plain } from './format.js';
 
 const n = (v: number, digits = 5) => {
   const r = Number(v.toFixed(digits));
@@ -101,12 +102,16 @@ export function documentJson(doc: Derived['doc']): string {
   return JSON.stringify(doc, null, 2);
 }
 
-/** The table the Sample table shows, as CSV: one line per row, the sample's coordinates as x, y. */
-export function tableCsv(table: Derived['table']): string {
+/**
+ * The table the Sample table shows, as CSV: one line per row, the sample's coordinates as x, y. Numbers at
+ * the table's own 4 decimals (t = 0.9, not 0.8999999999999999), or with every digit when `full` (Shift+click).
+ */
+export function tableCsv(table: Derived['table'], full = false): string {
   const lines = ['row,segment,t,arcLength,normalized,x,y'];
   const dim = table.dimension;
+  const num = full ? (v: number) => String(v) : (v: number) => plain(v, 4);
   for (let r = 0; r < table.rows; r++) {
-    lines.push([r, table.segment[r], table.t[r], table.arcLength[r], table.normalized[r], table.samples[dim * r], table.samples[dim * r + 1]].join(','));
+    lines.push([String(r), String(table.segment[r]), ...[table.t[r]!, table.arcLength[r]!, table.normalized[r]!, table.samples[dim * r]!, table.samples[dim * r + 1]!].map(num)].join(','));
   }
   return `${lines.join('\n')}\n`;
 }

@@ -21,7 +21,8 @@ export function mountFiles(ctx: AppContext, png: PngExport): void {
 
   const exportJson = () => download(fileName(doc(), 'json'), documentJson(doc()), 'application/json');
   byId('export-json').addEventListener('click', exportJson);
-  byId('export-csv').addEventListener('click', () => download(fileName(doc(), 'csv'), tableCsv(ctx.derive(doc()).table), 'text/csv'));
+  // At the table's 4 decimals; Shift+click for every digit.
+  byId('export-csv').addEventListener('click', (e) => download(fileName(doc(), 'csv'), tableCsv(ctx.derive(doc()).table, e.shiftKey), 'text/csv'));
   byId('export-css').addEventListener('click', () => download(fileName(doc(), 'css'), cssAnimation(ctx.derive(doc())), 'text/css'));
   byId('export-png').addEventListener('click', () => {
     void png().then((blob) => (blob ? download(fileName(doc(), 'png'), blob) : say('The canvas could not be turned into a PNG.', 'error')));

@@ -216,16 +216,36 @@ function drawGrid(ctx: CanvasRenderingContext2D, frame: Frame, width: number, he
   ctx.font = `${11 * ui}px system-ui, sans-serif`;
   ctx.fillStyle = COLORS.muted;
   const label = (v: number) => v.toFixed(xs.digits);
+  // Lines first, then every label over them on a white halo, so no grid line crosses a number.
+  const labels: [string, number, number][] = [];
+  const bottom = height - 4, lineHeight = 13 * ui;
   for (const x of vx.values) {
     const [sx] = frame.toScreen(x, 0);
     ctx.strokeStyle = x === 0 ? COLORS.axis : COLORS.grid;
     ctx.beginPath(); ctx.moveTo(sx, 0); ctx.lineTo(sx, height); ctx.stroke();
-    ctx.fillText(label(x), sx + 2, height - 4);
+    // A label that would run past the right edge ends at it instead (the last one, "6.0", was cut).
+    const text = label(x), w = ctx.measureText(text).width;
+    labels.push([text, Math.min(sx + 2, width - w - 2), bottom]);
   }
   for (const y of vy.values) {
     const [, sy] = frame.toScreen(0, y);
     ctx.strokeStyle = y === 0 ? COLORS.axis : COLORS.grid;
     ctx.beginPath(); ctx.moveTo(0, sy); ctx.lineTo(width, sy); ctx.stroke();
-    ctx.fillText(label(y), 2, sy - 2);
+    // Not in the strip of the x labels, where two numbers would print over each other in the corner.
+    if (sy - 2 < bottom - lineHeight) labels.push([label(y), 2, sy - 2]);
   }
+  haloText(ctx, labels, ui);
+}
+
+/** Texts at [text, x, y] in the current font and fill, each on a white halo. */
+function haloText(ctx: CanvasRenderingContext2D, texts: readonly [string, number, number][], ui: number): void {
+  const fill = ctx.fillStyle;
+  ctx.save();
+  ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+  ctx.lineWidth = 3 * ui;
+  ctx.lineJoin = 'round';
+  for (const [text, x, y] of texts) ctx.strokeText(text, x, y);
+  ctx.restore();
+  ctx.fillStyle = fill;
+  for (const [text, x, y] of texts) ctx.fillText(text, x, y);
 }

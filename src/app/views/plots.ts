@@ -9,7 +9,7 @@ import type { ProfilePlot } from '../derive/viewModel.js';
 import { COLORS, surface } from './canvas.js';
 
 /** `seconds`: the x axis is time, 0 to that many seconds, labelled in seconds (else the fraction 0 to 1). */
-function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks: { values: number[]; digits: number }, ui: number, seconds?: number): void {
+function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, ticks: { values: number[]; digits: number }, ui: number, seconds?: number): void {
   ctx.strokeStyle = COLORS.grid;
   ctx.fillStyle = COLORS.muted;
   ctx.font = `${11 * ui}px system-ui, sans-serif`;
@@ -26,8 +26,19 @@ function axes(ctx: CanvasRenderingContext2D, f: PlotFrame, yLabel: string, ticks
     const x = i === 4 ? f.x(t) - ctx.measureText(label).width : f.x(t) - 6 * ui;
     ctx.fillText(label, x, f.y(f.lo) + 14 * ui);
   }
+}
+
+/**
+ * A plot's title, drawn last on a white box so that its lines (and the playhead) pass under it, not through
+ * it; and the plot's first thing for a reader.
+ */
+function title(ctx: CanvasRenderingContext2D, f: PlotFrame, text: string, ui: number): void {
+  ctx.font = `${11 * ui}px system-ui, sans-serif`;
+  const x = f.x(0) + 4, y = f.pad.t + 10 * ui, w = ctx.measureText(text).width;
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.85)';
+  ctx.fillRect(x - 2, y - 10 * ui, w + 4, 13 * ui);
   ctx.fillStyle = COLORS.ink;
-  ctx.fillText(yLabel, f.x(0) + 4, f.pad.t + 10 * ui);
+  ctx.fillText(text, x, y);
 }
 
 function playhead(ctx: CanvasRenderingContext2D, f: PlotFrame, t: number, ui: number): void {
@@ -53,7 +64,7 @@ function line(ctx: CanvasRenderingContext2D, f: PlotFrame, values: ArrayLike<num
 export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: PlotFrame, time: number, ui: number): void {
   const { ctx } = surface(canvas);
   const ticks = f.lo < 0 || f.hi > 1 ? { values: [f.lo, 0, 0.5, 1, f.hi], digits: 1 } : { values: [0, 0.5, 1], digits: 1 };
-  axes(ctx, f, 's(t)  distance', ticks, ui);
+  axes(ctx, f, ticks, ui);
   ctx.strokeStyle = COLORS.axis;
   ctx.setLineDash([4, 4]);
   ctx.beginPath(); ctx.moveTo(f.x(0), f.y(0)); ctx.lineTo(f.x(1), f.y(1)); ctx.stroke();
@@ -64,6 +75,7 @@ export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: Plo
   ctx.lineWidth = 1;
   for (const y of plot.guides) { ctx.beginPath(); ctx.moveTo(f.x(0), f.y(y)); ctx.lineTo(f.x(1), f.y(y)); ctx.stroke(); }
   playhead(ctx, f, time, ui);
+  title(ctx, f, 's(t)  distance', ui);
 }
 
 export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time: number, ui: number): void {
@@ -71,9 +83,10 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
   const { velocity: v, lo, hi } = plot;
   const f = plotFrame(width, height, lo, hi, { l: 34 * ui, r: 10, t: 8, b: 18 * ui });
   // Labels spaced for the plot's range: a spiky custom profile can reach far above 1.
-  axes(ctx, f, "v(t)  velocity", gridLines(lo, hi, Math.max(1, Math.floor((height - 26) / (28 * ui)))), ui);
+  axes(ctx, f, gridLines(lo, hi, Math.max(1, Math.floor((height - 26) / (28 * ui)))), ui);
   line(ctx, f, v, COLORS.seg0, 2 * ui);
   playhead(ctx, f, time, ui);
+  title(ctx, f, 'v(t)  velocity', ui);
 }
 
 /** `show`: which Watsons' lines to draw (and scale the axis for). */
@@ -84,7 +97,7 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, ti
   for (const s of drawn) for (const v of s) if (Number.isFinite(v)) hi = Math.max(hi, v);
   hi = hi > 0 ? hi * 1.1 : 1;
   const f = plotFrame(width, height, 0, hi, { l: 40 * ui, r: 10, t: 8, b: 18 * ui });
-  axes(ctx, f, 'true speed (units/s) over time', gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui, seconds);
+  axes(ctx, f, gridLines(0, hi, Math.max(2, Math.floor((height - 26) / (28 * ui)))), ui, seconds);
   if (show.segment) line(ctx, f, series.segmentWise, COLORS.wseg, 2 * ui);
   if (series.limit && show.speed) {
     // The speed limit where the speed-controlled Watson is, dashed: his speed stays under it.
@@ -95,4 +108,5 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, ti
   }
   if (show.speed) line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
   playhead(ctx, f, time, ui);
+  title(ctx, f, 'true speed (units/s) over time', ui);
 }

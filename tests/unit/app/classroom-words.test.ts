@@ -211,3 +211,26 @@ describe('handles (items 14 and 15)', () => {
     expect(together[1]!.title).toMatch(/Profile handle t1 is in the same place/);
   });
 });
+
+describe('numbers written for people (item 19)', () => {
+  it('a pick puts the lookup at 4 decimals, as the field shows it', () => {
+    const doc = withFittedView(PRESETS.lectureExact.make());
+    const s = reduce(initialState(doc), { type: 'pick', s: 0.5574567407521672 });
+    expect(s.doc.lookup).toBe(0.5575);
+    expect(viewModel(s, createDerive()(s.doc), null, SIZES).lookup.value).toBe('0.5575');
+  });
+
+  it('the CSV holds the table\'s 4 decimals, or every digit when asked', async () => {
+    const { tableCsv } = await import('../../../src/app/derive/exports.js');
+    const doc = { ...withFittedView(PRESETS.lectureExact.make()), samplesPerSegment: 10, segmentEnds: false };
+    const table = createDerive()(doc).table;
+    const rounded = tableCsv(table).trim().split('\n'), full = tableCsv(table, true).trim().split('\n');
+    expect(rounded.every((line) => line.split(',').every((v) => !/\.\d{5,}/.test(v)))).toBe(true);
+    expect(full.some((line) => line.split(',').some((v) => /\.\d{10,}/.test(v)))).toBe(true);
+    // The same numbers, to the table's 4 decimals.
+    for (let r = 1; r < rounded.length; r++) {
+      const a = rounded[r]!.split(',').map(Number), b = full[r]!.split(',').map(Number);
+      a.forEach((v, i) => expect(Math.abs(v - b[i]!)).toBeLessThanOrEqual(5e-5 + 1e-12));
+    }
+  });
+});
