@@ -477,8 +477,18 @@ test('a large document stays within the row limit, and even the 200-keyframe pre
   await spp.fill('999');
   await spp.press('Enter');
   await expect(spp).toHaveValue('999');
-  const canvas = (await page.getByRole('img', { name: 'Curve editor' }).boundingBox())!;
-  await page.mouse.dblclick(canvas.x + canvas.width * 0.5, canvas.y + canvas.height * 0.5);
+  // On the canvas itself, not on one of the 200 handles: the point nearest its centre where the canvas is hit.
+  const at = await page.evaluate(() => {
+    const r = document.getElementById('curve')!.getBoundingClientRect();
+    for (let d = 0; d < 200; d += 4) {
+      for (const [dx, dy] of [[d, 0], [-d, 0], [0, d], [0, -d]] as const) {
+        const x = r.x + r.width / 2 + dx, y = r.y + r.height / 2 + dy;
+        if (document.elementFromPoint(x, y)?.id === 'curve') return [x, y] as const;
+      }
+    }
+    return [r.x + r.width / 2, r.y + r.height / 2] as const;
+  });
+  await page.mouse.dblclick(at[0], at[1]);
   await expect(keyframe(page, 200)).toHaveCount(1);
   // 201 keyframes allow at most floor(200 000 / 201) − 1 = 994 samples per segment.
   await expect(spp).toHaveValue('994');

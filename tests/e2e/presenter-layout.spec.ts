@@ -70,3 +70,41 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as cons
     await context.close();
   });
 }
+
+test('at 1280×720: the Lookup box shows all its steps, the keyframe hint can be read whole, and the canvas keeps its size when the speed caption grows (issue 18, item 18)', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto('/');
+  await ready(page);
+  for (const kind of ['uniform', 'curvatureLimited', 'parabolicEase']) {
+    await page.locator('#profile-kind').selectOption(kind);
+    const m = await page.evaluate(() => {
+      const side = document.querySelector('.side')!.getBoundingClientRect();
+      const steps = [...document.querySelectorAll('.lookup .steps li')].map((li) => li.getBoundingClientRect());
+      const list = document.querySelector('.lookup .steps')!;
+      return { count: steps.length, cut: steps.filter((r) => r.bottom > Math.min(side.bottom, innerHeight) + 1).length, scrolls: list.scrollHeight > list.clientHeight + 1 };
+    });
+    expect(m.count, kind).toBeGreaterThanOrEqual(5);
+    expect(m.cut, `${kind}: lookup steps cut off`).toBe(0);
+    expect(m.scrolls, `${kind}: the lookup steps scroll`).toBe(false);
+  }
+  // The hint under the keyframes: inside its panel once scrolled to, not clipped.
+  const hint = page.locator('.controls .hint').last();
+  await hint.scrollIntoViewIfNeeded();
+  const clip = await hint.evaluate((el) => {
+    const r = el.getBoundingClientRect(), p = el.closest('.panel')!.getBoundingClientRect();
+    return { inside: r.top >= p.top - 1 && r.bottom <= p.bottom + 1, bottom: r.bottom, panel: p.bottom };
+  });
+  expect(clip.inside, `hint ${clip.bottom} within panel ${clip.panel}`).toBe(true);
+  // The caption of the speed plot says more for Method 2 (its wobble) than for the exact method: the canvas stays.
+  await page.locator('#profile-kind').selectOption('uniform');
+  const height = () => page.locator('#curve').evaluate((c) => c.getBoundingClientRect().height);
+  const captionLines = () => page.locator('#speed-caption').evaluate((c) => Math.round(c.getBoundingClientRect().height / parseFloat(getComputedStyle(c).lineHeight || '16')));
+  const before = await height();
+  await page.getByLabel('Method').selectOption('spline');
+  await expect.poll(() => page.locator('#speed-caption').textContent()).toContain('wobble');
+  expect(await height()).toBe(before);
+  await page.getByLabel('Method').selectOption('lerp');
+  await expect.poll(() => page.locator('#speed-caption').textContent()).toContain('chords');
+  expect(await height()).toBe(before);
+  expect(await captionLines()).toBeGreaterThan(0);
+});

@@ -8,7 +8,7 @@ import { editedPreset, presetOf } from '../model/presets.js';
 import type { AppState, Message } from '../model/session.js';
 import type { LessonView } from './lessonView.js';
 import type { Derived } from './derive.js';
-import { count, fmt, fmtPoint, sci } from './format.js';
+import { count, fmt, fmtPoint, plain, sci } from './format.js';
 import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
@@ -408,7 +408,8 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration },
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
     lookup: {
-      value: doc.lookup === null ? lookupS.toFixed(4) : String(doc.lookup), follow: doc.lookup === null, steps: lookup.steps,
+      // Written for people: a pick's s (0.5574567407521672) at 6 decimals; the document keeps it whole.
+      value: doc.lookup === null ? lookupS.toFixed(4) : plain(doc.lookup, 6), follow: doc.lookup === null, steps: lookup.steps,
       // The note about a pick stays while the lookup is the picked s: Undo takes both back (it left the note).
       picked: session.picked && doc.lookup === session.picked.s ? `Picked on the curve: arc length ${fmt(session.picked.s * d.path.length, 4)} of ${fmt(d.path.length, 4)}, so s = ${fmt(session.picked.s, 4)}.` : null,
     },

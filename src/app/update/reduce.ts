@@ -171,8 +171,7 @@ function apply(state: AppState, action: Action): AppState {
       return action.on === session.presenter ? state : withSession(state, { ...session, presenter: action.on });
     case 'pick': {
       if (!Number.isFinite(action.s)) return state;
-      // To the 4 decimals the lookup shows (a click is not placed closer than that): 0.5575, not 0.5574567407521672.
-      const s = Number(clamp(action.s, 0, 1).toFixed(4));
+      const s = clamp(action.s, 0, 1);
       const next = commit(state, state.doc, edit(state.doc, { type: 'lookup', value: s }).doc);
       return withSession(next, { ...next.session, picked: { s } });
     }

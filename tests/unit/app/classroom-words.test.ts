@@ -213,11 +213,14 @@ describe('handles (items 14 and 15)', () => {
 });
 
 describe('numbers written for people (item 19)', () => {
-  it('a pick puts the lookup at 4 decimals, as the field shows it', () => {
+  it('a picked lookup is written at 6 decimals in its field; the document keeps the whole number', () => {
     const doc = withFittedView(PRESETS.lectureExact.make());
     const s = reduce(initialState(doc), { type: 'pick', s: 0.5574567407521672 });
-    expect(s.doc.lookup).toBe(0.5575);
-    expect(viewModel(s, createDerive()(s.doc), null, SIZES).lookup.value).toBe('0.5575');
+    expect(s.doc.lookup).toBe(0.5574567407521672);
+    expect(viewModel(s, createDerive()(s.doc), null, SIZES).lookup.value).toBe('0.557457');
+    // A value typed by hand shows as typed.
+    const typed = reduce(initialState(doc), { type: 'field', field: 'lookup', text: '0.125' });
+    expect(viewModel(typed, createDerive()(typed.doc), null, SIZES).lookup.value).toBe('0.125');
   });
 
   it('the CSV holds the table\'s 4 decimals, or every digit when asked', async () => {
