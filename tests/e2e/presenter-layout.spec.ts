@@ -86,6 +86,12 @@ test('at 1280×720: the Lookup box shows all its steps, the keyframe hint can be
     expect(m.count, kind).toBeGreaterThanOrEqual(5);
     expect(m.cut, `${kind}: lookup steps cut off`).toBe(0);
     expect(m.scrolls, `${kind}: the lookup steps scroll`).toBe(false);
+    // The slow-in-bends colour legend sits above the Play row, not on it.
+    const legend = await page.evaluate(() => {
+      const l = document.getElementById('limit-legend')!, p = document.querySelector('.playback')!.getBoundingClientRect();
+      return l.hidden ? null : { bottom: l.getBoundingClientRect().bottom, play: p.top };
+    });
+    if (kind === 'curvatureLimited') expect(legend && legend.bottom <= legend.play + 1, JSON.stringify(legend)).toBe(true);
   }
   // The hint under the keyframes: inside its panel once scrolled to, not clipped.
   const hint = page.locator('.controls .hint').last();
