@@ -81,3 +81,22 @@ test('Ctrl+Z in a number field is the app\'s Undo: the field and the table agree
   await expect.poll(rows).toBe(Number(start));
   await expect(field).toHaveValue(start);
 });
+
+test('with reduced motion asked for, nothing moves until Play is pressed (issue 18)', async ({ browser }) => {
+  const context = await browser.newContext({ reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  await page.goto('/');
+  await expect.poll(() => page.evaluate(() => window.__arcpace?.vm() != null)).toBe(true);
+  expect(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches)).toBe(true);
+  // Paused at 0, and no CSS animation or transition running anywhere on the page, over several frames.
+  for (let i = 0; i < 5; i++) {
+    const s = await page.evaluate(() => new Promise<{ playing: boolean; time: number; animations: number }>((resolve) => requestAnimationFrame(() => {
+      const st = window.__arcpace!.state().session;
+      resolve({ playing: st.playing, time: st.time, animations: document.getAnimations().length });
+    })));
+    expect(s).toEqual({ playing: false, time: 0, animations: 0 });
+  }
+  await page.getByRole('button', { name: 'Play', exact: true }).click();
+  await expect.poll(() => page.evaluate(() => window.__arcpace!.state().session.time)).toBeGreaterThan(0);
+  await context.close();
+});

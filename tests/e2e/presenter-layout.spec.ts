@@ -65,6 +65,13 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as cons
         });
         expect(last.fits, `${at}: all ${last.rows} rows of the table in view (${last.height} px)`).toBe(true);
       }
+      // The speed plot keeps its key on the projector: the Watsons it draws, named in their colours (step 2:
+      // only the segment-wise one, the one step 2 has introduced).
+      if (n === 2 || n === 7) {
+        await expect(page.locator('#speed-caption .c-seg')).toBeVisible();
+        if (n === 2) await expect(page.locator('#speed-caption .c-spd')).toBeHidden();
+        else await expect(page.locator('#speed-caption .c-spd')).toBeVisible();
+      }
       if ((n === 9 || n === 4) && width === 1920) await page.screenshot({ path: `${shots}/presenter-layout-${n}-${width}.png` });
     }
     await context.close();
