@@ -93,6 +93,12 @@ try {
     assert(Array.isArray(map.sourcesContent) && map.sourcesContent.length > 0, 'source maps should inline their sources (the .ts files are not shipped)');
   });
 
+  await check('hover docs: a doc comment on every exported function and class in dist/*.d.ts, and every @example runs', () => {
+    const r = run(process.execPath, ['scripts/check-docs.mjs']);
+    assert(r.code === 0, r.out);
+    return r.out.trim();
+  });
+
   await check('package.json: ESM, exports, sideEffects, files, engines, license, no dependencies', () => {
     const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
     assert(pkg.type === 'module', 'type must be "module"');

@@ -21,6 +21,10 @@ export interface Location {
   fraction: number;
 }
 
+/**
+ * Where normalized arc length `s` (0 … 1) falls in a table: the row `index` with normalized[index] ≤ s ≤
+ * normalized[index + 1], and the `fraction` between them (the lecture's inverse lerp).
+ */
 export function locate(table: SampleTable, s: number): Location {
   return find('locate', table, s);
 }

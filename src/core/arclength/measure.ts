@@ -7,6 +7,10 @@ import { checkBetween, checkSegment, typeError } from '../validate.js';
 import { integratorFor } from './quadrature.js';
 import { checkCurve, segmentTolerance } from './sampleTable.js';
 
+/**
+ * The exact arc length of `curve` between two places given as { segment, t } (from the start and to the end
+ * when left out), in curve units.
+ */
 export function arcLengthBetween(curve: Curve, from?: SegmentParam, to?: SegmentParam): number {
   const fn = 'arcLengthBetween';
   checkCurve(fn, curve);

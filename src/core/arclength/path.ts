@@ -65,6 +65,18 @@ export interface ArcLengthPath {
 }
 
 
+/**
+ * A curve reparameterized by arc length: `path.pointAt(s)` for s from 0 (the start) to 1 (the end) at equal
+ * distances along it, `path.length` in curve units. The default method, 'exact', integrates the speed
+ * (adaptive Gauss–Kronrod) and inverts it by Newton's method, to about 1e-13 of each segment's length; 'lerp'
+ * and 'spline' are the lecture's Method 1 and Method 2 on a table of `samplesPerSegment` rows a segment.
+ *
+ * @example
+ * import { catmullRom, arcLengthPath } from 'arcpace';
+ * const path = arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1], [4, 3]]));
+ * const p = path.pointAt(0.5); // halfway along, by distance
+ * console.log(path.length.toFixed(3), p.map((v) => v.toFixed(3)));
+ */
 export function arcLengthPath(curve: Curve, options?: ArcLengthPathOptions): ArcLengthPath {
   const fn = 'arcLengthPath';
   checkCurve(fn, curve);

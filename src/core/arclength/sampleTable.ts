@@ -119,6 +119,10 @@ export function checkTable(fn: string, table: unknown): asserts table is SampleT
   }
 }
 
+/**
+ * The lecture's sample table of a curve: `samplesPerSegment` rows per segment at t = j / n, each with its
+ * segment, t, arc length so far (summed chords, curve units), normalized arc length (0 … 1) and sample point.
+ */
 export function buildSampleTable(curve: Curve, options?: SampleTableOptions): SampleTable {
   const fn = 'buildSampleTable';
   checkCurve(fn, curve);

@@ -13,6 +13,11 @@ export interface BezierOptions {
   closed?: boolean;
 }
 
+/**
+ * A chain of cubic Bézier segments from 3k + 1 control points: every third point is on the curve, the two
+ * between are its handles (as in SVG's C command). With `closed`, 3k points: the last segment returns to the
+ * first point.
+ */
 export function bezier(controlPoints: ArrayLike<PointLike>, options?: BezierOptions): CubicCurve {
   const fn = 'bezier';
   const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);

@@ -34,6 +34,17 @@ export interface CatmullRomOptions {
   alpha?: number;
 }
 
+/**
+ * A Catmull-Rom spline through `points` (2-D or 3-D keyframes, in your own units): one cubic segment between
+ * each pair of neighbours, uniform by default (the lecture's), centripetal with `alpha: 0.5`, chordal with 1.
+ * `{ alpha: 0.5, ends: 'reflect' }` is three.js's CatmullRomCurve3 (its `'centripetal'` type).
+ *
+ * @example
+ * import { catmullRom, arcLengthPath } from 'arcpace';
+ * const curve = catmullRom([[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]]);
+ * const path = arcLengthPath(curve);
+ * console.log(curve.segmentCount, path.length.toFixed(4)); // 4 4.7145
+ */
 export function catmullRom(points: ArrayLike<PointLike>, options?: CatmullRomOptions): CubicCurve {
   const fn = 'catmullRom';
   const opts = checkOptions(fn, options);

@@ -26,6 +26,11 @@ export interface GraphCurve extends Curve {
   x(index: number): number;
 }
 
+/**
+ * The graph y = f(x) for x from `x0` to `x1`, as a curve of `segments` equal steps in x (the lecture's first
+ * example is `graph(Math.cos, 0, 2 * Math.PI, 4)`). Give `options.derivative` (f′) when you know it;
+ * otherwise a checked finite difference is used.
+ */
 export function graph(f: (x: number) => number, x0: number, x1: number, segments: number, options?: GraphOptions): GraphCurve {
   const fn = 'graph';
   if (typeof f !== 'function') typeError(fn, 'f must be a function of x', f);

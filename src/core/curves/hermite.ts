@@ -13,6 +13,10 @@ export interface HermiteOptions {
   closed?: boolean;
 }
 
+/**
+ * A cubic Hermite chain through `points`, with `tangents[i]` the velocity dC/dt at point i (curve units per
+ * unit of t; a segment runs t = 0 … 1). A zero tangent makes the curve stop there.
+ */
 export function hermite(points: ArrayLike<PointLike>, tangents: ArrayLike<PointLike>, options?: HermiteOptions): CubicCurve {
   const fn = 'hermite';
   const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);

@@ -11,6 +11,10 @@ export interface PolylineOptions {
   closed?: boolean;
 }
 
+/**
+ * Straight segments between neighbouring points, each a cubic that moves at constant speed: arc length is the
+ * sum of the sides, and every keyframe is a corner.
+ */
 export function polyline(points: ArrayLike<PointLike>, options?: PolylineOptions): CubicCurve {
   const fn = 'polyline';
   const closed = checkBoolean(fn, 'options.closed', checkOptions(fn, options).closed, false);

@@ -23,6 +23,11 @@ export interface Bounds {
 
 const SAMPLES = 64;
 
+/**
+ * The axis-aligned bounding box of a curve, `{ min, max }` per coordinate in curve units: exact for cubic
+ * chains (the roots of each coordinate's derivative), from 64 samples a segment refined by bisection for
+ * other curves.
+ */
 export function bounds(curve: Curve): Bounds {
   checkCurve('bounds', curve);
   const dim = curve.dimension;

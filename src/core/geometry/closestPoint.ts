@@ -139,6 +139,17 @@ function newSearch(dim: number): Search {
 const indexes = new WeakMap<Curve, Index>();
 carriers.push(carryIndex);
 
+/**
+ * The point of the path nearest to `point` (of the curve's dimension, in curve units): its normalized arc
+ * length `s`, segment and t, the point itself and its `distance`. Exact (the roots of the distance's
+ * derivative on each candidate piece), with an index built at the first query and refitted after a drag.
+ *
+ * @example
+ * import { catmullRom, arcLengthPath, closestPoint } from 'arcpace';
+ * const path = arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1], [4, 3]]));
+ * const hit = closestPoint(path, [2, 2]);
+ * console.log(hit.s.toFixed(4), hit.distance.toFixed(4));
+ */
 export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoint {
   const fn = 'closestPoint';
   if (!path || typeof path !== 'object' || typeof path.sAt !== 'function') {

@@ -54,6 +54,16 @@ const TURN = 0.01;
 const COS_TURN = Math.cos(TURN);
 const MAX_DEPTH = 24;
 
+/**
+ * `count` frames at equal arc length (s = i / (count − 1), ends included): the point, the unit tangent and a
+ * normal, rotation-minimizing in 3-D (it never spins round the tangent, as a Frenet normal does at an
+ * inflection) and the left normal in 2-D; for cameras on rails, tubes and ribbons.
+ *
+ * @example
+ * import { catmullRom, arcLengthPath, frames } from 'arcpace';
+ * const path = arcLengthPath(catmullRom([[0, 0, 0], [1, 1, 0], [2, 0, 1], [3, 1, 1]]));
+ * for (const f of frames(path, 5)) console.log(f.s, f.tangent.map((v) => v.toFixed(2)));
+ */
 export function frames(path: ArcLengthPath, count: number, options?: FramesOptions): Frame[] {
   const fn = 'frames';
   if (!path || typeof path !== 'object' || typeof path.pointAt !== 'function' || typeof path.paramAt !== 'function') {

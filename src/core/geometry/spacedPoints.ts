@@ -9,6 +9,15 @@ import { checkCurve } from '../arclength/sampleTable.js';
 import { DEFAULTS } from '../defaults.js';
 import { checkInteger, rangeError, typeError } from '../validate.js';
 
+/**
+ * `count` points at equal arc length along the path, ends included, one after another in a Float64Array of
+ * count × dimension numbers (or in `out`, which must hold that many).
+ *
+ * @example
+ * import { catmullRom, arcLengthPath, spacedPoints } from 'arcpace';
+ * const xy = spacedPoints(arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1]])), 11);
+ * console.log(xy.length); // 22: 11 points of x, y
+ */
 export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Array): Float64Array {
   const fn = 'spacedPoints';
   if (!path || typeof path !== 'object' || typeof path.pointAt !== 'function') {

@@ -75,6 +75,17 @@ const GAP = 5e-4;
 const ROUNDS = 64;
 const MAX_PIECES = 1 << 21;
 
+/**
+ * The fastest motion along an exact path under a top speed, a lateral acceleration v²κ and a tangential
+ * acceleration (units per second and per second², the curve's units): a timed profile whose `duration` is in
+ * seconds, within 5e-4 of the optimum, every limit held between samples too.
+ *
+ * @example
+ * import { catmullRom, arcLengthPath, curvatureLimited } from 'arcpace';
+ * const path = arcLengthPath(catmullRom([[0, 0], [4, 0], [4, 3], [0, 3]]));
+ * const plan = curvatureLimited(path, { maxSpeed: 2, maxLateralAcceleration: 1, maxAcceleration: 1 });
+ * console.log(plan.duration.toFixed(3), plan.speedAt(path.length / 2).toFixed(3));
+ */
 export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedOptions): CurvatureLimitedPlan {
   const fn = 'curvatureLimited';
   if (!path || typeof path.pointAt !== 'function' || !(path.segmentStarts instanceof Float64Array)) {

@@ -20,6 +20,10 @@ export interface ProfileCheck {
 
 const round = (x: number) => Number(x.toFixed(4));
 
+/**
+ * Checks a profile against the lecture's guidelines: monotonic (never goes back), continuous (no jumps),
+ * normalized (from 0 at t = 0 to 1 at t = 1), with each problem said in words and where.
+ */
 export function checkProfile(profile: SpeedProfile, options?: { samples?: number }): ProfileCheck {
   const fn = 'checkProfile';
   if (!profile || typeof profile.distance !== 'function') {

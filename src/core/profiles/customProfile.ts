@@ -20,6 +20,10 @@ export interface CustomProfile extends SpeedProfile {
   readonly handles: readonly Readonly<ProfileHandle>[];
 }
 
+/**
+ * A profile through your handles (t, s), normalized time and distance: a monotone piecewise cubic (Fritsch &
+ * Carlson), which never overshoots between handles. Handles that go down are followed (checkProfile says so).
+ */
 export function customProfile(handles: ArrayLike<ProfileHandle | readonly [number, number]>): CustomProfile {
   return monotoneProfile('customProfile', 'handles', handles);
 }

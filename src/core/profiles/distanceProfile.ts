@@ -31,6 +31,10 @@ export interface DistanceProfile extends SpeedProfile {
   readonly time: number;
 }
 
+/**
+ * A profile given as speed over distance: handles (s, v), s the normalized distance and v ≥ 0 a speed in any
+ * unit, v² linear in s between them (uniform acceleration); `time` is the whole curve's time at those speeds.
+ */
 export function distanceProfile(handles: ArrayLike<DistanceHandle | readonly [number, number]>): DistanceProfile {
   const fn = 'distanceProfile';
   const list = checkList(fn, 'handles', handles, 'an array of { s, v }') as ArrayLike<DistanceHandle | readonly number[] | undefined>;

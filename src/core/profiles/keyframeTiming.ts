@@ -12,6 +12,10 @@ export interface KeyframeTiming extends Omit<CustomProfile, 'kind'> {
   readonly times: readonly number[];
 }
 
+/**
+ * Arrive at keyframe k at normalized time `times[k]` (increasing, 0 first and 1 last): the monotone cubic
+ * through (times[k], s of keyframe k on the path), so the traveller passes each keyframe on time.
+ */
 export function keyframeTiming(path: ArcLengthPath, times: ArrayLike<number>): KeyframeTiming {
   const fn = 'keyframeTiming';
   if (!path || !(path.segmentStarts instanceof Float64Array)) {

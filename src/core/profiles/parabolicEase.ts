@@ -25,6 +25,10 @@ export interface ParabolicEase extends SpeedProfile {
   readonly vMax: number;
 }
 
+/**
+ * The lecture's parabolic ease-in/ease-out: velocity ramps up linearly until `t1`, holds vMax = 2 / (1 + t2 − t1)
+ * until `t2` and ramps down to 0 at 1 (normalized time, 0 ≤ t1 ≤ t2 ≤ 1); the distance covered is 1.
+ */
 export function parabolicEase(t1: number, t2: number): ParabolicEase {
   checkEasePair('parabolicEase', t1, t2);
   const vMax = 2 / (1 + t2 - t1);

@@ -19,6 +19,10 @@ export interface SineEase extends SpeedProfile {
   readonly vMax: number;
 }
 
+/**
+ * Ease-in/ease-out with quarter-sine velocity ramps until `t1` and after `t2` (normalized time): the ramps meet
+ * the cruise smoothly at t1 and t2; at 0 and 1 the speed starts and stops at full slope.
+ */
 export function sineEase(t1: number, t2: number): SineEase {
   checkEasePair('sineEase', t1, t2);
   const f = (2 * t1) / Math.PI + (t2 - t1) + (2 * (1 - t2)) / Math.PI;

@@ -6,6 +6,7 @@ export interface UniformProfile extends SpeedProfile {
   readonly kind: 'uniform';
 }
 
+/** The uniform speed profile: distance(t) = t, one speed from start to end (normalized time and distance). */
 export function uniform(): UniformProfile {
   return {
     kind: 'uniform',
