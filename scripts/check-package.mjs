@@ -37,9 +37,11 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // core; 31.9 / 11.6 kB after graph's fitted difference and Curve.accuracy (issue 23); 34.4 / 12.3 kB after
 // issue 16: curve.withKeyframe and the versions it shares (in every chain, so in the typical import: +0.7 kB),
 // closestPoint's bounding-volume hierarchy with its refit and finer index (+2.1 kB alone), the planner's
-// stops. These budgets are those figures with a little headroom, so that the check catches growth from here
-// on; they are not the 16 / 8 kB that issue 11 asked for.
-const BUDGET_CORE = 35000; // the whole core
+// stops; 35.6 / 12.5 kB after issue 19's serialize and deserialize (+1.2 kB, most of it their error messages;
+// none of it in the typical import unless imported: OPTIONAL below) and the builders' recipes they read. These
+// budgets are those figures with a little headroom, so that the check catches growth from here on; they are
+// not the 16 / 8 kB that issue 11 asked for.
+const BUDGET_CORE = 37000; // the whole core
 const BUDGET_TYPICAL = 12500; // the typical import below
 const BUDGET_EASE = 1000;
 const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
@@ -47,6 +49,7 @@ const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
 const OPTIONAL = {
   closestPoint: 'geometry/closestPoint.js', frames: 'geometry/frames.js', bounds: 'geometry/bounds.js',
   spacedPoints: 'geometry/spacedPoints.js', svgPath: 'curves/svgPath.js', svgPaths: 'curves/svgPath.js',
+  serialize: 'serialize.js', deserialize: 'serialize.js',
 };
 
 const checks = [];

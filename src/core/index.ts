@@ -21,6 +21,7 @@ export { arcLengthBetween } from './arclength/measure.js';
 export { closestPoint, type ClosestPoint } from './geometry/closestPoint.js';
 export { frames, type Frame, type FramesOptions } from './geometry/frames.js';
 export { bounds, type Bounds } from './geometry/bounds.js';
+export { deserialize, serialize, type SerializedCurve, type SerializedPath } from './serialize.js';
 export { spacedPoints } from './geometry/spacedPoints.js';
 
 export { uniform, type UniformProfile } from './profiles/uniform.js';

@@ -36,7 +36,7 @@ export function bezier(controlPoints: ArrayLike<PointLike>, options?: BezierOpti
     const a = 3 * i * dim, b = ((3 * i + 3) % n) * dim;
     for (let k = 0; k < dim; k++) putBezier(curve, i, k, pts[a + k]!, pts[a + dim + k]!, pts[a + 2 * dim + k]!, pts[b + k]!);
   };
-  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected, { points: flat, segment }, n);
+  const curve = new CubicCurve(fn, dim, Math.floor(n / 3), closed, affected, { points: flat, segment, recipe: { options: { closed } } }, n);
   for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }

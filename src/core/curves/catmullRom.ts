@@ -55,7 +55,7 @@ export function catmullRom(points: ArrayLike<PointLike>, options?: CatmullRomOpt
   const { flat, count: n, dimension: dim } = flattenPoints(fn, 'points', points, 2);
   // Keyframe k shapes segments k − 2 … k + 1 (it is a neighbour of two, an end of two).
   const segment = (curve: CubicCurve, pts: Float64Array, i: number) => catmullRomSegment(curve, pts, n, i, closed, ends, alpha);
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 2, index + 1], { points: flat, segment });
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 2, index + 1], { points: flat, segment, recipe: { options: { closed, ends, alpha } } });
   for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }

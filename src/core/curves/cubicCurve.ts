@@ -19,7 +19,18 @@ import { MAX_COORDINATE, checkBetween, checkFinite, checkList, checkSegment, out
 export interface Source {
   readonly points: Float64Array;
   readonly segment: (curve: CubicCurve, points: Float64Array, i: number) => void;
+  /** How the builder was called beyond the points (serialize.ts writes it; the builder's name is the kind). */
+  readonly recipe?: Recipe;
 }
+
+/** A builder's options with its defaults filled in, and the Hermite tangents (flat): what serialize needs. */
+export interface Recipe {
+  readonly options: Readonly<Record<string, boolean | number | string>>;
+  readonly tangents?: Float64Array;
+}
+
+/** What a chain was built from (this version's points): for serialize.ts. */
+export let recipeOf: (curve: CubicCurve) => { kind: string; dimension: number; points: Float64Array; recipe: Recipe | undefined };
 
 /**
  * The numbers of a chain, and of the versions of it that withKeyframe made: one array for all of them,
@@ -187,6 +198,10 @@ export class CubicCurve implements Curve {
   }
 
   static {
+    recipeOf = (curve) => {
+      if (curve.#store.owner !== curve) curve.#own();
+      return { kind: curve.name, dimension: curve.dimension, points: curve.#points, recipe: curve.source.recipe };
+    };
     versionOf = (curve) => {
       if (curve.#store.owner !== curve) curve.#own();
       return curve.#store.swaps;

@@ -34,7 +34,7 @@ export function hermite(points: ArrayLike<PointLike>, tangents: ArrayLike<PointL
     const a = i * dim, b = ((i + 1) % n) * dim;
     for (let k = 0; k < dim; k++) putHermite(curve, i, k, pts[a + k]!, pts[b + k]!, m[a + k]!, m[b + k]!);
   };
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment });
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment, recipe: { options: { closed }, tangents: m } });
   for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }

@@ -24,7 +24,7 @@ export function polyline(points: ArrayLike<PointLike>, options?: PolylineOptions
     const a = i * dim, b = ((i + 1) % n) * dim;
     for (let k = 0; k < dim; k++) put(curve, i, k, pts[a + k]!, pts[b + k]! - pts[a + k]!, 0, 0, pts[b + k]!);
   };
-  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment });
+  const curve = new CubicCurve(fn, dim, closed ? n : n - 1, closed, (index) => [index - 1, index], { points: flat, segment, recipe: { options: { closed } } });
   for (let i = 0; i < curve.segmentCount; i++) segment(curve, flat, i);
   return curve;
 }
