@@ -18,7 +18,7 @@ export { buildSampleTable, rebuildSegments, sampleTableFromRows, tableRow, type 
 export { locate, pointAtLerp, paramAt, pointAtSpline, type Location } from './arclength/lookup.js';
 export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthPathOptions, type Method } from './arclength/path.js';
 export { arcLengthBetween } from './arclength/measure.js';
-export { closestPoint, type ClosestPoint } from './geometry/closestPoint.js';
+export { closestPoint, type ClosestPoint, type ClosestPointOptions } from './geometry/closestPoint.js';
 export { frames, type Frame, type FramesOptions } from './geometry/frames.js';
 export { bounds, type Bounds } from './geometry/bounds.js';
 export { deserialize, serialize, type SerializedCurve, type SerializedPath } from './serialize.js';

@@ -14,7 +14,7 @@
 import { DEFAULTS } from '../defaults.js';
 import type { Curve, MutablePoint, SegmentParam } from '../types.js';
 import { cubicPoint, norm } from '../curves/cubicCurve.js';
-import { checkInteger, checkOptions, checkSegment, clampUnit, outFor, show, typeError } from '../validate.js';
+import { checkInteger, checkOptions, checkSegment, clampUnit, outFor, rangeError, show, typeError } from '../validate.js';
 import { carriers } from './carry.js';
 import { checkPoint } from './lookup.js';
 import { nonFinite } from './quadrature.js';
@@ -62,6 +62,14 @@ export interface ArcLengthPath {
   curvatureAt(s: number): number;
   /** Angle in radians of the direction of travel at s, for 2-D curves (a RangeError otherwise). */
   angleAt(s: number): number;
+  /**
+   * The point `distance` curve units along the path from its start, 0 … length (pointAt takes a fraction of
+   * the length instead). A distance past either end by more than 1e-9 of the length is a RangeError, not
+   * clamped, so metres passed where a fraction was meant, or the reverse, show at once.
+   */
+  pointAtDistance<O extends MutablePoint = number[]>(distance: number, out?: O): O;
+  /** The unit tangent `distance` curve units from the start (as pointAtDistance). */
+  tangentAtDistance<O extends MutablePoint = number[]>(distance: number, out?: O): O;
 }
 
 
@@ -139,6 +147,8 @@ class Path implements ArcLengthPath {
   readonly sAt: ArcLengthPath['sAt'];
   readonly curvatureAt: ArcLengthPath['curvatureAt'];
   readonly angleAt: ArcLengthPath['angleAt'];
+  readonly pointAtDistance: ArcLengthPath['pointAtDistance'];
+  readonly tangentAtDistance: ArcLengthPath['tangentAtDistance'];
   readonly #ix: PathIndex;
 
   constructor(ix: PathIndex) {
@@ -182,6 +192,9 @@ class Path implements ArcLengthPath {
       const t = paramT(ix, 'angleAt', s);
       return tangentAngle('angleAt', curve, HIT.segment, t);
     };
+    const length = this.length;
+    this.pointAtDistance = <O extends MutablePoint = number[]>(distance: number, out?: O): O => this.pointAt(fractionOf('pointAtDistance', distance, length), out);
+    this.tangentAtDistance = <O extends MutablePoint = number[]>(distance: number, out?: O): O => this.tangentAt(fractionOf('tangentAtDistance', distance, length), out);
   }
 
   get table(): SampleTable {
@@ -196,6 +209,16 @@ class Path implements ArcLengthPath {
     // The only reader of a path's index from outside the class; not reachable from a path itself.
     indexOf = (path) => path.#ix;
   }
+}
+
+/** The fraction of the length at `distance` curve units, checked: within 1e-9 of the length past an end is the end. */
+function fractionOf(fn: string, distance: number, length: number): number {
+  if (typeof distance !== 'number') typeError(fn, 'distance must be a number of curve units', distance);
+  const slack = 1e-9 * length;
+  if (!(distance >= -slack && distance <= length + slack)) {
+    rangeError(fn, `distance must be from 0 to the path's length, ${show(length)} curve units (pointAt takes a fraction of the length, 0 to 1)`, distance);
+  }
+  return length > 0 ? Math.min(1, Math.max(0, distance / length)) : 0;
 }
 
 /** t at s (checked for `fn`), with the segment in HIT.segment; a custom curve's errors name `fn`. */

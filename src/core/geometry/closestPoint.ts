@@ -44,7 +44,7 @@ import type { ArcLengthPath } from '../arclength/path.js';
 import { checkCurve } from '../arclength/sampleTable.js';
 import { CubicCurve } from '../curves/cubicCurve.js';
 import type { Curve, PointLike } from '../types.js';
-import { MAX_COORDINATE, checkBetween, checkFinite, checkList, typeError } from '../validate.js';
+import { MAX_COORDINATE, checkBetween, checkFinite, checkList, checkOptions, rangeError, typeError } from '../validate.js';
 import { secondDerivative } from './curvature.js';
 
 export interface ClosestPoint {
@@ -130,10 +130,39 @@ interface Search {
   /** Pieces to open: lower bound, slot, u, for each (it grows to the most a query needed, and stays); a leaf's pieces by capsule distance. */
   open: number[];
   near: Float64Array;
+  /**
+   * The follower's window (options.near and within): only points from (aSeg, aT) to (bSeg, bT) count, in
+   * the order of segment then t; `wrap` when it runs over the start of a closed curve (then from a to the
+   * end, and from the start to b). Off: every point counts.
+   */
+  windowed: boolean;
+  aSeg: number; aT: number; bSeg: number; bT: number; wrap: boolean;
 }
 
 function newSearch(dim: number): Search {
-  return { q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [], near: new Float64Array(3 * RUN) };
+  return {
+    q: new Float64Array(dim), tie: 0, least: 0, bound: 0, d: 0, segment: -1, t: 0, u: 0, f: new Float64Array(6), beta: [0, 0, 0, 0, 0, 0], open: [],
+    near: new Float64Array(3 * RUN), windowed: false, aSeg: 0, aT: 0, bSeg: 0, bT: 0, wrap: false,
+  };
+}
+
+/** (segment, t) at or after (aSeg, aT) of the window, and at or before (bSeg, bT). */
+const afterA = (st: Search, segment: number, t: number) => segment > st.aSeg || (segment === st.aSeg && t >= st.aT);
+const beforeB = (st: Search, segment: number, t: number) => segment < st.bSeg || (segment === st.bSeg && t <= st.bT);
+function inWindow(st: Search, segment: number, t: number): boolean {
+  return st.wrap ? afterA(st, segment, t) || beforeB(st, segment, t) : afterA(st, segment, t) && beforeB(st, segment, t);
+}
+/** Whether a piece of `segment` from t0 to t1 has any point in the window. */
+function meetsWindow(st: Search, segment: number, t0: number, t1: number): boolean {
+  return st.wrap ? afterA(st, segment, t1) || beforeB(st, segment, t0) : afterA(st, segment, t1) && beforeB(st, segment, t0);
+}
+
+/** closestPoint's options: the follower's window. */
+export interface ClosestPointOptions {
+  /** Normalized arc length (0 … 1) to search around: the last answer's s, for a point followed frame to frame. */
+  near?: number;
+  /** How far from `near` to search, in curve units of arc length, either way (with `near`). */
+  within?: number;
 }
 
 const indexes = new WeakMap<Curve, Index>();
@@ -143,6 +172,9 @@ carriers.push(carryIndex);
  * The point of the path nearest to `point` (of the curve's dimension, in curve units): its normalized arc
  * length `s`, segment and t, the point itself and its `distance`. Exact (the roots of the distance's
  * derivative on each candidate piece), with an index built at the first query and refitted after a drag.
+ * With `options.near` (an s, such as the last answer's) and `options.within` (curve units of arc length),
+ * only the arc within that distance of `near` is searched: a point followed frame to frame stays on its
+ * branch where the curve crosses itself.
  *
  * @example
  * import { catmullRom, arcLengthPath, closestPoint } from 'arcpace';
@@ -150,7 +182,7 @@ carriers.push(carryIndex);
  * const hit = closestPoint(path, [2, 2]);
  * console.log(hit.s.toFixed(4), hit.distance.toFixed(4));
  */
-export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoint {
+export function closestPoint(path: ArcLengthPath, point: PointLike, options?: ClosestPointOptions): ClosestPoint {
   const fn = 'closestPoint';
   if (!path || typeof path !== 'object' || typeof path.sAt !== 'function') {
     typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
@@ -181,7 +213,10 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   st.tie = 16 * Number.EPSILON * reach;
   st.least = st.bound = st.d = Infinity;
   st.segment = -1;
+  st.windowed = false;
+  if (options !== undefined) windowOf(fn, path, index, st, options);
   search(index, st);
+  st.windowed = false;
   const { segment, t } = st;
   // A first index is quick to build and slower to search: once its queries have cost about what a finer
   // one takes to build, the finer one replaces it.
@@ -194,6 +229,43 @@ export function closestPoint(path: ArcLengthPath, point: PointLike): ClosestPoin
   // |at − q| scaled by its largest coordinate, so that no square under- or overflows
   for (let k = 0; k < dim && largest > 0; k++) sum += ((at[k]! - (list[k] as number)) / largest) ** 2;
   return { s: path.sAt(segment, t), segment, t, point: at, distance: largest * Math.sqrt(sum) };
+}
+
+/**
+ * Sets the follower's window from options.near and options.within (checked), and offers its two ends: the
+ * nearest point of an arc is a local minimum of the distance inside it, or one of its ends.
+ */
+function windowOf(fn: string, path: ArcLengthPath, index: Index, st: Search, options: ClosestPointOptions): void {
+  const opts = checkOptions(fn, options) as ClosestPointOptions;
+  if (opts.near === undefined && opts.within === undefined) return;
+  if (opts.near === undefined || opts.within === undefined) {
+    throw new TypeError(`${fn}: options.near and options.within go together (the s to search around, and how far from it in curve units); got only options.${opts.near === undefined ? 'within' : 'near'}`);
+  }
+  const near = checkBetween(fn, 'options.near', checkFinite(fn, 'options.near', opts.near), 0, 1);
+  const within = checkFinite(fn, 'options.within', opts.within);
+  if (within < 0) rangeError(fn, 'options.within must be 0 or more (curve units of arc length)', within);
+  const L = path.length, closed = path.curve.closed;
+  const span = L > 0 ? within / L : 1;
+  if (closed ? 2 * span >= 1 : near - span <= 0 && near + span >= 1) return;
+  let a = near - span, b = near + span;
+  if (closed) {
+    a -= Math.floor(a);
+    b -= Math.floor(b);
+  } else {
+    a = Math.max(0, a);
+    b = Math.min(1, b);
+  }
+  const pa = path.paramAt(a), pb = path.paramAt(b);
+  st.windowed = true;
+  st.aSeg = pa.segment; st.aT = pa.t; st.bSeg = pb.segment; st.bT = pb.t;
+  st.wrap = closed && (pa.segment > pb.segment || (pa.segment === pb.segment && pa.t > pb.t));
+  const curve = index.curve, q = st.q, dim = index.dim;
+  for (const end of [pa, pb]) {
+    const p = curve.point(end.segment, end.t);
+    let d2 = 0;
+    for (let k = 0; k < dim; k++) d2 += (p[k]! * index.inv - q[k]!) ** 2;
+    if (Number.isFinite(d2)) offer(st, d2, end.segment, end.t);
+  }
 }
 
 // ——— pieces and the tree ———
@@ -731,6 +803,7 @@ function leaf(index: Index, st: Search, node: number, m: number): number {
   let listed = 0;
   for (let p = first; p < first + count; p++) {
     const o = p * W;
+    if (st.windowed && !meetsWindow(st, rec[o + 2 * dim + 1]!, rec[o + 2 * dim + 2]!, rec[o + 2 * dim + 3]!)) continue;
     let along = 0, chord2 = 0, d2 = 0;
     for (let k = 0; k < dim; k++) {
       const v = rec[o + dim + k]!;
@@ -769,6 +842,7 @@ function leaf(index: Index, st: Search, node: number, m: number): number {
 
 /** Records a candidate at squared distance d2: the earliest (smaller segment, then t) within the tie of the least. */
 function offer(st: Search, d2: number, segment: number, t: number): void {
+  if (st.windowed && !inWindow(st, segment, t)) return;
   if (d2 < st.least) {
     st.least = d2;
     st.bound = (Math.sqrt(d2) + st.tie) ** 2;

@@ -11,14 +11,15 @@ import { checkInteger, rangeError, typeError } from '../validate.js';
 
 /**
  * `count` points at equal arc length along the path, ends included, one after another in a Float64Array of
- * count × dimension numbers (or in `out`, which must hold that many).
+ * count × dimension numbers, or in `out`, a Float64Array or a Float32Array (what a three.js BufferAttribute
+ * takes) that holds that many.
  *
  * @example
  * import { catmullRom, arcLengthPath, spacedPoints } from 'arcpace';
  * const xy = spacedPoints(arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1]])), 11);
  * console.log(xy.length); // 22: 11 points of x, y
  */
-export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Array): Float64Array {
+export function spacedPoints<O extends Float64Array | Float32Array = Float64Array>(path: ArcLengthPath, count: number, out?: O): O {
   const fn = 'spacedPoints';
   if (!path || typeof path !== 'object' || typeof path.pointAt !== 'function') {
     typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
@@ -26,14 +27,14 @@ export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Ar
   checkCurve(fn, path.curve);
   const dim = path.curve.dimension;
   checkInteger(fn, 'count', count, 2, Math.floor(DEFAULTS.maxRows / dim));
-  if (out !== undefined && !(out instanceof Float64Array)) typeError(fn, 'out must be a Float64Array', out);
+  if (out !== undefined && !(out instanceof Float64Array) && !(out instanceof Float32Array)) typeError(fn, 'out must be a Float64Array or a Float32Array (for a three.js BufferAttribute)', out);
   if (out && out.length < count * dim) rangeError(fn, `out must hold ${count} × ${dim} = ${count * dim} numbers`, out.length);
-  const o = out ?? new Float64Array(count * dim);
+  const o: Float64Array | Float32Array = out ?? new Float64Array(count * dim);
   const p = new Array<number>(dim).fill(0);
   for (let i = 0; i < count; i++) {
     // i / (count − 1) reaches 1 exactly at the last point.
     path.pointAt(i === count - 1 ? 1 : i / (count - 1), p);
     for (let k = 0; k < dim; k++) o[i * dim + k] = p[k]!;
   }
-  return o;
+  return o as O;
 }

@@ -41,7 +41,7 @@ describe('spacedPoints', () => {
     expect(() => spacedPoints(path, 2.5)).toThrow(RangeError);
     expect(() => spacedPoints(path, '3' as never)).toThrow(new TypeError('spacedPoints: count must be an integer, got "3"'));
     expect(() => spacedPoints(path, 3, new Float64Array(5))).toThrow(new RangeError('spacedPoints: out must hold 3 × 2 = 6 numbers, got 5'));
-    expect(() => spacedPoints(path, 3, [0, 0, 0, 0, 0, 0] as never)).toThrow(new TypeError('spacedPoints: out must be a Float64Array, got an array of length 6'));
+    expect(() => spacedPoints(path, 3, [0, 0, 0, 0, 0, 0] as never)).toThrow(new TypeError('spacedPoints: out must be a Float64Array or a Float32Array (for a three.js BufferAttribute), got an array of length 6'));
     expect(() => spacedPoints({} as never, 3)).toThrow(TypeError);
   });
 });
