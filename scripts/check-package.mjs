@@ -16,7 +16,7 @@
 // Prints one line per check and the figures; `--report <file>` also writes them as JSON (npm test uses
 // reports/package-check.json). Exits non-zero if any check fails. The scratch project is always removed.
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -37,13 +37,15 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // core; 31.9 / 11.6 kB after graph's fitted difference and Curve.accuracy (issue 23); 34.4 / 12.3 kB after
 // issue 16: curve.withKeyframe and the versions it shares (in every chain, so in the typical import: +0.7 kB),
 // closestPoint's bounding-volume hierarchy with its refit and finer index (+2.1 kB alone), the planner's
-// stops; 35.6 / 12.5 kB after issue 19's serialize and deserialize (+1.2 kB, most of it their error messages;
-// none of it in the typical import unless imported: OPTIONAL below) and the builders' recipes they read. These
+// stops; 36.3 / 12.6 kB after issue 19: serialize and deserialize (+1.2 kB, most of it their error messages;
+// tree-shaken out of the typical import: OPTIONAL below), the builders' recipes they read and the paths'
+// pointAtDistance / tangentAtDistance (+0.3 kB in the typical import), closestPoint's follower. These
 // budgets are those figures with a little headroom, so that the check catches growth from here on; they are
 // not the 16 / 8 kB that issue 11 asked for.
 const BUDGET_CORE = 37000; // the whole core
-const BUDGET_TYPICAL = 12500; // the typical import below
+const BUDGET_TYPICAL = 13000; // the typical import below
 const BUDGET_EASE = 1000;
+const BUDGET_THREE = 2000; // arcpace/three's own code (issue 19)
 const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
 /** Functions that must cost nothing unless imported, and the module each lives in. */
 const OPTIONAL = {
@@ -109,12 +111,17 @@ try {
     assert(pkg.license === 'MIT' && existsSync(join(root, 'LICENSE')), 'license must be MIT with a LICENSE file');
     assert(typeof pkg.engines?.node === 'string', 'engines.node must be set');
     assert(Array.isArray(pkg.files) && pkg.files.length > 0, 'files must list what ships');
-    for (const k of ['dependencies', 'peerDependencies', 'optionalDependencies', 'bundleDependencies']) {
+    for (const k of ['dependencies', 'optionalDependencies', 'bundleDependencies']) {
       assert(!pkg[k] || Object.keys(pkg[k]).length === 0, `${k} must be empty: the core has no runtime dependencies`);
     }
-    const dot = pkg.exports?.['.'];
-    assert(dot && typeof dot === 'object', 'exports["."] must be a conditions object');
-    assert(Object.keys(dot)[0] === 'types', 'exports["."].types must come first');
+    // The one peer: three, for arcpace/three only, and optional (npm installs nothing for the core).
+    assert(JSON.stringify(Object.keys(pkg.peerDependencies ?? {})) === '["three"]', 'peerDependencies must be three alone (for arcpace/three)');
+    assert(pkg.peerDependenciesMeta?.three?.optional === true, 'the three peer must be optional: the core does not need it');
+    for (const entry of ['.', './three']) {
+      const conditions = pkg.exports?.[entry];
+      assert(conditions && typeof conditions === 'object', `exports["${entry}"] must be a conditions object`);
+      assert(Object.keys(conditions)[0] === 'types', `exports["${entry}"].types must come first`);
+    }
     assert(pkg.exports['./package.json'] === './package.json', './package.json must be exported');
   });
 
@@ -131,7 +138,7 @@ try {
     const allowed = /^(dist\/.+\.(js|d\.ts|js\.map)|package\.json|README\.md|LICENSE|CHANGELOG\.md)$/;
     const stray = tarballFiles.filter((f) => !allowed.test(f));
     assert(stray.length === 0, `unexpected files in the tarball: ${stray.join(', ')}`);
-    for (const f of ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', 'dist/index.js', 'dist/index.d.ts']) {
+    for (const f of ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', 'dist/index.js', 'dist/index.d.ts', 'dist/three.js', 'dist/three.d.ts']) {
       assert(tarballFiles.includes(f), `${f} is missing from the tarball`);
     }
     return `${info.filename}, ${tarballFiles.length} files, ${kB(info.size)} packed, ${kB(info.unpackedSize)} unpacked`;
@@ -198,6 +205,25 @@ try {
       assert(version === '0.1.0' || /^\d+\.\d+\.\d+/.test(version ?? ''), `arcpace/package.json not importable: ${version}`);
       assert(deep === 'ERR_PACKAGE_PATH_NOT_EXPORTED', `deep imports should be closed by the exports map, got ${deep}`);
       return `printed ${point}; arcpace/package.json ${version}; deep imports closed`;
+    });
+
+    await check('arcpace/three: with three installed beside it, examples/three-tube-and-rail.mjs builds a tube and a camera rail', () => {
+      // three as the repository has it (a devDependency): linked into the scratch project, no network.
+      const three = join(root, 'node_modules/three');
+      assert(existsSync(join(three, 'package.json')), 'three is not installed in the repository (npm ci)');
+      symlinkSync(three, join(consumer, 'node_modules/three'), 'dir');
+      writeFileSync(join(consumer, 'rail.mjs'), readFileSync(join(root, 'examples/three-tube-and-rail.mjs'), 'utf8'));
+      const e = run(process.execPath, ['rail.mjs'], { cwd: consumer });
+      assert(e.code === 0, `the example failed:\n${e.out}`);
+      const out = e.stdout;
+      assert(/^tube vertices 2613$/m.test(out), `expected a tube of 201 rings of 13 vertices:\n${out}`);
+      const [, exact, chords] = out.match(/length exact ([\d.]+), three's 200 chords ([\d.]+)/) ?? [];
+      assert(Number(exact) > Number(chords), `the exact length should exceed three's chords:\n${out}`);
+      const [, lo, hi] = out.match(/camera speed ([\d.]+) to ([\d.]+)/) ?? [];
+      assert(Number(hi) - Number(lo) <= 1e-3 * Number(hi), `the camera should ride at one speed:\n${out}`);
+      const [, gap] = out.match(/largest distance from three's CatmullRomCurve3 (\S+)/) ?? [];
+      assert(Number(gap) <= 1e-12, `fromThree should be three's curve:\n${out}`);
+      return out.trim().split('\n').join('; ');
     });
 
     // The consumer's TypeScript: no DOM, no @types/node, skipLibCheck false — so arcpace's .d.ts are
@@ -267,6 +293,13 @@ try {
         return { min: code.length, gz: gzipSync(code, { level: 9 }).length, bareGz: gzipSync(bare, { level: 9 }).length, inputs };
       };
       const short = (f) => f.replace(/^.*node_modules\/arcpace\/dist\//, '');
+      // arcpace/three's own code, with three and the core left outside (a user has both anyway).
+      const adapter = await esbuild.build({
+        entryPoints: [join(consumer, 'node_modules/arcpace/dist/three.js')], external: ['three', 'arcpace'],
+        bundle: true, minify: true, format: 'esm', target: 'es2022', write: false, logLevel: 'silent',
+      });
+      sizes.three = { gzip: gzipSync(adapter.outputFiles[0].contents, { level: 9 }).length, budget: BUDGET_THREE };
+      console.log(`        arcpace/three alone (three and the core outside): ${kB(sizes.three.gzip)} min+gz (budget ${kB(BUDGET_THREE)})`);
       const core = await measure("export * from 'arcpace';");
       const ease = await measure("export { parabolicEase } from 'arcpace';");
       const typical = await measure(`export { ${TYPICAL.join(', ')} } from 'arcpace';`);
@@ -298,6 +331,10 @@ try {
         assert(core.gz <= BUDGET_CORE, `the whole core is ${kB(core.gz)} min+gz, over the ${kB(BUDGET_CORE)} budget; ` +
           `biggest modules: ${Object.entries(sizes.biggestModules).map(([f, b]) => `${f} ${b} B`).join(', ')}`);
         return `${kB(core.gz)}`;
+      });
+      await check(`size budget: arcpace/three alone ≤ ${kB(BUDGET_THREE)} min+gz`, () => {
+        assert(sizes.three.gzip <= BUDGET_THREE, `arcpace/three is ${kB(sizes.three.gzip)} min+gz, over the ${kB(BUDGET_THREE)} budget`);
+        return `${kB(sizes.three.gzip)}`;
       });
       await check(`size budget: the typical import ≤ ${kB(BUDGET_TYPICAL)} min+gz`, () => {
         assert(typical.gz <= BUDGET_TYPICAL, `${TYPICAL.join(', ')} take ${kB(typical.gz)} min+gz, over the ${kB(BUDGET_TYPICAL)} budget; modules: ${sizes.typical.modules.join(', ')}`);
