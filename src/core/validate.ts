@@ -101,6 +101,10 @@ export function flattenPoints(fn: string, name: string, points: unknown, minCoun
   const first = points[0];
   const dimension = isArrayLike(first) ? first.length : 0;
   if (dimension < 1 && count > 0) {
+    // A three.js Vector3 (or any { x, y }): said as such, with the two ways in.
+    if (first && typeof first === 'object' && typeof (first as { x?: unknown }).x === 'number') {
+      typeError(fn, `${name}[0] is an object with x and y (a three.js Vector3?); points are arrays: pass v.toArray(), or use fromThree from 'arcpace/three'`, first);
+    }
     if (!isArrayLike(first)) typeError(fn, `${name}[0] must be an array of numbers`, first);
     throw new RangeError(`${fn}: ${name}[0] must have at least one coordinate, got none`);
   }

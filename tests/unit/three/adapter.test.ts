@@ -119,3 +119,9 @@ describe('fromThree', () => {
     expect(() => fromThree([{ x: 1 }] as never)).toThrow(/^fromThree: points\[0\] must be a three.js Vector3/);
   });
 });
+
+describe('Vector3 given to the core', () => {
+  it('is refused with a message that names it and the two ways in', () => {
+    expect(() => catmullRom([new Vector3(0, 0, 0), new Vector3(1, 1, 0)] as never)).toThrow(/^catmullRom: points\[0\] is an object with x and y \(a three.js Vector3\?\); points are arrays: pass v.toArray\(\), or use fromThree from 'arcpace\/three'/);
+  });
+});
