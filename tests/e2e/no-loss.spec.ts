@@ -27,7 +27,8 @@ test('a far zoom out, then the wheel at the canvas corner: the work survives a r
   await canvas.focus();
   for (let i = 0; i < 75; i++) await page.keyboard.press('-');
   const box = (await canvas.boundingBox())!;
-  await page.mouse.move(box.x + 1, box.y + box.height - 1);
+  // At the corner, inside the canvas's rounded (6 px) corner: a pixel from the edge the hit goes to its box.
+  await page.mouse.move(box.x + 5, box.y + box.height - 5);
   for (let i = 0; i < 40; i++) await page.mouse.wheel(0, -100);
   await expect.poll(async () => (await appState(page)).doc.view.xmax - (await appState(page)).doc.view.xmin).toBeLessThan(8e6);
   const view = (await appState(page)).doc.view;
@@ -185,7 +186,8 @@ test('an edit survives the browser being killed straight after it, for a documen
       p.kill('SIGKILL');
       await gone;
     }
-    rmSync(dir, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
+    // (a helper Chromium leaves, such as its crash handler, may still be writing there for a moment)
+    rmSync(dir, { recursive: true, force: true, maxRetries: 20, retryDelay: 250 });
   }
 });
 

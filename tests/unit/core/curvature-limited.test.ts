@@ -41,6 +41,16 @@ function worst(plan: CurvatureLimitedPlan, sm: Samples, lim: CurvatureLimitedOpt
   return { speed, lateral, accel, brake };
 }
 
+/** The curve's exact path, its plan and the 10⁶-step reference; every limit held to 1 + 1e-6 against the path's own s. */
+function limitsHeld(make: () => CubicCurve, lim: CurvatureLimitedOptions): { path: ArcLengthPath; plan: CurvatureLimitedPlan; sm: Samples } {
+  const path = arcLengthPath(make());
+  const plan = curvatureLimited(path, lim);
+  const sm = sampleCurve(make(), 1e6);
+  const w = worst(plan, sm, lim, path);
+  for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+  return { path, plan, sm };
+}
+
 const limitsArb = fc.record({
   maxSpeed: fc.double({ min: 1, max: 100, noNaN: true }),
   maxLateralAcceleration: fc.double({ min: 0.5, max: 50, noNaN: true }),
@@ -296,11 +306,7 @@ describe('curvatureLimited on small, sharp and degenerate curves (an attacker pa
   it('a hairpin 1e-6 wide: near the brute force, every limit met, at the turn too', () => {
     const make = () => catmullRom([[0, 0], [1, 0], [1, 1e-6], [2, 0]]);
     const lim = { maxSpeed: 100, maxLateralAcceleration: 0.001, maxAcceleration: 1e6 };
-    const path = arcLengthPath(make());
-    const plan = curvatureLimited(path, lim);
-    const sm = sampleCurve(make(), 1e6);
-    const w = worst(plan, sm, lim, path);
-    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    const { path, plan, sm } = limitsHeld(make, lim);
     // The turn itself (κ from 4.6e8 to 2.4e12 within 1e-5 of it), 2·10⁵ steps of 1e-9 in t, κ computed
     // here from the coefficients: v²κ reached 1.005 of the limit at κ 3.4e9, where two breakpoints of the
     // plan fell on one double and the larger speed was kept. At the peak one ulp of s (1.1e-16 of the
@@ -338,11 +344,7 @@ describe('curvatureLimited on small, sharp and degenerate curves (an attacker pa
     // stop's 2e13 one ulp after it; through t, as here, it is where the curve is.
     const make = () => catmullRom([[0, 0], [1e6, 0], [0, 1e-3], [1e6, 1e-3]]);
     const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };
-    const path = arcLengthPath(make());
-    const plan = curvatureLimited(path, lim);
-    const sm = sampleCurve(make(), 1e6);
-    const w = worst(plan, sm, lim, path);
-    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+    const { plan, sm } = limitsHeld(make, lim);
     expect(plan.corners).toEqual([2e6]);
     expect(Number.isFinite(plan.duration)).toBe(true);
     const best = bruteForceDuration(sm, lim);

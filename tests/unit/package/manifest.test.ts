@@ -21,6 +21,7 @@ describe('package.json', () => {
     expect(Object.keys(pkg.exports['.'])[0]).toBe('types');
     expect(pkg.exports['.']).toEqual({ types: './dist/index.d.ts', default: './dist/index.js' });
     expect(pkg.exports['./package.json']).toBe('./package.json');
+    expect(pkg.exports['./three']).toEqual({ types: './dist/three.d.ts', default: './dist/three.js' });
     expect(pkg.types).toBe('./dist/index.d.ts');
   });
   it('is side-effect free, ships only dist/ and the docs, has engines, MIT and no runtime dependencies', () => {
@@ -30,7 +31,9 @@ describe('package.json', () => {
     expect(pkg.license).toBe('MIT');
     expect(readFileSync(new URL('LICENSE', root), 'utf8')).toMatch(/^MIT License/);
     expect(pkg.dependencies ?? {}).toEqual({});
-    expect(pkg.peerDependencies ?? {}).toEqual({});
+    // The one peer, for arcpace/three only, and optional: installing arcpace installs nothing else.
+    expect(pkg.peerDependencies ?? {}).toEqual({ three: '>=0.150.0' });
+    expect(pkg.peerDependenciesMeta).toEqual({ three: { optional: true } });
   });
   it('builds with the library tsconfig and checks the package in check:package', () => {
     expect(pkg.scripts.build).toContain('tsc -p tsconfig.lib.json');
