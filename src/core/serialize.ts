@@ -132,5 +132,6 @@ export function deserialize(data: unknown): CubicCurve | ArcLengthPath {
   if (data.type !== 'path') typeError(fn, "data.type must be 'curve' or 'path'", data.type);
   if (!(METHODS as readonly unknown[]).includes(data.method)) typeError(fn, `data.method must be one of ${METHODS.join(', ')}`, data.method);
   if (!isObj(data.curve) || data.curve.format !== 'arcpace') typeError(fn, 'data.curve must be a serialized curve', data.curve);
+  if (data.curve.version !== 1) throw new RangeError(`${fn}: data.curve.version is ${show(data.curve.version)}; this arcpace reads version 1`);
   return arcLengthPath(curveFrom(fn, data.curve, 'data.curve'), { method: data.method as Method, samplesPerSegment: data.samplesPerSegment as number });
 }

@@ -19,7 +19,10 @@ import { checkInteger, rangeError, typeError } from '../validate.js';
  * const xy = spacedPoints(arcLengthPath(catmullRom([[0, 0], [1, 2], [3, 1]])), 11);
  * console.log(xy.length); // 22: 11 points of x, y
  */
-export function spacedPoints<O extends Float64Array | Float32Array = Float64Array>(path: ArcLengthPath, count: number, out?: O): O {
+export function spacedPoints(path: ArcLengthPath, count: number): Float64Array;
+export function spacedPoints<O extends Float64Array | Float32Array>(path: ArcLengthPath, count: number, out: O): O;
+export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Array | Float32Array): Float64Array | Float32Array;
+export function spacedPoints(path: ArcLengthPath, count: number, out?: Float64Array | Float32Array): Float64Array | Float32Array {
   const fn = 'spacedPoints';
   if (!path || typeof path !== 'object' || typeof path.pointAt !== 'function') {
     typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
@@ -36,5 +39,5 @@ export function spacedPoints<O extends Float64Array | Float32Array = Float64Arra
     path.pointAt(i === count - 1 ? 1 : i / (count - 1), p);
     for (let k = 0; k < dim; k++) o[i * dim + k] = p[k]!;
   }
-  return o as O;
+  return o;
 }

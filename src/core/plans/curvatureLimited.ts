@@ -454,6 +454,17 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     for (let k = 0; k < n; k += 2) push(p.sa + inner[k]!, inner[k + 1]!);
     push(p.sb, w[j + 1]!);
   }
+  // A run between two stops whose top rounded onto one of them (braking far stronger than speeding up, or the
+  // reverse: the top lies within an ulp of a stop) is left at rest at both ends, which would take forever. Its
+  // top is put back where the two ramps from rest meet (at least an ulp from each stop), no faster than either.
+  for (let i = 0; i + 1 < S.length; i++) {
+    if (V[i] !== 0 || V[i + 1] !== 0 || !(S[i + 1]! - S[i]! > 1e-12)) continue;
+    const ds = S[i + 1]! - S[i]!, ulp = Math.max(Number.MIN_VALUE, S[i + 1]! * Number.EPSILON);
+    const x = Math.min(ds - ulp, Math.max(ulp, (ds * d2) / (a2 + d2)));
+    S.splice(i + 1, 0, S[i]! + x);
+    V.splice(i + 1, 0, Math.sqrt(Math.max(0, Math.min(a2 * x, d2 * (ds - x)))));
+    i++;
+  }
   // Rounding may leave the last breakpoint a hair short of 1.
   S[S.length - 1] = 1;
   // (a corner at each end of a segment of no length, a keyframe repeated, is one corner)

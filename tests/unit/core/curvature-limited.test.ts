@@ -365,6 +365,30 @@ describe('curvatureLimited on small, sharp and degenerate curves (an attacker pa
     }), { numRuns: 2000 });
   });
 
+  it('braking a million times stronger than speeding up, or the reverse, between two corners: a finite plan that stops at them', () => {
+    // The run's top lies within an ulp of a corner, and rounded onto it: the plan was at rest at both ends of
+    // the run, and its duration Infinity (a reviewer's cases; the reverse was Infinity before this session too).
+    const cases: [CubicCurve, CurvatureLimitedOptions][] = [
+      [polyline([[0, 0], [1, 0], [1, 1e-10], [2, 1e-10]]), { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 1, maxDeceleration: 1e6 }],
+      [polyline([[0, 0], [1, 0], [1, 1], [2, 1]]), { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 1, maxDeceleration: 1e16 }],
+      [polyline([[0, 0], [1, 0], [1, 1], [2, 1]]), { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 1, maxDeceleration: 1e-17 }],
+      [polyline([[0, 0], [1, 0], [1, 1], [2, 1]]), { maxSpeed: 10, maxLateralAcceleration: 1, maxAcceleration: 1e16, maxDeceleration: 1 }],
+    ];
+    for (const [curve, lim] of cases) {
+      const path = arcLengthPath(curve), plan = curvatureLimited(path, lim);
+      const label = JSON.stringify(lim);
+      expect(Number.isFinite(plan.duration), label).toBe(true);
+      // Never faster than running each side from rest to rest at the two limits (the lower bound of a side).
+      const dec = lim.maxDeceleration ?? lim.maxAcceleration;
+      const side = (L: number) => Math.sqrt((2 * L) / lim.maxAcceleration + (2 * L) / dec) ;
+      const sides = [0, 1, 2].map((k) => (path.segmentStarts[k + 1]! - path.segmentStarts[k]!) * path.length);
+      expect(plan.duration, label).toBeGreaterThanOrEqual(sides.reduce((t, L) => t + Math.max(L / lim.maxSpeed, side(L)), 0) * (1 - 1e-9));
+      // At rest at each corner and at the ends, to the rounding of s there.
+      for (const c of [...plan.corners, 0, path.length]) expect(plan.speedAt(c), label).toBeLessThanOrEqual(Math.sqrt(2 * Math.max(lim.maxAcceleration, dec) * 4e-16 * path.length) + 1e-12);
+      expect(checkProfile(plan).problems, label).toEqual([]);
+    }
+  });
+
   it('a keyframe repeated three times: one duration at every table size, each corner listed once', () => {
     const make = () => catmullRom([[0, 0], [3, 1], [3, 1], [3, 1], [5, 4], [7, 2]]);
     const lim = { maxSpeed: 1.2, maxLateralAcceleration: 0.5, maxAcceleration: 1 };

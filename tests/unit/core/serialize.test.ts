@@ -105,5 +105,6 @@ describe('serialize and deserialize', () => {
     expect(() => deserialize({ ...good, curve: { ...good.curve, kind: 'nurbs' } })).toThrow(/^deserialize: data.curve.kind must be one of catmullRom, hermite, bezier, polyline, got "nurbs"/);
     expect(() => deserialize({ ...good, curve: { ...good.curve, points: [[0, 0], [1, 'x']] } })).toThrow(/^catmullRom: points\[1\]\[1\]/);
     expect(() => deserialize({ ...good, samplesPerSegment: 0 })).toThrow(/samplesPerSegment/);
+    expect(() => deserialize({ ...good, curve: { ...good.curve, version: 3 } })).toThrow(/^deserialize: data.curve.version is 3/);
   });
 });
