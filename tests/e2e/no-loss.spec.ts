@@ -120,8 +120,17 @@ test('an edit survives the browser being killed straight after it, for a documen
   // The browser is started here, not by Playwright, so that its process is ours to kill (on any system);
   // Playwright drives it through its DevTools endpoint.
   const running: import('node:child_process').ChildProcess[] = [];
+  /** SIGKILL to the browser's whole process group (its own process only, where there are no groups). */
+  const killAll = (p: import('node:child_process').ChildProcess) => {
+    try {
+      if (process.platform !== 'win32' && p.pid) process.kill(-p.pid, 'SIGKILL');
+      else p.kill('SIGKILL');
+    } catch { /* the group has already gone */ }
+  };
   const launch = async () => {
-    const proc = spawn(executable, ['--headless=new', '--no-sandbox', '--disable-gpu', '--no-first-run', `--user-data-dir=${dir}`, '--remote-debugging-port=0', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'] });
+    // In a process group of its own, so that a kill reaches all of its processes (renderers, utilities, its
+    // crash handler), as a crash or a power cut does, and none is left writing into the profile.
+    const proc = spawn(executable, ['--headless=new', '--no-sandbox', '--disable-gpu', '--no-first-run', `--user-data-dir=${dir}`, '--remote-debugging-port=0', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'], detached: process.platform !== 'win32' });
     running.push(proc);
     const endpoint = await new Promise<string>((resolve, reject) => {
       let text = '';
@@ -168,9 +177,9 @@ test('an edit survives the browser being killed straight after it, for a documen
       req.onerror = () => resolve(false);
     }))).toBe(true);
     expect(new URL(page.url()).searchParams.get('doc') ?? '').not.toContain('12345');
-    // SIGKILL to the browser: no shutdown, nothing flushed.
+    // SIGKILL to the browser and all its processes: no shutdown, nothing flushed.
     const gone = new Promise((resolve) => proc.once('exit', resolve));
-    proc.kill('SIGKILL');
+    killAll(proc);
     await gone;
     await browser.close().catch(() => {});
     ({ proc, browser, page } = await launch());
@@ -181,12 +190,12 @@ test('an edit survives the browser being killed straight after it, for a documen
     await browser.close();
   } finally {
     // Whatever is still running is stopped before its profile is removed.
-    for (const p of running) if (p.exitCode === null && p.signalCode === null) {
-      const gone = new Promise((resolve) => p.once('exit', resolve));
-      p.kill('SIGKILL');
+    for (const p of running) {
+      const alive = p.exitCode === null && p.signalCode === null;
+      const gone = alive ? new Promise((resolve) => p.once('exit', resolve)) : null;
+      killAll(p);
       await gone;
     }
-    // (a helper Chromium leaves, such as its crash handler, may still be writing there for a moment)
     rmSync(dir, { recursive: true, force: true, maxRetries: 20, retryDelay: 250 });
   }
 });
