@@ -9,7 +9,7 @@ import {
   rebuildSegments, segmentWiseMotion, sineEase, uniform, updateArcLengthPath,
   type ArcLengthPath, type Curve, type CurvatureLimitedPlan, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
 } from 'arcpace';
-import { buildCurve } from '../model/curve.js';
+import { buildCurve, movedCurve } from '../model/curve.js';
 import { segmentSpeeds } from './segmentSpeeds.js';
 import { evenTimes, type Doc, type Point } from '../model/doc.js';
 
@@ -85,8 +85,11 @@ function displayTable(doc: Doc, curve: Curve, pathTable: SampleTable, prev: Geom
 }
 
 function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): Geometry {
-  const built = buildCurve(doc);
-  if (prev && shapeKey(prev.doc) === shapeKey(doc) && prev.geometry.curve.segmentCount === built.curve.segmentCount) {
+  // A drag moves one keyframe (two at most): the new curve from the last one by withKeyframe, not from all of them.
+  const same = !!prev && shapeKey(prev.doc) === shapeKey(doc);
+  const moved = same && (doc.curve.type !== 'hermite' || prev!.doc.tangents === doc.tangents) ? changedKeyframes(prev!.doc, doc) : null;
+  const built = (moved && moved.length > 0 ? movedCurve(prev!.geometry, doc, moved) : null) ?? buildCurve(doc);
+  if (prev && same && prev.geometry.curve.segmentCount === built.curve.segmentCount) {
     const changed = changedKeyframes(prev.doc, doc)?.filter((i) => i < built.used) ?? null;
     if (changed && changed.length === 0) {
       // Only unused control points (or nothing the curve depends on) moved.

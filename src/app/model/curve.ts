@@ -2,7 +2,7 @@
  * How a document becomes a core curve, written once: the curve type picks the core constructor, a Bézier
  * chain uses its first 3k + 1 (or 3k) control points, and a graph evaluates cos or sin with its derivative.
  */
-import { bezier, catmullRom, graph, hermite, polyline, type Curve } from 'arcpace';
+import { bezier, catmullRom, graph, hermite, polyline, type CubicCurve, type Curve } from 'arcpace';
 import { bezierLayout, fitView, onCurve, type Doc, type Point, type View } from './doc.js';
 
 export interface BuiltCurve {
@@ -49,6 +49,22 @@ export function buildCurve(doc: Pick<Doc, 'keyframes' | 'tangents' | 'curve'>): 
       return { curve: bezier(used, { closed: c.closed }), keyframes: used.filter((_, i) => onCurve(i)), notice, used: layout.used };
     }
   }
+}
+
+/**
+ * The curve of `doc` made from `before`, the curve of a document of the same shape whose keyframes `moved`
+ * (and nothing else: Hermite tangents the same) are now elsewhere: by curve.withKeyframe, O(the segments each
+ * one shapes) where buildCurve is O(keyframes), to the same numbers, bit for bit. Null where it cannot (a
+ * graph, whose keyframes are not its input, or a moved point the curve does not use).
+ */
+export function movedCurve(before: BuiltCurve, doc: Pick<Doc, 'keyframes' | 'curve'>, moved: readonly number[]): BuiltCurve | null {
+  let curve = before.curve as CubicCurve;
+  if (doc.curve.type === 'graph' || typeof curve.withKeyframe !== 'function' || moved.some((i) => i >= before.used)) return null;
+  for (const i of moved) curve = curve.withKeyframe(i, doc.keyframes[i]!);
+  const keys = doc.keyframes;
+  // A valid Bézier chain passes through its on-curve points; any other curve (a Bézier too short: a polyline) through all.
+  const chain = doc.curve.type === 'bezier' && bezierLayout(keys.length, doc.curve.closed).valid;
+  return { curve, keyframes: chain ? keys.slice(0, before.used).filter((_, i) => onCurve(i)) : keys, notice: before.notice, used: before.used };
 }
 
 /** Points along a curve dense enough to bound it: 32 per segment and every segment end. */

@@ -1,14 +1,14 @@
 // What the app computes from the document: memoized by identity, a keyframe drag updating only the segments
 // it touched (and agreeing with a full rebuild), each Watson's true speed, and the scene the canvas paints.
 import { describe, expect, it } from 'vitest';
-import { arcLengthBetween, arcLengthPath, catmullRom } from 'arcpace';
+import { arcLengthBetween, arcLengthPath, catmullRom, type CubicCurve } from 'arcpace';
 import { createDerive } from '../../../src/app/derive/derive.js';
 import { fmt, sci } from '../../../src/app/derive/format.js';
 import { curveFrame } from '../../../src/app/derive/frame.js';
 import { curveScene, spriteTurn } from '../../../src/app/derive/scene.js';
 import { controlledSpeed, positionRate, segmentWiseSpeed, speedSeries } from '../../../src/app/derive/speed.js';
 import { viewModel } from '../../../src/app/derive/viewModel.js';
-import { withFittedView } from '../../../src/app/model/curve.js';
+import { buildCurve, movedCurve, withFittedView } from '../../../src/app/model/curve.js';
 import type { Doc } from '../../../src/app/model/doc.js';
 import { PRESETS } from '../../../src/app/model/presets.js';
 import { initialState } from '../../../src/app/model/session.js';
@@ -48,6 +48,33 @@ describe('derive', () => {
         const p = d.path.pointAt(s), q = full.pointAt(s);
         expect(Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!) / full.length, `${method} at ${s}`).toBeLessThan(1e-12);
       }
+    }
+  });
+
+  it('a drag makes the new curve from the last one (withKeyframe), bit for bit the curve built from all the keyframes', () => {
+    const base = withFittedView(PRESETS.random.make());
+    const types = ['catmullRom', 'centripetal', 'chordal', 'hermite', 'polyline', 'bezier'] as const;
+    for (const type of types) for (const closed of [false, true]) {
+      const derive = createDerive();
+      const doc: Doc = { ...base, curve: { ...base.curve, type, closed } };
+      const before = derive(doc);
+      // One keyframe moved, then two more (a drag's moves, and a nudge of two at once).
+      let keyframes = doc.keyframes.slice();
+      keyframes[10] = [keyframes[10]![0] + 1.5, keyframes[10]![1] - 0.5];
+      let d = derive({ ...doc, keyframes });
+      keyframes = keyframes.slice();
+      keyframes[0] = [keyframes[0]![0] - 1, keyframes[0]![1]];
+      keyframes[99] = [keyframes[99]![0], keyframes[99]![1] + 2];
+      const last = { ...doc, keyframes };
+      d = derive(last);
+      const fresh = buildCurve(last);
+      const label = `${type}${closed ? ', closed' : ''}`;
+      expect(Array.from((d.curve as CubicCurve).coefficients), label).toEqual(Array.from((fresh.curve as CubicCurve).coefficients));
+      expect(d.keyframes, label).toEqual(fresh.keyframes);
+      expect(d.rebuilt, label).toBe('partial');
+      // The curve before the drag is as it was (the versions share one array).
+      expect(Array.from((before.curve as CubicCurve).coefficients), label).toEqual(Array.from((buildCurve(doc).curve as CubicCurve).coefficients));
+      expect(movedCurve(buildCurve(doc), last, [0, 10, 99]), label).not.toBe(null);
     }
   });
 
