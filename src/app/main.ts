@@ -8,6 +8,7 @@ import { mountControls } from './input/controls.js';
 import { mountCurveHandles } from './input/curveHandles.js';
 import { mountFiles } from './input/files.js';
 import { mountKeyframesTable, trackEditing } from './input/keyframesTable.js';
+import { mountLinkedRows } from './input/linkedRows.js';
 import { mountLesson } from './input/lessonControls.js';
 import { mountProfileHandles } from './input/profileHandles.js';
 import { focusKeeper, mountShortcuts } from './input/shortcuts.js';
@@ -68,6 +69,7 @@ async function boot(): Promise<void> {
   mountCurveHandles(ctx, roots.curve, roots.handles);
   mountProfileHandles(ctx, roots.profile, roots.profileHandles);
   mountKeyframesTable(ctx, roots.keyframes);
+  mountLinkedRows(ctx, roots.table.table.tBodies[0]!, roots.curve);
   mountFiles(ctx, renderer.png);
   mountLesson(ctx);
   mountShortcuts(ctx);

@@ -45,6 +45,8 @@ export interface CurveScene {
   chords: boolean;
   /** The newest sample of the row-by-row step, ringed. */
   ring: number | null;
+  /** The Sample table row under the pointer or focus: its sample marked, with its row number (linked highlighting). */
+  hover: number | null;
   trails: { segment: TrailMark[]; speed: TrailMark[] };
   lookup: [number, number] | null;
   picked: [number, number] | null;
@@ -161,9 +163,11 @@ export interface SceneInput {
   lens: { points: Float64Array; colors: string[] } | null;
   /** The table whose samples are drawn (default: the document's). */
   table: Derived['table'] | null;
+  /** The hovered row of that table, if any. */
+  hover?: number | null;
 }
 
-export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable }: SceneInput): CurveScene {
+export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null }: SceneInput): CurveScene {
   const ov: CurveOverlay = overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
   const { points, steps } = curvePoints(d);
   const table = shownTable ?? d.table;
@@ -197,6 +201,7 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
     showDots: spacing >= 3 || ov.rows !== null || ov.chords,
     chords: ov.chords && rows > 1,
     ring: ov.rows !== null && rows > 0 ? rows - 1 : null,
+    hover: hover !== null && hover < rows ? hover : null,
     trails: { segment: trail('segment'), speed: trail('speed') },
     lookup: ov.lookup ? at(lookupS) : null,
     picked: at(pickedS),

@@ -69,6 +69,9 @@ export interface TableView {
    * the total that every row is divided by. Its cells show a dash.
    */
   pending: boolean;
+  /** The row under the pointer or focus (here or at its sample on the curve), and whether to scroll it into view. */
+  hover: number | null;
+  hoverFollow: boolean;
 }
 
 export interface LensView {
@@ -301,7 +304,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const overlay = lessonV?.overlay ?? null;
   const scene = curveScene({
     d, frame, time, lookupS, pickedS: session.picked?.s ?? null, overlay,
-    lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null,
+    lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null, hover: session.hover?.row ?? null,
   });
   const editable = doc.curve.type !== 'graph';
   const letter = keyLetter(doc.curve.type);
@@ -330,13 +333,15 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const lookup = lookupSteps(d, d.table, lookupS);
   let table: TableView;
   if (lessonV?.rowLimit !== null && lessonV?.rowLimit !== undefined) {
-    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null, pending: lessonV.rowLimit < shownTable.rows };
+    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null, pending: lessonV.rowLimit < shownTable.rows, hover: null, hoverFollow: false };
   } else if (lessonV?.table) {
-    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized, pending: false };
+    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized, pending: false, hover: null, hoverFollow: false };
   } else {
     // (a lesson step that shows no lookup highlights no rows: nothing on screen would say why those two)
-    table = { table: shownTable, highlight: overlay && !overlay.lookup ? -1 : lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null, pending: false };
+    table = { table: shownTable, highlight: overlay && !overlay.lookup ? -1 : lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null, pending: false, hover: null, hoverFollow: false };
   }
+  table.hover = session.hover && session.hover.row < table.table.rows ? session.hover.row : null;
+  table.hoverFollow = session.hover?.from === 'curve';
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
   table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
 

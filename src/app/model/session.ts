@@ -62,6 +62,11 @@ export interface Session {
   presenter: boolean;
   /** The point picked on the curve (click or Enter): its normalized arc length. */
   picked: { s: number } | null;
+  /**
+   * The Sample table's row under the pointer or focus, marked in the table and on the curve (linked
+   * highlighting), and whether the curve asked (then the table scrolls it into view).
+   */
+  hover: { row: number; from: 'table' | 'curve' } | null;
 }
 
 export interface AppState {
@@ -87,6 +92,7 @@ export function initialSession(): Session {
     persistence: { saveError: null, otherTab: null, record: null },
     presenter: false,
     picked: null,
+    hover: null,
   };
 }
 

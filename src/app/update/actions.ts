@@ -78,7 +78,9 @@ export type SessionAction =
   | { type: 'takeOtherTab' }
   | { type: 'presenter'; on: boolean }
   /** A point picked on the curve (click, tap, or Enter on a keyframe): its s goes to the lookup. */
-  | { type: 'pick'; s: number };
+  | { type: 'pick'; s: number }
+  /** A Sample table row under the pointer or focus, from the table or from its sample on the curve (null: none). */
+  | { type: 'hoverRow'; row: number | null; from?: 'table' | 'curve' };
 
 export type LessonAction =
   | { type: 'openStep'; step: number; doc: Doc }

@@ -167,6 +167,12 @@ function apply(state: AppState, action: Action): AppState {
       const s = { ...next.session, persistence: { ...next.session.persistence, otherTab: null } };
       return withSession(next, say(s, 'Opened the other tab\'s work. Undo brings back what this tab had.', 'ok'));
     }
+    case 'hoverRow': {
+      const row = action.row !== null && action.row >= 0 ? action.row : null;
+      const from = action.from ?? 'table';
+      const same = row === null ? session.hover === null : session.hover?.row === row && session.hover.from === from;
+      return same ? state : withSession(state, { ...session, hover: row === null ? null : { row, from } });
+    }
     case 'presenter':
       return action.on === session.presenter ? state : withSession(state, { ...session, presenter: action.on });
     case 'pick': {

@@ -95,6 +95,16 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
     ctx.lineWidth = 2.5 * ui;
     ctx.beginPath(); ctx.arc(x, y, 8 * ui, 0, Math.PI * 2); ctx.stroke();
   }
+  if (scene.hover !== null) {
+    // The hovered row's sample: a ring in ink and its row number, on a halo (linked with the Sample table).
+    const [x, y] = S(samples[2 * scene.hover]!, samples[2 * scene.hover + 1]!);
+    ctx.strokeStyle = COLORS.ink;
+    ctx.lineWidth = 2 * ui;
+    ctx.beginPath(); ctx.arc(x, y, 6 * ui, 0, Math.PI * 2); ctx.stroke();
+    ctx.font = `600 ${12 * ui}px system-ui, sans-serif`;
+    ctx.fillStyle = COLORS.ink;
+    haloText(ctx, [[`row ${scene.hover}`, x + 8 * ui, y + 20 * ui]], ui);
+  }
   if (scene.showDots) {
     // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables.
     const radius = scene.dotRadius * ui;

@@ -31,9 +31,14 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const head = 24;
     if (top < scrollTop || bottom + head > scrollTop + viewHeight) scrollTop = Math.max(0, top - viewHeight / 2);
   }
+  // A sample hovered on the curve brings its row into view.
+  if (v.hoverFollow && v.hover !== null) {
+    const top = v.hover * ROW_HEIGHT;
+    if (top < scrollTop || top + ROW_HEIGHT + 24 > scrollTop + viewHeight) scrollTop = Math.max(0, top - viewHeight / 2);
+  }
   const first = Math.max(0, Math.floor(scrollTop / ROW_HEIGHT) - OVERSCAN);
   const last = Math.min(rows - 1, Math.ceil((scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
-  const key = `${first}:${last}:${v.highlight}:${rows}`;
+  const key = `${first}:${last}:${v.highlight}:${rows}:${v.hover}`;
   const before = shown.get(body);
   if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized && before.pending === v.pending) {
     if ((box ? box.top : scroller.scrollTop) !== scrollTop) scroller.scrollTop = scrollTop;
@@ -67,8 +72,11 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const tr = body.rows[r - first + 1]!;
     const at = String(r);
     if (tr.dataset.row !== at) tr.dataset.row = at;
-    const cls = r === v.highlight || r === v.highlight + 1 ? 'enclosing' : '';
+    const cls = `${r === v.highlight || r === v.highlight + 1 ? 'enclosing' : ''}${r === v.hover ? ' hovered' : ''}`.trim();
     if (tr.className !== cls) tr.className = cls;
+    const selected = r === v.hover ? 'true' : 'false';
+    if (tr.getAttribute('aria-selected') !== selected) tr.setAttribute('aria-selected', selected);
+    if (!tr.hasAttribute('tabindex')) tr.setAttribute('tabindex', '-1');
     const normalized = v.normalized?.[r] ?? table.normalized[r]!;
     const cells = [at, String(table.segment[r]), fmt(table.t[r]!, 4), fmt(table.arcLength[r]!, 4), v.pending ? '—' : fmt(normalized, 4),
       fmtPoint(table.samples.subarray(r * dim, r * dim + 2), 4)];

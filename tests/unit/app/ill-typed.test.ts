@@ -67,6 +67,8 @@ const GOOD: Action[] = [
   { type: 'takeOtherTab' },
   { type: 'presenter', on: true },
   { type: 'pick', s: 0.4 },
+  { type: 'hoverRow', row: 3, from: 'curve' },
+  { type: 'hoverRow', row: null },
   { type: 'openStep', step: 3, doc: STEPS[2]!.doc() },
   { type: 'closeLesson' },
   { type: 'lessonRows', rows: 4 },
@@ -88,7 +90,7 @@ function refused(state: AppState, next: AppState, label: string): void {
 describe('ill-typed actions are refused, never half applied', () => {
   it('every well-typed action passes the check', () => {
     const types = new Set(GOOD.map((a) => a.type));
-    expect(types.size).toBe(55);
+    expect(types.size).toBe(56);
     for (const a of GOOD) expect(actionError(a), a.type).toBe(null);
   });
 

@@ -1,0 +1,49 @@
+/**
+ * Linked highlighting between the Sample table and the curve: a row under the pointer, or focused, marks its
+ * sample on the curve with its row number; a sample under the pointer on the curve (within 8 px) marks its row
+ * in the table and brings it into view. Leaving either clears the mark.
+ */
+import { lessonView } from '../lesson/lesson.js';
+import type { AppContext } from './context.js';
+import { frameOf } from './curveHandles.js';
+
+export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, canvas: HTMLCanvasElement): void {
+  const { store } = ctx;
+  const rowOf = (e: Event): number | null => {
+    const tr = (e.target as HTMLElement).closest<HTMLTableRowElement>('tr[data-row]');
+    return tr ? Number(tr.dataset.row) : null;
+  };
+  const hover = (row: number | null, from: 'table' | 'curve') => {
+    const now = store.getState().session.hover;
+    if (row === null ? now !== null : now?.row !== row || now.from !== from) store.dispatch({ type: 'hoverRow', row, from });
+  };
+  body.addEventListener('pointerover', (e) => { const r = rowOf(e); if (r !== null) hover(r, 'table'); });
+  body.addEventListener('pointerleave', () => hover(null, 'table'));
+  body.addEventListener('focusin', (e) => { const r = rowOf(e); if (r !== null) hover(r, 'table'); });
+  body.addEventListener('focusout', () => hover(null, 'table'));
+  // Arrow keys move the focused row (the rows are focusable by click; Tab reaches the table's scroller).
+  body.addEventListener('keydown', (e) => {
+    const r = rowOf(e);
+    if (r === null || (e.key !== 'ArrowDown' && e.key !== 'ArrowUp')) return;
+    const next = body.querySelector<HTMLTableRowElement>(`tr[data-row="${r + (e.key === 'ArrowDown' ? 1 : -1)}"]`);
+    if (next) { e.preventDefault(); next.focus(); }
+  });
+
+  canvas.addEventListener('pointermove', (e) => {
+    const state = store.getState();
+    if (e.buttons !== 0 || state.gesture) return;
+    const d = ctx.derive(state.doc);
+    const table = lessonView(state, d)?.table ?? d.table;
+    const frame = frameOf(ctx, canvas);
+    // The nearest sample within 8 px of the pointer (O(rows): a few thousand at most).
+    let best = 64, row: number | null = null;
+    const dim = table.dimension;
+    for (let r = 0; r < table.rows; r++) {
+      const [x, y] = frame.toScreen(table.samples[r * dim]!, table.samples[r * dim + 1]!);
+      const d2 = (x - e.offsetX) ** 2 + (y - e.offsetY) ** 2;
+      if (d2 < best) { best = d2; row = r; }
+    }
+    hover(row, 'curve');
+  });
+  canvas.addEventListener('pointerleave', () => { if (store.getState().session.hover?.from === 'curve') hover(null, 'curve'); });
+}
