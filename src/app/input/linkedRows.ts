@@ -35,10 +35,16 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
     const d = ctx.derive(state.doc);
     const table = lessonView(state, d)?.table ?? d.table;
     const frame = frameOf(ctx, canvas);
-    // The nearest sample within 8 px of the pointer (O(rows): a few thousand at most).
+    // Only where the samples are drawn as dots (scene.ts: 3 px apart or more, every stride-th of a big table):
+    // then the nearest drawn sample within 8 px of the pointer, O(drawn dots), 3,000 at most.
+    const stride = Math.max(1, Math.ceil(table.rows / 3000));
+    if (!((Math.max(table.totalLength, d.path.length) * frame.scale * stride) / Math.max(1, table.rows) >= 3)) {
+      hover(null, 'curve');
+      return;
+    }
     let best = 64, row: number | null = null;
     const dim = table.dimension;
-    for (let r = 0; r < table.rows; r++) {
+    for (let r = 0; r < table.rows; r += stride) {
       const [x, y] = frame.toScreen(table.samples[r * dim]!, table.samples[r * dim + 1]!);
       const d2 = (x - e.offsetX) ** 2 + (y - e.offsetY) ** 2;
       if (d2 < best) { best = d2; row = r; }
