@@ -87,10 +87,12 @@ function displayTable(doc: Doc, curve: Curve, pathTable: SampleTable, prev: Geom
 function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): Geometry {
   // A drag moves one keyframe (two at most): the new curve from the last one by withKeyframe, not from all of them.
   const same = !!prev && shapeKey(prev.doc) === shapeKey(doc);
-  const moved = same && (doc.curve.type !== 'hermite' || prev!.doc.tangents === doc.tangents) ? changedKeyframes(prev!.doc, doc) : null;
-  const built = (moved && moved.length > 0 ? movedCurve(prev!.geometry, doc, moved) : null) ?? buildCurve(doc);
+  const moved = same ? changedKeyframes(prev!.doc, doc) : null;
+  // (a Hermite tangent that changed is not a moved keyframe: withKeyframe moves points only)
+  const points = moved && moved.length > 0 && (doc.curve.type !== 'hermite' || prev!.doc.tangents === doc.tangents);
+  const built = (points ? movedCurve(prev!.geometry, doc, moved) : null) ?? buildCurve(doc);
   if (prev && same && prev.geometry.curve.segmentCount === built.curve.segmentCount) {
-    const changed = changedKeyframes(prev.doc, doc)?.filter((i) => i < built.used) ?? null;
+    const changed = moved?.filter((i) => i < built.used) ?? null;
     if (changed && changed.length === 0) {
       // Only unused control points (or nothing the curve depends on) moved.
       return { ...prev.geometry, curve: built.curve, keyframes: built.keyframes, notice: built.notice, rebuilt: 'reused' };

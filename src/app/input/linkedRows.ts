@@ -3,7 +3,7 @@
  * sample on the curve with its row number; a sample under the pointer on the curve (within 8 px) marks its row
  * in the table and brings it into view. Leaving either clears the mark.
  */
-import { lessonView } from '../lesson/lesson.js';
+import { STEPS } from '../lesson/steps.js';
 import type { AppContext } from './context.js';
 import { frameOf } from './curveHandles.js';
 
@@ -33,7 +33,8 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
     const state = store.getState();
     if (e.buttons !== 0 || state.gesture) return;
     const d = ctx.derive(state.doc);
-    const table = lessonView(state, d)?.table ?? d.table;
+    // The table the Sample table shows: a lesson step's own (the lecture's printed one), else the document's.
+    const table = (state.lesson ? STEPS[state.lesson.step - 1]?.table?.() : undefined) ?? d.table;
     const frame = frameOf(ctx, canvas);
     // Only where the samples are drawn as dots (scene.ts: 3 px apart or more, every stride-th of a big table):
     // then the nearest drawn sample within 8 px of the pointer, O(drawn dots), 3,000 at most.

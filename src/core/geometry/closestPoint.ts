@@ -131,7 +131,7 @@ interface Search {
   open: number[];
   near: Float64Array;
   /**
-   * The follower's window (options.near and within): only points from (aSeg, aT) to (bSeg, bT) count, in
+   * The follower's arc (options.near and within): only points from (aSeg, aT) to (bSeg, bT) count, in
    * the order of segment then t; `wrap` when it runs over the start of a closed curve (then from a to the
    * end, and from the start to b). Off: every point counts.
    */
@@ -146,18 +146,18 @@ function newSearch(dim: number): Search {
   };
 }
 
-/** (segment, t) at or after (aSeg, aT) of the window, and at or before (bSeg, bT). */
+/** (segment, t) at or after (aSeg, aT) of the arc, and at or before (bSeg, bT). */
 const afterA = (st: Search, segment: number, t: number) => segment > st.aSeg || (segment === st.aSeg && t >= st.aT);
 const beforeB = (st: Search, segment: number, t: number) => segment < st.bSeg || (segment === st.bSeg && t <= st.bT);
 function inWindow(st: Search, segment: number, t: number): boolean {
   return st.wrap ? afterA(st, segment, t) || beforeB(st, segment, t) : afterA(st, segment, t) && beforeB(st, segment, t);
 }
-/** Whether a piece of `segment` from t0 to t1 has any point in the window. */
+/** Whether a piece of `segment` from t0 to t1 has any point on the arc. */
 function meetsWindow(st: Search, segment: number, t0: number, t1: number): boolean {
   return st.wrap ? afterA(st, segment, t1) || beforeB(st, segment, t0) : afterA(st, segment, t1) && beforeB(st, segment, t0);
 }
 
-/** closestPoint's options: the follower's window. */
+/** closestPoint's options: the follower's arc. */
 export interface ClosestPointOptions {
   /** Normalized arc length (0 … 1) to search around: the last answer's s, for a point followed frame to frame. */
   near?: number;
@@ -232,7 +232,7 @@ export function closestPoint(path: ArcLengthPath, point: PointLike, options?: Cl
 }
 
 /**
- * Sets the follower's window from options.near and options.within (checked), and offers its two ends: the
+ * Sets the follower's arc from options.near and options.within (checked), and offers its two ends: the
  * nearest point of an arc is a local minimum of the distance inside it, or one of its ends.
  */
 function windowOf(fn: string, path: ArcLengthPath, index: Index, st: Search, options: ClosestPointOptions): void {
