@@ -574,7 +574,7 @@ export function tableOf(ix: PathIndex): SampleTable {
         const t = j === n ? 1 : j / n;
         seg[r] = k;
         ts[r] = t;
-        arc[r] = (j > 0 ? data[o + j - 1]! : 0) + base;
+        arc[r] = (table.local[r] = j > 0 ? data[o + j - 1]! : 0) + base;
         if (ix.method === 'lerp') for (let d = 0; d < dim; d++) samples[r * dim + d] = data[o + n + j * dim + d]!;
         else {
           curve.point(k, t, point);

@@ -77,6 +77,12 @@ class Table implements SampleTable {
   readonly buckets: Int32Array;
   /** Length from each segment's last stored row to its end (0 with segment ends). */
   readonly tails: Float64Array;
+  /**
+   * Each row's arc length from its segment's start, as fill measured it: rebuildSegments keeps the unchanged
+   * segments' rows from these, so its table is the one a fresh build makes, bit for bit (subtracting a
+   * segment's start from the running sum would round).
+   */
+  readonly local: Float64Array;
 
   constructor(
     readonly rows: number, readonly dimension: number, readonly segmentCount: number, readonly samplesPerSegment: number,
@@ -84,7 +90,8 @@ class Table implements SampleTable {
   ) {
     // A table from given rows has no tails (and its segment numbers are only what the rows say).
     const tails = lengths === 'given' ? 0 : segmentCount;
-    const doubles = rows * (3 + dimension) + tails;
+    const locals = lengths === 'given' ? 0 : rows;
+    const doubles = rows * (3 + dimension) + tails + locals;
     const buffer = new ArrayBuffer(doubles * 8 + (2 * rows + 1) * 4);
     let at = 0;
     const f64 = (n: number) => { const a = new Float64Array(buffer, at, n); at += n * 8; return a; };
@@ -93,6 +100,7 @@ class Table implements SampleTable {
     this.normalized = f64(rows);
     this.samples = f64(rows * dimension);
     this.tails = f64(tails);
+    this.local = f64(locals);
     this.segment = new Int32Array(buffer, at, rows);
     this.buckets = new Int32Array(buffer, at + rows * 4, rows + 1);
   }
@@ -164,11 +172,7 @@ export function rebuildSegments(table: SampleTable, curve: Curve, first: number,
   next.t.set(table.t);
   next.samples.set(table.samples);
   next.tails.set(old.tails);
-  // Make every segment's arc lengths local (starting at 0) so the changed ones can be refilled alone.
-  for (let k = 0; k < count; k++) {
-    const [start, end] = segmentRows(next, k);
-    for (let r = start; r < end; r++) next.arcLength[r] = table.arcLength[r]! - table.arcLength[start]!;
-  }
+  next.local.set(old.local);
   fill(fn, curve, next, first, last);
   return finishTable(next);
 }
@@ -296,17 +300,17 @@ function fill(fn: string, curve: Curve, table: Table, first: number, last: numbe
       if (r >= end) break;
       table.segment[r] = k;
       table.t[r] = t;
-      table.arcLength[r] = local;
+      table.local[r] = local;
       for (let d = 0; d < dim; d++) samples[r * dim + d] = scratch[d]!;
     }
     table.tails[k] = end - start === n ? step : 0;
     if (k === last) break;
   }
-  const arc = table.arcLength;
+  const arc = table.arcLength, locals = table.local;
   let base = 0;
   for (let k = 0; k < table.segmentCount; k++) {
     const [start, end] = segmentRows(table, k);
-    for (let r = start; r < end; r++) arc[r] = arc[r]! + base;
+    for (let r = start; r < end; r++) arc[r] = locals[r]! + base;
     base = arc[end - 1]! + table.tails[k]!;
   }
 }

@@ -159,6 +159,31 @@ describe('a keyframe drag', () => {
   /** Keyframes with keyframe k moved by (dx, dy). */
   const moved = (keys: number[][], k: number, dx: number, dy: number) => keys.map((p, i) => (i === k ? [p[0]! + dx, p[1]! + dy] : p));
 
+  it("rebuildSegments gives the table a fresh build gives, bit for bit, and so does it on a path's table", () => {
+    const keys = randomKeyframes(60, 0x7ab1e);
+    for (const closed of [false, true]) {
+      const make = (k: number[][]) => catmullRom(k as [number, number][], { closed });
+      let curve = make(keys);
+      const tables = [
+        ...[false, true].flatMap((segmentEnds) => (['chords', 'exact'] as const).map((lengths) => buildSampleTable(curve, { samplesPerSegment: 5, segmentEnds, lengths }))),
+        arcLengthPath(curve, { method: 'exact', samplesPerSegment: 5 }).table,
+      ];
+      let k: number[][] = keys;
+      // Three moves in a row (the middle, the first keyframe: on a closed curve its range wraps, the last).
+      for (const at of [30, 0, keys.length - 1]) {
+        k = moved(k, at, 0.37, -0.21);
+        const next = make(k);
+        const [first, last] = next.segmentsAffectedBy(at);
+        for (let i = 0; i < tables.length; i++) tables[i] = rebuildSegments(tables[i]!, next, first, last);
+        curve = next;
+      }
+      for (const t of tables) {
+        const fresh = buildSampleTable(curve, { samplesPerSegment: 5, segmentEnds: t.segmentEnds, lengths: t.lengths as 'chords' | 'exact' });
+        expect(firstDifference(t, fresh), `closed ${closed}, ${t.lengths}, segment ends ${t.segmentEnds}`).toBe(null);
+      }
+    }
+  });
+
   // Heavy (15 curves of 400 keyframes, each snapshot 300 queries and a table): a longer timeout on a busy machine.
   it('gives exactly the path a full rebuild gives, and leaves the old path as it was', { timeout: 60_000 }, () => {
     const builders: [string, (k: number[][]) => Curve][] = [
