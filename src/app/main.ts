@@ -40,7 +40,7 @@ async function boot(): Promise<void> {
     profileHandles: byId('profile-handles'),
     velocity: byId<HTMLCanvasElement>('velocity'),
     speedPlot: byId<HTMLCanvasElement>('speed-plot'),
-    keyframes: byId<HTMLTableElement>('keyframes').tBodies[0]!,
+    keyframes: { scroller: byId('keyframes-scroll'), body: byId<HTMLTableElement>('keyframes').tBodies[0]! },
     table: { scroller: byId('table-scroll'), table: byId<HTMLTableElement>('sample-table'), count: byId('row-count') },
   };
   const kv = browserStorage(), journal = browserJournal();
@@ -68,7 +68,7 @@ async function boot(): Promise<void> {
   mountControls(ctx);
   mountCurveHandles(ctx, roots.curve, roots.handles);
   mountProfileHandles(ctx, roots.profile, roots.profileHandles);
-  mountKeyframesTable(ctx, roots.keyframes);
+  mountKeyframesTable(ctx, roots.keyframes.body);
   mountLinkedRows(ctx, roots.table.table.tBodies[0]!, roots.curve);
   mountFiles(ctx, renderer.png);
   mountLesson(ctx);
@@ -77,6 +77,7 @@ async function boot(): Promise<void> {
   const resized = new ResizeObserver(() => store.refresh());
   for (const el of [roots.curve, roots.profile, roots.velocity, roots.speedPlot]) resized.observe(el);
   roots.table.scroller.addEventListener('scroll', store.refresh);
+  roots.keyframes.scroller.addEventListener('scroll', store.refresh);
 
   const addressDoc = async () => { const p = docParam(); const r = p ? await decodeFromUrl(p) : null; return r?.ok ? r.doc : null; };
   installTestHook({ state: store.getState, dispatch: store.dispatch, vm: renderer.last, clock, frames: renderer.frames, addressDoc });

@@ -11,7 +11,7 @@ import { drawCurve, paint, type Sprites } from './views/curveCanvas.js';
 import { renderHandles } from './views/handles.js';
 import { renderLesson } from './views/lessonPanel.js';
 import {
-  renderBar, renderControls, renderPresenter, renderKeyframes, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
+  renderBar, renderControls, renderPresenter, renderKeyframes, type KeyframeRoots, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
 } from './views/panels.js';
 import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
@@ -24,7 +24,7 @@ export interface Roots {
   profileHandles: HTMLElement;
   velocity: HTMLCanvasElement;
   speedPlot: HTMLCanvasElement;
-  keyframes: HTMLTableSectionElement;
+  keyframes: KeyframeRoots;
   table: TableRoots;
 }
 
@@ -37,6 +37,26 @@ export interface Renderer {
   frames: FrameReport[];
   /** The curve as a PNG at least 1920 px wide, with a legend, on white. */
   png(): Promise<Blob | null>;
+}
+
+/** What each plot canvas was last drawn from (its inputs, then its size), by canvas. */
+const drawnFrom = new WeakMap<HTMLCanvasElement, unknown[]>();
+
+/**
+ * Whether the canvas must be drawn again: its inputs (compared by identity; the view model's plots are
+ * memoized) or its measured size or the screen's pixel ratio changed since it was last drawn. Called just
+ * before the drawing, which it records.
+ */
+function stale(canvas: HTMLCanvasElement, inputs: unknown[]): boolean {
+  const size = measured.get(canvas) ?? [canvas.clientWidth, canvas.clientHeight];
+  const now = [...inputs, size[0], size[1], window.devicePixelRatio];
+  const before = drawnFrom.get(canvas);
+  if (before && before.length === now.length && before.every((x, i) => Object.is(x, now[i]))) {
+    measured.delete(canvas);
+    return false;
+  }
+  drawnFrom.set(canvas, now);
+  return true;
 }
 
 export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites, getState: () => AppState, afterRender: () => void): Renderer {
@@ -65,16 +85,22 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
     for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot]) measured.set(c, [c.clientWidth, c.clientHeight]);
     const box = { height: roots.table.scroller.clientHeight, top: roots.table.scroller.scrollTop };
+    const keyBox = { height: roots.keyframes.scroller.clientHeight, top: roots.keyframes.scroller.scrollTop, row: roots.keyframes.body.rows[1]?.getBoundingClientRect().height ?? 0 };
     renderBar(vm);
     renderMessage(vm);
     renderControls(vm);
     renderLens(vm);
     drawCurve(roots.curve, { frame: vm.frame, scene: vm.scene, sprites, ui });
     renderHandles(roots.handles, vm.handles, vm.dense);
-    drawProfile(roots.profile, vm.profile.plot, vm.profile.frame, vm.profile.playhead, ui);
-    renderHandles(roots.profileHandles, vm.profile.handles, false);
-    drawVelocity(roots.velocity, vm.profile.plot, vm.profile.playhead, ui);
-    drawSpeedPlot(roots.speedPlot, vm.speedPlot.series, vm.speedPlot.playhead, ui, vm.speedPlot.show, vm.speedPlot.seconds);
+    // A plot whose inputs are the last frame's is left as it is (a drag on the uniform profile changes the
+    // curve, not its profile plots): each canvas drawn is also a bitmap the browser copies to the screen.
+    const p = vm.profile, sp = vm.speedPlot;
+    if (stale(roots.profile, [p.plot, p.frame, p.playhead, ui])) drawProfile(roots.profile, p.plot, p.frame, p.playhead, ui);
+    renderHandles(roots.profileHandles, p.handles, false);
+    if (stale(roots.velocity, [p.plot, p.playhead, ui])) drawVelocity(roots.velocity, p.plot, p.playhead, ui);
+    if (stale(roots.speedPlot, [sp.series, sp.playhead, ui, sp.show.segment, sp.show.speed, sp.seconds])) {
+      drawSpeedPlot(roots.speedPlot, sp.series, sp.playhead, ui, sp.show, sp.seconds);
+    }
     renderProfileText(vm);
     renderLookup(vm);
     // The table scrolls to its highlighted rows when they change (not at every frame of playback).
@@ -82,7 +108,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     renderTable(roots.table, vm.table, moved, box);
     memo.highlight = vm.table.highlight;
     memo.doc = state.doc;
-    renderKeyframes(roots.keyframes, vm.keyframes);
+    renderKeyframes(roots.keyframes, vm.keyframes, keyBox);
     renderPlayback(vm);
     memo.vm = vm;
     afterRender();

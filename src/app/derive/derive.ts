@@ -16,8 +16,12 @@ import { evenTimes, type Doc, type Point } from '../model/doc.js';
 export interface Geometry {
   curve: Curve;
   path: ArcLengthPath;
-  /** The path's own table (with segment ends), read once: the core makes a new copy at every read. */
-  pathTable: SampleTable;
+  /**
+   * The path's own table (with segment ends), made when first asked for and kept (the core makes a new copy
+   * at every read of path.table): after a drag, from the last one's table where that was made, its changed
+   * segments filled again. A drag on the exact method never needs it.
+   */
+  pathTable: () => SampleTable;
   /** Normalized arc length of each keyframe, read once. */
   segmentStarts: Float64Array;
   /** The table the Sample table shows: the path's, or the lecture's layout without segment ends. */
@@ -73,15 +77,38 @@ function changedKeyframes(a: Doc, b: Doc): number[] | null {
   return out;
 }
 
-function displayTable(doc: Doc, curve: Curve, pathTable: SampleTable, prev: Geometry | null, ranges: [number, number][] | null): SampleTable {
-  if (doc.segmentEnds) return pathTable;
+/** The table the Sample table shows: the path's with segment ends, else the lecture's layout, from the last one after a drag. */
+function displayTable(doc: Doc, curve: Curve, pathTable: () => SampleTable, prev: Geometry | null, ranges: [number, number][] | null): SampleTable {
+  if (doc.segmentEnds) return pathTable();
   const lengths = doc.method === 'exact' ? 'exact' : 'chords';
-  if (prev && ranges && prev.table !== prev.pathTable) {
+  if (prev && ranges && !prev.table.segmentEnds) {
     let t = prev.table;
     for (const [first, last] of ranges) t = rebuildSegments(t, curve, first, last);
     return t;
   }
   return buildSampleTable(curve, { samplesPerSegment: doc.samplesPerSegment, segmentEnds: false, lengths });
+}
+
+/** The path tables made so far, by the function that made them (so the next drag step can start from one). */
+const madeTables = new WeakMap<() => SampleTable, SampleTable>();
+
+/**
+ * The path's table, made once when first asked for: from `from` (the last geometry's, if it was made) with
+ * the changed segments filled again, bit for bit the path's own (`path.table`), else read from the path.
+ */
+function lazyPathTable(path: ArcLengthPath, from: { table: SampleTable; curve: Curve; ranges: [number, number][] } | null): () => SampleTable {
+  const get = (): SampleTable => {
+    let t = madeTables.get(get);
+    if (t) return t;
+    if (from) {
+      t = from.table;
+      for (const [first, last] of from.ranges) t = rebuildSegments(t, from.curve, first, last);
+    } else t = path.table;
+    madeTables.set(get, t);
+    from = null;
+    return t;
+  };
+  return get;
 }
 
 function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): Geometry {
@@ -101,7 +128,9 @@ function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): 
       const ranges = changed.map((i) => built.curve.segmentsAffectedBy(i));
       let path = prev.geometry.path;
       for (const [first, last] of ranges) path = updateArcLengthPath(path, built.curve, first, last);
-      const pathTable = path.table;
+      // (path.table would sample every row of the curve anew: 4 ms a drag frame at 2,000 keyframes)
+      const made = madeTables.get(prev.geometry.pathTable);
+      const pathTable = lazyPathTable(path, made ? { table: made, curve: built.curve, ranges } : null);
       const table = displayTable(doc, built.curve, pathTable, prev.geometry, ranges);
       const speeds = { low: prev.geometry.speeds.low.slice(), high: prev.geometry.speeds.high.slice() };
       for (const [first, last] of ranges) segmentSpeeds(built.curve, speeds, first, last);
@@ -109,7 +138,7 @@ function makeGeometry(doc: Doc, prev: { doc: Doc; geometry: Geometry } | null): 
     }
   }
   const path = arcLengthPath(built.curve, { method: doc.method, samplesPerSegment: doc.samplesPerSegment });
-  const pathTable = path.table;
+  const pathTable = lazyPathTable(path, null);
   const table = displayTable(doc, built.curve, pathTable, null, null);
   return { curve: built.curve, path, pathTable, segmentStarts: path.segmentStarts, table, keyframes: built.keyframes, used: built.used, notice: built.notice, rebuilt: 'full', speeds: segmentSpeeds(built.curve) };
 }

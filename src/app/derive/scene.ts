@@ -57,6 +57,12 @@ export interface CurveScene {
   lens: { points: Float64Array; colors: string[] } | null;
   /** Slow in bends: the curve coloured by its speed limit (dark: slow), and the limit's range. */
   limits: { points: Float64Array; colors: string[]; lo: number; hi: number } | null;
+  /**
+   * During a keyframe drag, the segments it moves (inclusive ranges; first > last wraps round a closed
+   * curve) and the drag (an object that stays the same while it lasts): every other segment is as it was when
+   * the drag began, so the canvas may keep them drawn and draw only these.
+   */
+  moving: { drag: object; ranges: [number, number][] } | null;
 }
 
 const limitCache = new WeakMap<object, NonNullable<CurveScene['limits']>>();
@@ -165,9 +171,11 @@ export interface SceneInput {
   table: Derived['table'] | null;
   /** The hovered row of that table, if any. */
   hover?: number | null;
+  /** A keyframe drag in progress: the document when it began (the same object while it lasts). */
+  drag?: { start: { keyframes: readonly (readonly number[])[]; tangents: readonly (readonly number[])[] } } | null;
 }
 
-export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null }: SceneInput): CurveScene {
+export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null, drag = null }: SceneInput): CurveScene {
   const ov: CurveOverlay = overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
   const { points, steps } = curvePoints(d);
   const table = shownTable ?? d.table;
@@ -210,7 +218,22 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
     sprites,
     lens,
     limits: limitsOf(d),
+    moving: drag ? movingOf(d, drag) : null,
   };
+}
+
+/** The segments a keyframe drag has moved so far (one or two keyframes), or null where more changed. */
+function movingOf(d: Derived, drag: NonNullable<SceneInput['drag']>): CurveScene['moving'] {
+  const a = drag.start.keyframes, b = d.doc.keyframes, ta = drag.start.tangents, tb = d.doc.tangents;
+  const hermite = d.doc.curve.type === 'hermite';
+  if (a.length !== b.length || ta.length !== tb.length || d.doc.curve.type === 'graph') return null;
+  const ranges: [number, number][] = [];
+  for (let i = 0; i < b.length; i++) {
+    if (a[i]![0] === b[i]![0] && a[i]![1] === b[i]![1] && (!hermite || (ta[i]![0] === tb[i]![0] && ta[i]![1] === tb[i]![1]))) continue;
+    if (ranges.length === 2) return null;
+    ranges.push(i < d.used ? d.curve.segmentsAffectedBy(i) : [0, -1]);
+  }
+  return { drag, ranges: ranges.filter(([f, l]) => l >= 0) };
 }
 
 function guidesOf(d: Derived): [number, number, number, number][] {

@@ -27,7 +27,7 @@ export function normalizedTime(d: Derived, time: number): number {
 export function positionRate(d: Derived, s: number): number {
   const path = d.path;
   if (path.method === 'exact') return path.length;
-  const table = d.pathTable;
+  const table = d.pathTable();
   const { index: i } = locate(table, s);
   const ds = table.normalized[i + 1]! - table.normalized[i]!;
   if (!(ds > 0)) return 0;

@@ -50,6 +50,8 @@ export interface Handle {
   cls: string;
 }
 
+export interface KeyRows { count: number; selected: number | null; row(index: number): KeyRow }
+
 export interface KeyRow { label: string; x: string; y: string; fullX: string; fullY: string; editable: boolean; removable: boolean; selected: boolean }
 
 export interface TableView {
@@ -124,7 +126,8 @@ export interface ViewModel {
     /** The physical profiles' fields: none, the speed alone (constant speed), or the speed and its limits. */
     physical: 'none' | 'speed' | 'limits'; speed: string; maxLateral: string; maxAccel: string;
   };
-  keyframes: KeyRow[];
+  /** The Keyframes table: its row count, the selected keyframe, and each row's view when it is shown. */
+  keyframes: KeyRows;
   frame: Frame;
   scene: CurveScene;
   handles: Handle[];
@@ -292,6 +295,20 @@ export function speedCaption(d: Derived): { segmentWise: string; controlled: str
   return { segmentWise: seg, controlled: spd };
 }
 
+/** Rows of the path's own table (with segment ends): one more per segment than its samples. */
+const pathRows = (d: Derived) => d.curve.segmentCount * (d.doc.samplesPerSegment + 1);
+
+/** The last handle made for each keyframe point, with the view it was placed in. */
+const keyHandleCache = new WeakMap<object, { view: string; h: Handle }>();
+
+function keyHandle(k: readonly number[], i: number, frame: Frame, editable: boolean, selected: boolean): Handle {
+  const [x, y] = frame.toScreen(k[0]!, k[1]!);
+  const name = `Keyframe p${i}`;
+  // A graph's keyframes are points of y = f(x), set by its x range and segments: drawn as fixed points, not handles.
+  const title = editable ? `${name}: (${fmt(k[0]!, 3)}, ${fmt(k[1]!, 3)})` : `${name}: (${fmt(k[0]!, 3)}, ${fmt(k[1]!, 3)}), a point of the graph; it follows the graph's x range and segments, and cannot be dragged`;
+  return { name, x, y, kind: 'key', index: i, title, selected, disabled: !editable, cls: editable ? '' : 'fixed' };
+}
+
 export function viewModel(state: AppState, d: Derived, lessonV: LessonView | null, sizes: Sizes): ViewModel {
   const doc = state.doc;
   const session = state.session;
@@ -305,16 +322,20 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const scene = curveScene({
     d, frame, time, lookupS, pickedS: session.picked?.s ?? null, overlay,
     lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null, hover: session.hover?.row ?? null,
+    drag: state.gesture && state.gesture.target !== 'pan' ? state.gesture : null,
   });
   const editable = doc.curve.type !== 'graph';
   const letter = keyLetter(doc.curve.type);
 
+  // A keyframe's handle is the last frame's object while its point, place and view are: a drag of one of
+  // 2,000 keyframes makes one handle, not 2,000 (with their titles' numbers written out).
+  const view = doc.view, viewKey = `${view.xmin}|${view.xmax}|${view.ymin}|${view.ymax}|${sizes.curve.width}|${sizes.curve.height}|${doc.curve.type}`;
   const keyHandles: Handle[] = doc.keyframes.map((k, i) => {
-    const [x, y] = frame.toScreen(k[0], k[1]);
-    const name = `Keyframe p${i}`;
-    // A graph's keyframes are points of y = f(x), set by its x range and segments: drawn as fixed points, not handles.
-    const title = editable ? `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)})` : `${name}: (${fmt(k[0], 3)}, ${fmt(k[1], 3)}), a point of the graph; it follows the graph's x range and segments, and cannot be dragged`;
-    return { name, x, y, kind: 'key', index: i, title, selected: session.selected === i, disabled: !editable, cls: editable ? '' : 'fixed' };
+    const kept = keyHandleCache.get(k), selected = session.selected === i;
+    if (kept && kept.view === viewKey && kept.h.index === i && kept.h.selected === selected) return kept.h;
+    const h = keyHandle(k, i, frame, editable, selected);
+    keyHandleCache.set(k, { view: viewKey, h });
+    return h;
   });
   const tangentHandles: Handle[] = doc.curve.type !== 'hermite' ? [] : doc.keyframes.map((k, i) => {
     const m = doc.tangents[i]!;
@@ -382,12 +403,20 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       speed: String(doc.profile.speed), maxLateral: String(doc.profile.maxLateral), maxAccel: String(doc.profile.maxAccel),
       notice: [d.notice, d.profileError].filter(Boolean).join(' '),
       // The rows of the table on screen; the path's own table, which keeps every segment's end, only when it differs.
-      stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== d.pathTable.rows ? ` (the path looks up ${d.pathTable.rows}, with segment ends)` : ''} · length ${lengthNote}`,
+      stats: `${count(d.curve.segmentCount, 'segment')} · ${count(d.table.rows, 'row')}${d.table.rows !== pathRows(d) ? ` (the path looks up ${pathRows(d)}, with segment ends)` : ''} · length ${lengthNote}`,
     },
-    keyframes: doc.keyframes.map((k, i) => ({
-      label: `${letter}${i}`, x: ROUND(k[0]), y: ROUND(k[1]), fullX: String(k[0]), fullY: String(k[1]),
-      editable, removable: editable && doc.keyframes.length > 2, selected: session.selected === i,
-    })),
+    // Rows made when the table shows them (it shows the rows in view): not 2,000 rows of text each frame.
+    keyframes: {
+      count: doc.keyframes.length,
+      selected: session.selected,
+      row: (i: number): KeyRow => {
+        const k = doc.keyframes[i]!;
+        return {
+          label: `${letter}${i}`, x: ROUND(k[0]), y: ROUND(k[1]), fullX: String(k[0]), fullY: String(k[1]),
+          editable, removable: editable && doc.keyframes.length > 2, selected: session.selected === i,
+        };
+      },
+    },
     frame,
     scene,
     handles: [...keyHandles, ...tangentHandles],

@@ -2,7 +2,8 @@
  * The curve editor's canvas: the grid, the curve in alternating segment colours, the accuracy lens's colours,
  * the ticks at equal arc length, the table's samples and chords, both ghost trails, the lookup and picked
  * points, the handles' guide lines, both Watsons and the keyframe labels. It paints the scene it is given
- * (world coordinates, mapped with the frame); it computes nothing and keeps nothing.
+ * (world coordinates, mapped with the frame); it computes nothing, and keeps only the curve's unmoving
+ * segments drawn during a keyframe drag.
  */
 import { gridLines, visibleBox, type Frame } from '../derive/frame.js';
 import type { CurveScene, Sprite } from '../derive/scene.js';
@@ -26,40 +27,97 @@ const SPRITE_W = 30, SPRITE_H = 38;
 
 export function drawCurve(canvas: HTMLCanvasElement, drawing: CurveDrawing): void {
   const { ctx, width, height } = surface(canvas, drawing.resolution ?? 1);
-  paint(ctx, width, height, drawing);
+  paint(ctx, width, height, drawing, canvas);
 }
 
-/** Paints the scene into a context whose units are CSS pixels of a width × height surface. */
-export function paint(ctx: CanvasRenderingContext2D, width: number, height: number, { frame, scene, sprites, ui, background }: CurveDrawing): void {
-  if (background) { ctx.fillStyle = background; ctx.fillRect(0, 0, width, height); }
-  drawGrid(ctx, frame, width, height, ui);
-  const S = (x: number, y: number) => frame.toScreen(x, y);
+/**
+ * The curve as drawn during a keyframe drag, on a canvas of its own: every segment but the moving ones, kept
+ * for the drag's frames (by on-screen canvas), with what it was drawn for.
+ */
+const keptCurves = new WeakMap<HTMLCanvasElement, { drag: object; key: string; bitmap: HTMLCanvasElement }>();
+/** Below this many segments the whole curve is drawn each frame: cheap, and nothing kept. */
+const KEEP_FROM = 64;
 
-  // The curve, segment by segment.
+/**
+ * Strokes the curve's segments (those `only` accepts), in two colours by turns: one path per colour, each
+ * point within a pixel of the last one left out (2,000 segments were 2,000 strokes of 9 points, most a pixel
+ * long). The transform is written out (x → ox + x·sc, y → oy − y·sc): no pair made per point.
+ */
+function strokeCurve(ctx: CanvasRenderingContext2D, scene: CurveScene, ox: number, oy: number, sc: number, ui: number, only: ((k: number) => boolean) | null): void {
   const { points, steps, segments } = scene;
   ctx.lineWidth = 3 * ui;
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
-  for (let k = 0; k < segments; k++) {
-    ctx.strokeStyle = k % 2 === 0 ? COLORS.seg0 : COLORS.seg1;
+  for (const parity of [0, 1]) {
+    ctx.strokeStyle = parity === 0 ? COLORS.seg0 : COLORS.seg1;
     ctx.beginPath();
-    for (let j = 0; j <= steps; j++) {
-      const o = 2 * (k * (steps + 1) + j);
-      const [x, y] = S(points[o]!, points[o + 1]!);
-      if (j === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    for (let k = parity; k < segments; k += 2) {
+      if (only && !only(k)) continue;
+      let lx = 0, ly = 0;
+      for (let j = 0; j <= steps; j++) {
+        const o = 2 * (k * (steps + 1) + j);
+        const x = ox + points[o]! * sc, y = oy - points[o + 1]! * sc;
+        if (j === 0) ctx.moveTo(x, y);
+        else if (j === steps || Math.abs(x - lx) + Math.abs(y - ly) >= 1) ctx.lineTo(x, y);
+        else continue;
+        lx = x; ly = y;
+      }
     }
     ctx.stroke();
   }
+}
+
+/** Whether segment k is in one of the ranges (inclusive; first > last wraps round). */
+const inRanges = (ranges: readonly [number, number][], k: number) => ranges.some(([f, l]) => (f <= l ? k >= f && k <= l : k >= f || k <= l));
+
+/**
+ * Paints the scene into a context whose units are CSS pixels of a width × height surface. With `screen` (the
+ * on-screen canvas), a keyframe drag redraws only the segments it moves: the others come from a bitmap made
+ * at its first frame (the rasterizing of a 2,000-segment curve took 8 ms of every drag frame).
+ */
+export function paint(ctx: CanvasRenderingContext2D, width: number, height: number, { frame, scene, sprites, ui, background }: CurveDrawing, screen?: HTMLCanvasElement): void {
+  if (background) { ctx.fillStyle = background; ctx.fillRect(0, 0, width, height); }
+  drawGrid(ctx, frame, width, height, ui);
+  const S = (x: number, y: number) => frame.toScreen(x, y);
+
+  // The curve, its segments in two colours by turns.
+  const [ox, oy] = frame.toScreen(0, 0), sc = frame.scale;
+  const moving = screen && scene.moving && scene.segments >= KEEP_FROM ? scene.moving : null;
+  if (screen && !moving) keptCurves.delete(screen);
+  if (screen && moving) {
+    const { width: bw, height: bh } = ctx.canvas;
+    const key = `${ox}|${oy}|${sc}|${ui}|${bw}|${bh}|${scene.steps}|${scene.segments}|${moving.ranges.join(';')}`;
+    let kept = keptCurves.get(screen);
+    if (!kept || kept.drag !== moving.drag || kept.key !== key) {
+      const bitmap = kept?.bitmap ?? document.createElement('canvas');
+      bitmap.width = bw;
+      bitmap.height = bh;
+      const b = bitmap.getContext('2d')!;
+      b.setTransform(ctx.getTransform());
+      strokeCurve(b, scene, ox, oy, sc, ui, (k) => !inRanges(moving.ranges, k));
+      kept = { drag: moving.drag, key, bitmap };
+      keptCurves.set(screen, kept);
+    }
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(kept.bitmap, 0, 0);
+    ctx.restore();
+    strokeCurve(ctx, scene, ox, oy, sc, ui, (k) => inRanges(moving.ranges, k));
+  } else strokeCurve(ctx, scene, ox, oy, sc, ui, null);
 
   for (const overlay of [scene.limits, scene.lens]) {
     if (!overlay) continue;
     const { points: lp, colors } = overlay;
     ctx.lineWidth = 6 * ui;
-    for (let i = 0; i < colors.length; i++) {
-      const [x0, y0] = S(lp[2 * i]!, lp[2 * i + 1]!);
-      const [x1, y1] = S(lp[2 * i + 2]!, lp[2 * i + 3]!);
+    // Consecutive pieces of one colour are one path.
+    for (let i = 0; i < colors.length;) {
       ctx.strokeStyle = colors[i]!;
-      ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+      ctx.beginPath();
+      ctx.moveTo(ox + lp[2 * i]! * sc, oy - lp[2 * i + 1]! * sc);
+      let j = i;
+      do { j++; ctx.lineTo(ox + lp[2 * j]! * sc, oy - lp[2 * j + 1]! * sc); } while (j < colors.length && colors[j] === colors[i]);
+      ctx.stroke();
+      i = j;
     }
   }
 
@@ -111,7 +169,7 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
     ctx.fillStyle = COLORS.ink;
     ctx.beginPath();
     for (let r = 0; r < rows; r += stride) {
-      const [x, y] = S(samples[2 * r]!, samples[2 * r + 1]!);
+      const x = ox + samples[2 * r]! * sc, y = oy - samples[2 * r + 1]! * sc;
       ctx.moveTo(x + radius, y);
       ctx.arc(x, y, radius, 0, Math.PI * 2);
     }

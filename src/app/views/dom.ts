@@ -38,7 +38,8 @@ export function setClass(el: Element, name: string, on: boolean): void {
 
 /** Places an absolutely positioned element at (x, y) CSS pixels. */
 export function place(el: HTMLElement, x: number, y: number): void {
-  const left = `${x.toFixed(1)}px`, top = `${y.toFixed(1)}px`;
-  if (el.style.left !== left) el.style.left = left;
-  if (el.style.top !== top) el.style.top = top;
+  // A transform, not left and top: moving one handle then needs no layout, where left/top made the browser lay
+  // out all the handles again (3 ms of a frame with 1,000 keyframes).
+  const at = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+  if (el.style.transform !== at) el.style.transform = at;
 }

@@ -7,7 +7,7 @@ import type { Handle } from '../derive/viewModel.js';
 import { place, setAttr, setClass, setDisabled } from './dom.js';
 
 /** What each button shows (its attributes and place, as one string). */
-const drawn = new WeakMap<Element, string>();
+const drawn = new WeakMap<Element, { h: Handle; tabindex: string | null; sign: string }>();
 
 export function renderHandles(layer: HTMLElement, handles: readonly Handle[], dense: boolean): void {
   setClass(layer, 'dense', dense);
@@ -21,13 +21,16 @@ export function renderHandles(layer: HTMLElement, handles: readonly Handle[], de
   const rover = keys.find((h) => h.selected) ?? keys[0];
   handles.forEach((h, i) => {
     const b = layer.children[i] as HTMLButtonElement;
-    const cls = `handle ${h.kind === 'profile' ? 'profile ' : ''}${h.cls}${h.selected ? ' selected' : ''}`.trim();
     const tabindex = h.kind === 'key' ? (h === rover ? '0' : '-1') : null;
     // An unchanged handle is not touched: with 2,000 keyframes, reading and writing every button each frame
     // cost about 5 ms of it.
+    // The view model hands back the same object for a keyframe that did not change: no string to build then.
+    const last = drawn.get(b);
+    if (last && last.h === h && last.tabindex === tabindex) return;
+    const cls = `handle ${h.kind === 'profile' ? 'profile ' : ''}${h.cls}${h.selected ? ' selected' : ''}`.trim();
     const sign = `${cls}|${h.name}|${h.title}|${h.index}|${h.kind}|${h.disabled}|${tabindex}|${h.x}|${h.y}`;
-    if (drawn.get(b) === sign) return;
-    drawn.set(b, sign);
+    drawn.set(b, { h, tabindex, sign });
+    if (last?.sign === sign) return;
     if (b.className !== cls) b.className = cls;
     setAttr(b, 'aria-label', h.name);
     if (b.title !== h.title) b.title = h.title;

@@ -3,7 +3,7 @@
  * steps, the playback controls and the two Watsons' readouts, the profile's formula and warnings, and the
  * accuracy lens. Each renders its part of the view model into the elements it is given.
  */
-import type { KeyRow, ViewModel } from '../derive/viewModel.js';
+import type { KeyRow, KeyRows, ViewModel } from '../derive/viewModel.js';
 import type { Message } from '../model/session.js';
 import { setAttr, setChecked, setDisabled, setHidden, setText, setValue } from './dom.js';
 
@@ -173,56 +173,132 @@ export function renderLens(vm: ViewModel): void {
   if (ramp.style.background !== L.ramp) ramp.style.background = L.ramp;
 }
 
-/** The Keyframes table: editable x and y, so a teacher can type the lecture's numbers. */
 /** What each row of the keyframe table shows, as one string. */
 const keyRows = new WeakMap<Element, string>();
+/** The rows a Keyframes table body shows now, by keyframe index (a DOM cache, keyed by the body). */
+const keyWindows = new WeakMap<HTMLElement, { first: number; last: number; selected: number | null }>();
+/** Rows above and below the ones in view, made ahead of a scroll. */
+const KEY_OVERSCAN = 6;
 
-export function renderKeyframes(body: HTMLTableSectionElement, rows: readonly KeyRow[]): void {
-  while (body.rows.length > rows.length) body.lastElementChild!.remove();
-  while (body.rows.length < rows.length) {
-    const tr = document.createElement('tr');
-    const name = document.createElement('th');
-    name.scope = 'row';
-    tr.append(name);
-    for (const axis of [0, 1] as const) {
-      const td = document.createElement('td');
-      const input = document.createElement('input');
-      input.type = 'number';
-      input.step = 'any';
-      input.dataset.axis = String(axis);
-      td.append(input);
-      tr.append(td);
-    }
-    const td = document.createElement('td');
-    const del = document.createElement('button');
-    del.type = 'button';
-    del.textContent = '✕';
-    td.append(del);
-    tr.append(td);
-    body.append(tr);
+export interface KeyframeRoots { scroller: HTMLElement; body: HTMLTableSectionElement }
+
+/**
+ * The Keyframes table, editable x and y (a teacher types the lecture's numbers), virtualized like the Sample
+ * table: only the rows in view (and a few either side) are in the page, so a drag on 2,000 keyframes lays
+ * out 30 rows, not 2,000 (their layout took 35 ms of each frame at 1,000). Each row stays bound to its
+ * keyframe while it is shown: a scroll adds rows at one end and takes them away at the other, never moving
+ * the row being typed in, which (with its field focused) stays in the page however far the table scrolls.
+ * A keyframe selected elsewhere (on the canvas) is scrolled into view. `box`: the scroller's height, scroll
+ * position and one row's height, read before the frame wrote to the page.
+ */
+export function renderKeyframes(roots: KeyframeRoots, rows: KeyRows, box: { height: number; top: number; row: number }): void {
+  const { scroller, body } = roots;
+  const n = rows.count, rowH = box.row > 4 ? box.row : 24, viewHeight = box.height || 240;
+  const before = keyWindows.get(body);
+  let top = box.top;
+  if (rows.selected !== null && rows.selected < n && rows.selected !== before?.selected) {
+    const y = rows.selected * rowH;
+    if (y < top || y + 2 * rowH > top + viewHeight) top = Math.max(0, y - viewHeight / 2);
   }
-  rows.forEach((k, i) => {
-    const tr = body.rows[i]!;
-    // An unchanged row is not touched (2,000 rows read and written each frame cost about 7 ms of it).
-    // (a field whose text the user changed, say a value the app refused, is written again)
-    const sign = `${i}|${k.label}|${k.x}|${k.y}|${k.fullX}|${k.fullY}|${k.editable}|${k.removable}|${k.selected}`;
-    const [fx, fy] = [1, 2].map((c) => tr.cells[c]!.firstElementChild as HTMLInputElement);
-    if (keyRows.get(tr) === sign && fx!.value === k.x && fy!.value === k.y) return;
-    keyRows.set(tr, sign);
-    tr.dataset.index = String(i);
-    tr.classList.toggle('selected', k.selected);
-    setText(tr.cells[0]!, k.label);
-    for (const axis of [0, 1] as const) {
-      const input = tr.cells[axis + 1]!.firstElementChild as HTMLInputElement;
-      setAttr(input, 'aria-label', `${k.label} ${axis === 0 ? 'x' : 'y'}`);
-      setDisabled(input, !k.editable);
-      // Four decimals fit the field (a drag makes many more); the full value is in the tooltip.
-      setValue(input, axis === 0 ? k.x : k.y);
-      const full = axis === 0 ? k.fullX : k.fullY;
-      if (input.title !== full) input.title = full;
-    }
-    const del = tr.cells[3]!.firstElementChild as HTMLButtonElement;
-    setAttr(del, 'aria-label', `Remove ${k.label}`);
-    setDisabled(del, !k.removable);
-  });
+  let first = Math.max(0, Math.min(n - 1, Math.floor(top / rowH) - KEY_OVERSCAN));
+  let last = Math.min(n - 1, Math.ceil((top + viewHeight) / rowH) + KEY_OVERSCAN);
+  // The row being typed in stays (the window stretches to it: a scroll far away from a focused field).
+  const focused = body.contains(document.activeElement) ? Number(document.activeElement!.closest('tr')?.dataset.index) : NaN;
+  if (focused >= 0 && focused < n) { first = Math.min(first, focused); last = Math.max(last, focused); }
+  if (n === 0) { first = 0; last = -1; }
+  // The data rows in the page now, in order, between the two spacers.
+  if (body.rows.length < 2 || body.rows[0]!.dataset.spacer !== 'top') body.replaceChildren(keySpacer('top'), keySpacer('bottom'));
+  const bottom = body.rows[body.rows.length - 1]!;
+  const spare: HTMLTableRowElement[] = [];
+  let was = before && body.rows.length > 2 ? { first: before.first, last: before.last } : null;
+  if (was && (was.last < first || was.first > last)) was = null;
+  for (let i = body.rows.length - 2; i >= 1; i--) {
+    const tr = body.rows[i]!, k = Number(tr.dataset.index);
+    if (!was || !(k >= first && k <= last)) { spare.push(tr); tr.remove(); }
+  }
+  const make = (): HTMLTableRowElement => spare.pop() ?? keyRow();
+  if (!was) {
+    const frag = document.createDocumentFragment();
+    for (let k = first; k <= last; k++) frag.append(make());
+    body.insertBefore(frag, bottom);
+  } else {
+    const head = document.createDocumentFragment(), tail = document.createDocumentFragment();
+    for (let k = first; k < was.first; k++) head.append(make());
+    for (let k = was.last + 1; k <= last; k++) tail.append(make());
+    body.insertBefore(head, body.rows[1]!);
+    body.insertBefore(tail, bottom);
+  }
+  keyWindows.set(body, { first, last, selected: rows.selected });
+  setSpacer(body.rows[0]!, first * rowH);
+  setSpacer(bottom, Math.max(0, n - 1 - last) * rowH);
+  const table = body.parentElement;
+  if (table) setAttr(table, 'aria-rowcount', String(n + 1));
+  for (let k = first; k <= last; k++) writeKeyRow(body.rows[k - first + 1]!, k, rows.row(k));
+  // (the box, not scrollTop: reading the page after this frame wrote to it would lay the page out there)
+  if (top !== box.top) scroller.scrollTop = top;
+}
+
+function keySpacer(which: 'top' | 'bottom'): HTMLTableRowElement {
+  const tr = document.createElement('tr');
+  tr.dataset.spacer = which;
+  tr.setAttribute('aria-hidden', 'true');
+  tr.className = 'spacer';
+  const td = document.createElement('td');
+  td.colSpan = 4;
+  tr.append(td);
+  return tr;
+}
+
+function setSpacer(tr: HTMLTableRowElement, height: number): void {
+  const td = tr.cells[0]!, h = `${height}px`;
+  if (td.style.height !== h) td.style.height = h;
+  if (tr.hidden !== (height === 0)) tr.hidden = height === 0;
+}
+
+function keyRow(): HTMLTableRowElement {
+  const tr = document.createElement('tr');
+  const name = document.createElement('th');
+  name.scope = 'row';
+  tr.append(name);
+  for (const axis of [0, 1] as const) {
+    const td = document.createElement('td');
+    const input = document.createElement('input');
+    input.type = 'number';
+    input.step = 'any';
+    input.dataset.axis = String(axis);
+    td.append(input);
+    tr.append(td);
+  }
+  const td = document.createElement('td');
+  const del = document.createElement('button');
+  del.type = 'button';
+  del.textContent = '✕';
+  td.append(del);
+  tr.append(td);
+  return tr;
+}
+
+function writeKeyRow(tr: HTMLTableRowElement, i: number, k: KeyRow): void {
+  // An unchanged row is not touched. (a field whose text the user changed, say a value the app refused, is
+  // written again)
+  const sign = `${i}|${k.label}|${k.x}|${k.y}|${k.fullX}|${k.fullY}|${k.editable}|${k.removable}|${k.selected}`;
+  const fx = tr.cells[1]!.firstElementChild as HTMLInputElement, fy = tr.cells[2]!.firstElementChild as HTMLInputElement;
+  if (keyRows.get(tr) === sign && fx.value === k.x && fy.value === k.y) return;
+  keyRows.set(tr, sign);
+  tr.dataset.index = String(i);
+  setAttr(tr, 'aria-rowindex', String(i + 2));
+  tr.classList.toggle('selected', k.selected);
+  setText(tr.cells[0]!, k.label);
+  for (const axis of [0, 1] as const) {
+    const input = tr.cells[axis + 1]!.firstElementChild as HTMLInputElement;
+    setAttr(input, 'aria-label', `${k.label} ${axis === 0 ? 'x' : 'y'}`);
+    setDisabled(input, !k.editable);
+    // Four decimals fit the field (a drag makes many more); the full value is in the tooltip.
+    setValue(input, axis === 0 ? k.x : k.y);
+    const full = axis === 0 ? k.fullX : k.fullY;
+    if (input.title !== full) input.title = full;
+  }
+  const del = tr.cells[3]!.firstElementChild as HTMLButtonElement;
+  setAttr(del, 'aria-label', `Remove ${k.label}`);
+  setDisabled(del, !k.removable);
 }

@@ -51,6 +51,35 @@ describe('derive', () => {
     }
   });
 
+  it("a drag's tables (the path's and the one shown, with and without segment ends) are a fresh derive's, bit for bit", () => {
+    for (const method of ['lerp', 'spline', 'exact'] as const) for (const segmentEnds of [false, true]) {
+      const derive = createDerive();
+      const doc = withFittedView({ ...PRESETS.random.make(), method, segmentEnds });
+      derive(doc);
+      let keyframes = doc.keyframes;
+      let d = derive(doc);
+      // Three drag steps: one keyframe, the same again, then two at once (the first and the last segments).
+      for (const moved of [[40], [40], [0, keyframes.length - 1]]) {
+        keyframes = keyframes.map((p, i) => (moved.includes(i) ? [p[0] + 0.75, p[1] - 0.5] as const : p)) as Doc['keyframes'];
+        d = derive({ ...doc, keyframes });
+        expect(d.rebuilt, method).toBe('partial');
+        // (read at each step, as the lerp and spline speed readouts do: the next step's is made from it)
+        d.pathTable();
+      }
+      const fresh = createDerive()({ ...doc, keyframes });
+      expect(fresh.rebuilt).toBe('full');
+      for (const [which, a, b] of [["path's", d.pathTable(), fresh.pathTable()], ["shown", d.table, fresh.table]] as const) {
+        const label = `${method}, segment ends ${segmentEnds}, ${which} table`;
+        expect(a.rows, label).toBe(b.rows);
+        expect(Array.from(a.arcLength), label).toEqual(Array.from(b.arcLength));
+        expect(Array.from(a.normalized), label).toEqual(Array.from(b.normalized));
+        expect(Array.from(a.t), label).toEqual(Array.from(b.t));
+        expect(Array.from(a.samples), label).toEqual(Array.from(b.samples));
+        expect(Array.from(a.segment), label).toEqual(Array.from(b.segment));
+      }
+    }
+  });
+
   it('a drag makes the new curve from the last one (withKeyframe), bit for bit the curve built from all the keyframes', () => {
     const base = withFittedView(PRESETS.random.make());
     const types = ['catmullRom', 'centripetal', 'chordal', 'hermite', 'polyline', 'bezier'] as const;
