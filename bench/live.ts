@@ -82,6 +82,26 @@ const planOf = (c: Core, keys: number[][]) => {
   return ms(() => { consume(c.curvatureLimited(p, LIMITS).duration); });
 };
 
+/**
+ * A plan after a drag step (updateCurvatureLimited from the plan before it, on the path updateArcLengthPath
+ * made): the median of 5 steps, after 5 that warm it up, each moving the middle keyframe by a little.
+ */
+const planAfterDrag = (c: Core, keys: number[][]) => {
+  const moved = keys.map((p) => p.slice());
+  let curve = c.catmullRom(moved), p = c.arcLengthPath(curve);
+  let plan = c.curvatureLimited(p, LIMITS);
+  const k = moved.length >> 1, times: number[] = [];
+  for (let i = 0; i < 10; i++) {
+    moved[k]![0]! += 0.3; moved[k]![1]! -= 0.2;
+    curve = curve.withKeyframe(k, moved[k]!);
+    const [a, b] = curve.segmentsAffectedBy(k);
+    p = c.updateArcLengthPath(p, curve, a, b);
+    const before = plan;
+    times.push(ms(() => { plan = c.updateCurvatureLimited(before, p); consume(plan.duration); }));
+  }
+  return median(times.slice(5));
+};
+
 export function measureLive(): { rows: LiveRow[]; drags: { keys: number; withKeyframeUs: number; updateUs: number; rebuildMs: number }[]; warm: { nowUs: number; baseUs: number; scanUs: number }; curve: { nowUs: number; baseCatmullRomMs: number; catmullRomMs: number }; loadStart: string; loadEnd: string } {
   const loadStart = load();
   // Warm-up, on both cores.
@@ -95,6 +115,9 @@ export function measureLive(): { rows: LiveRow[]; drags: { keys: number; withKey
   }
   rows.push(measure('closestPoint, first query after a drag (updateArcLengthPath)', 'walk', SHAPES.walk!(10000), '≤ 1/20', afterDrag, true));
   for (const n of [100, 1000, 10000]) rows.push(measure('curvatureLimited (plan)', 'walk', SHAPES.walk!(n), '≤ 1×', planOf, n <= 1000));
+  // (the base core has no updateCurvatureLimited when it is older than issue 16's second round)
+  const baseUpdates = typeof (base as { updateCurvatureLimited?: unknown }).updateCurvatureLimited === 'function';
+  for (const n of [100, 1000, 10000]) rows.push(measure('curvatureLimited after a drag (updateCurvatureLimited)', 'walk', SHAPES.walk!(n), '—', planAfterDrag, baseUpdates && n <= 1000));
 
   // Warm closestPoint queries on 1,000 random keyframes against scanning the path's table (16 rows a segment).
   const keys = SHAPES.random!(1000), next = mulberry32(0xc105e);

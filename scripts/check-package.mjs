@@ -41,8 +41,9 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // tree-shaken out of the typical import: OPTIONAL below), the builders' recipes they read and the paths'
 // pointAtDistance / tangentAtDistance (+0.3 kB in the typical import), closestPoint's follower. These
 // budgets are those figures with a little headroom, so that the check catches growth from here on; they are
-// not the 16 / 8 kB that issue 11 asked for.
-const BUDGET_CORE = 37000; // the whole core
+// not the 16 / 8 kB that issue 11 asked for. 38.0 / 12.75 kB after issue 16's updateCurvatureLimited (+1.7 kB:
+// the plan's pieces packed per segment and reused after an edit; not in the typical import).
+const BUDGET_CORE = 39000; // the whole core
 const BUDGET_TYPICAL = 13000; // the typical import below
 const BUDGET_EASE = 1000;
 const BUDGET_THREE = 2000; // arcpace/three's own code (issue 19)

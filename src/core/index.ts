@@ -32,5 +32,5 @@ export { keyframeTiming, type KeyframeTiming } from './profiles/keyframeTiming.j
 export { distanceProfile, type DistanceHandle, type DistanceProfile } from './profiles/distanceProfile.js';
 export { checkProfile, type ProfileCheck } from './profiles/checkProfile.js';
 
-export { curvatureLimited, type CurvatureLimitedOptions, type CurvatureLimitedPlan } from './plans/curvatureLimited.js';
+export { curvatureLimited, updateCurvatureLimited, type CurvatureLimitedOptions, type CurvatureLimitedPlan } from './plans/curvatureLimited.js';
 export { motion, segmentWiseMotion, type Loop, type Motion, type MotionOptions, type SegmentWiseMotionOptions, type TimedProfile } from './motion.js';

@@ -5,7 +5,7 @@
  * instead of being rebuilt.
  */
 import {
-  arcLengthPath, buildSampleTable, checkProfile, curvatureLimited, customProfile, keyframeTiming, motion, parabolicEase,
+  arcLengthPath, buildSampleTable, checkProfile, curvatureLimited, updateCurvatureLimited, customProfile, keyframeTiming, motion, parabolicEase,
   rebuildSegments, segmentWiseMotion, sineEase, uniform, updateArcLengthPath,
   type ArcLengthPath, type Curve, type CurvatureLimitedPlan, type Motion, type ProfileCheck, type SampleTable, type SpeedProfile,
 } from 'arcpace';
@@ -154,7 +154,12 @@ export interface BuiltProfile {
 /** A duration the motion can play: finite and above 0 (length ÷ speed can round to 0, a plan can take forever). */
 const playable = (seconds: number): boolean => Number.isFinite(seconds) && seconds > 0;
 
-export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array): BuiltProfile {
+/**
+ * The profile of `doc` on `path`. `lastPlan`: the slow-in-bends plan of the document before, if it had the
+ * same limits: the new plan reuses the pieces of every segment a drag left as it was (the same plan, to
+ * 1e-12, at a fraction of the cost).
+ */
+export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float64Array, lastPlan: CurvatureLimitedPlan | null = null): BuiltProfile {
   const p = doc.profile;
   const count = segmentStarts.length;
   const times = p.times.length === count ? p.times : evenTimes(count);
@@ -175,7 +180,11 @@ export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float
           : { ...plain(uniform()), error: `At ${p.speed} units/s this curve (length ${path.length.toPrecision(3)}) takes ${seconds} s, which cannot be played — playing over the Duration field's ${doc.duration} s instead.` };
       }
       case 'curvatureLimited': {
-        const plan = curvatureLimited(path, { maxSpeed: p.speed, maxLateralAcceleration: p.maxLateral, maxAcceleration: p.maxAccel });
+        const limits = { maxSpeed: p.speed, maxLateralAcceleration: p.maxLateral, maxAcceleration: p.maxAccel };
+        const L = lastPlan?.limits;
+        const same = !!L && L.maxSpeed === limits.maxSpeed && L.maxLateralAcceleration === limits.maxLateralAcceleration && L.maxAcceleration === limits.maxAcceleration
+          && L.maxDeceleration === limits.maxAcceleration && L.startSpeed === 0 && L.endSpeed === 0;
+        const plan = same ? updateCurvatureLimited(lastPlan!, path) : curvatureLimited(path, limits);
         if (plan.duration === 0) return { profile: plan, error: null, timingHandles, duration: doc.duration, plan };
         return playable(plan.duration) ? { profile: plan, error: null, timingHandles, duration: plan.duration, plan }
           : { ...plain(uniform()), error: `The slow-in-bends plan takes ${plan.duration} s on this curve, which cannot be played — playing the uniform profile over the Duration field's ${doc.duration} s instead.` };
@@ -205,7 +214,7 @@ export function createDerive(): DeriveFn {
     const reuseProfile = prev && prev.doc.profile === doc.profile && prev.doc.duration === doc.duration && (!pathBound || prev.path === geometry.path);
     const built: BuiltProfile = reuseProfile
       ? { profile: prev.profile, error: prev.profileError, timingHandles: prev.timingHandles, duration: prev.duration, plan: prev.plan }
-      : buildProfile(doc, geometry.path, geometry.segmentStarts);
+      : buildProfile(doc, geometry.path, geometry.segmentStarts, prev?.plan ?? null);
     const check = reuseProfile ? prev.check : checkProfile(built.profile, { samples: 512 });
     const sameMotion = reuseProfile && prev.path === geometry.path && prev.duration === built.duration && prev.doc.loop === doc.loop;
     const d: Derived = {

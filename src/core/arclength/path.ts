@@ -20,7 +20,7 @@ import { checkPoint } from './lookup.js';
 import { nonFinite } from './quadrature.js';
 import { checkCurve, type SampleTable } from './sampleTable.js';
 import {
-  buildIndex, HIT, indexBytes, lerpAt, sOf, segmentStartsOf, tableOf, tAt, updateIndex, type Method, type PathIndex,
+  buildIndex, HIT, indexBytes, lerpAt, localOf, sOf, segmentBasesOf, segmentStartsOf, tableOf, tAt, updateIndex, type Method, type PathIndex,
 } from './pathIndex.js';
 import { curvature, tangentAngle } from '../geometry/curvature.js';
 
@@ -233,6 +233,18 @@ function evaluate(ix: PathIndex, fn: string, segment: number, t: number, o: Muta
   ix.curve.point(segment, t, o);
   checkPoint(fn, o, ix.dim, segment, t);
   return o;
+}
+
+/**
+ * Internal (for plans, not exported by the package): a segment's arc length from its start to t, in curve
+ * units, the same number in every path holding that segment (see localOf); and every segment's start, in
+ * curve units, with the total last.
+ */
+export function localLength(path: ArcLengthPath, segment: number, t: number): number {
+  return localOf(indexOf(path as Path), segment, t);
+}
+export function segmentBases(path: ArcLengthPath): Float64Array {
+  return segmentBasesOf(indexOf(path as Path));
 }
 
 /** Payload bytes of a path's index (internal: for the benchmark, not exported by the package). */

@@ -515,38 +515,61 @@ export function sOf(ix: PathIndex, segment: number, t: number): number {
   const data = leafOf(ix, segment).data;
   const o = (segment % ix.leaf) * ix.stride;
   const la = j > 0 ? data[o + j - 1]! : 0;
+  return Math.min(1, (BASE[0]! + la + within(ix, data, o, segment, j, t)) / ix.total);
+}
+
+/** Arc length from row j's start to t (inside row j) of a segment whose leaf data start at o. */
+function within(ix: PathIndex, data: Float64Array, o: number, segment: number, j: number, t: number): number {
+  const n = ix.n;
+  const la = j > 0 ? data[o + j - 1]! : 0;
   const span = data[o + j]! - la;
   const ta = j / n, tb = j + 1 === n ? 1 : (j + 1) / n;
   const L = ix.lengths;
-  let within: number;
-  if (!L) within = span * ((t - ta) / (tb - ta));
-  else if (((data[o + n + ((j / FLAG_BITS) | 0)]! >>> (j % FLAG_BITS)) & 1) === 1) {
-    // A smooth row (as in solveRow): the 7-point rule from the nearer end, without the turning points.
-    within = t - ta <= tb - t ? L.gauss7(segment, ta, t) : span - L.gauss7(segment, t, tb);
-  } else within = L.length(segment, ta, t, span * L.tolerance);
-  return Math.min(1, (BASE[0]! + la + within) / ix.total);
+  if (!L) return span * ((t - ta) / (tb - ta));
+  // A smooth row (as in solveRow): the 7-point rule from the nearer end, without the turning points.
+  if (((data[o + n + ((j / FLAG_BITS) | 0)]! >>> (j % FLAG_BITS)) & 1) === 1) return t - ta <= tb - t ? L.gauss7(segment, ta, t) : span - L.gauss7(segment, t, tb);
+  return L.length(segment, ta, t, span * L.tolerance);
 }
 
 /** segmentCount + 1 values: sOf at each segment's start (the same sums, in the same order), and 1. */
 export function segmentStartsOf(ix: PathIndex): Float64Array {
-  const out = new Float64Array(ix.count + 1);
+  const out = segmentBasesOf(ix);
   const total = ix.total;
+  for (let k = 0; k < ix.count; k++) out[k] = total > 0 ? out[k]! / total : k / ix.count;
+  out[ix.count] = 1;
+  return out;
+}
+
+/** segmentCount + 1 values: the arc length (curve units) at each segment's start, the sums sOf makes, and the total. */
+export function segmentBasesOf(ix: PathIndex): Float64Array {
+  const out = new Float64Array(ix.count + 1);
   const { stride } = ix;
   const walk = (node: Node, level: number, start: number, base: number): void => {
     if (node instanceof Leaf) {
       const at = node.m * stride;
-      for (let i = 0; i < node.m; i++) {
-        const b = i > 0 ? base + node.data[at + i - 1]! : base;
-        out[start + i] = total > 0 ? b / total : (start + i) / ix.count;
-      }
+      for (let i = 0; i < node.m; i++) out[start + i] = i > 0 ? base + node.data[at + i - 1]! : base;
       return;
     }
     const span = ix.spans[level]!;
     node.kids.forEach((kid, i) => walk(kid, level - 1, start + i * span, i > 0 ? base + node.prefix[i - 1]! : base));
   };
   walk(ix.root, ix.depth, 0, 0);
-  out[ix.count] = 1;
+  out[ix.count] = ix.total;
   return out;
+}
+
+/**
+ * Arc length (curve units) from segment `segment`'s start to t ∈ [0, 1], as sOf measures it: a function of
+ * the segment alone (its coefficients and the samples per segment), the same in every path that holds it.
+ */
+export function localOf(ix: PathIndex, segment: number, t: number): number {
+  const n = ix.n;
+  const j = Math.min(n - 1, (t * n) | 0);
+  const data = leafOf(ix, segment).data;
+  const o = (segment % ix.leaf) * ix.stride;
+  // (the whole segment: its last row's end, as stored)
+  if (t >= 1) return data[o + n - 1]!;
+  return (j > 0 ? data[o + j - 1]! : 0) + within(ix, data, o, segment, j, t);
 }
 
 /**

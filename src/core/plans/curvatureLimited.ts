@@ -28,7 +28,7 @@
  *     the lateral acceleration 2a·(s − s_stop)·κ shrinks towards it.
  * Computed in units of the curve's length and maxSpeed, where every w is at most 1.
  */
-import type { ArcLengthPath } from '../arclength/path.js';
+import { localLength, segmentBases, type ArcLengthPath } from '../arclength/path.js';
 import { CubicCurve } from '../curves/cubicCurve.js';
 import { curvature, direction } from '../geometry/curvature.js';
 import type { TimedProfile } from '../motion.js';
@@ -87,7 +87,35 @@ const MAX_PIECES = 1 << 21;
  * console.log(plan.duration.toFixed(3), plan.speedAt(path.length / 2).toFixed(3));
  */
 export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedOptions): CurvatureLimitedPlan {
-  const fn = 'curvatureLimited';
+  return planned('curvatureLimited', path, options, null);
+}
+
+/**
+ * The plan of `plan`'s limits on `path`, a path of the same curve after an edit (from updateArcLengthPath,
+ * or built anew): the same plan `curvatureLimited(path, plan.limits)` gives, but the pieces of every segment
+ * whose cubic is the same, bit for bit, are taken from `plan` instead of found again (their curvature's
+ * turns, bounds and halvings), so a keyframe drag costs what its few segments cost plus one pass of the
+ * passes over all pieces.
+ *
+ * @example
+ * import { catmullRom, arcLengthPath, updateArcLengthPath, curvatureLimited, updateCurvatureLimited } from 'arcpace';
+ * const keys = [[0, 0], [4, 0], [4, 3], [0, 3], [0, 6]];
+ * const path = arcLengthPath(catmullRom(keys));
+ * const plan = curvatureLimited(path, { maxSpeed: 2, maxLateralAcceleration: 1, maxAcceleration: 1 });
+ * keys[2] = [4.5, 3];
+ * const curve = catmullRom(keys), [first, last] = curve.segmentsAffectedBy(2);
+ * const moved = updateCurvatureLimited(plan, updateArcLengthPath(path, curve, first, last));
+ * console.log(plan.duration.toFixed(3), moved.duration.toFixed(3));
+ */
+export function updateCurvatureLimited(plan: CurvatureLimitedPlan, path: ArcLengthPath): CurvatureLimitedPlan {
+  const fn = 'updateCurvatureLimited';
+  if (!plan || typeof plan !== 'object' || plan.kind !== 'curvatureLimited' || !plan.limits) {
+    typeError(fn, 'plan must be a CurvatureLimitedPlan (from curvatureLimited)', plan);
+  }
+  return planned(fn, path, plan.limits, keptPieces.get(plan) ?? null);
+}
+
+function planned(fn: string, path: ArcLengthPath, options: CurvatureLimitedOptions, before: Kept | null): CurvatureLimitedPlan {
   if (!path || typeof path.pointAt !== 'function' || !(path.segmentStarts instanceof Float64Array)) {
     typeError(fn, 'path must be an ArcLengthPath (from arcLengthPath)', path);
   }
@@ -119,8 +147,8 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
   const limits = Object.freeze({ maxSpeed: vmax, maxLateralAcceleration: alat, maxAcceleration: acc, maxDeceleration: dec, startSpeed, endSpeed });
   const length = path.length;
   const checkDistance = (name: string, d: number): number => {
-    if (typeof d !== 'number') typeError(`${fn}.${name}`, 'distance must be a number of curve units', d);
-    if (d !== d) rangeError(`${fn}.${name}`, 'distance must be a number of curve units', d);
+    if (typeof d !== 'number') typeError(`curvatureLimited.${name}`, 'distance must be a number of curve units', d);
+    if (d !== d) rangeError(`curvatureLimited.${name}`, 'distance must be a number of curve units', d);
     return d <= 0 ? 0 : d >= length ? 1 : d / length;
   };
   /** The limit at normalized distance s, with κ there. */
@@ -129,29 +157,29 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
   if (!(length > 0)) {
     return {
       kind: 'curvatureLimited', path, limits, duration: 0,
-      distance: (time) => clampUnit(`${fn}.distance`, 'time', time),
-      velocity: (time) => (clampUnit(`${fn}.velocity`, 'time', time), 1),
+      distance: (time) => clampUnit(`curvatureLimited.distance`, 'time', time),
+      velocity: (time) => (clampUnit(`curvatureLimited.velocity`, 'time', time), 1),
       speedAt: (d) => (checkDistance('speedAt', d), 0),
       limitAt: (d) => limitOf(path.curvatureAt(checkDistance('limitAt', d))),
       corners: Object.freeze([]),
     };
   }
 
-  const { s, v, corners } = plan(path, curve, { vmax, alat, acc, dec, startSpeed, endSpeed });
+  const { s, v, corners, kept } = plan(fn, path, curve, { vmax, alat, acc, dec, startSpeed, endSpeed }, before);
   const ramps = buildRamps(s, v);
   const T = ramps.total;
-  return {
+  const made: CurvatureLimitedPlan = {
     kind: 'curvatureLimited',
     path,
     limits,
     corners: Object.freeze(corners.map((c) => c * length)),
     duration: (T * length) / vmax,
     distance(time: number): number {
-      const t = clampUnit(`${fn}.distance`, 'time', time);
+      const t = clampUnit(`curvatureLimited.distance`, 'time', time);
       return t === 1 ? 1 : rampDistance(ramps, t * T);
     },
     velocity(time: number): number {
-      return rampSpeed(ramps, clampUnit(`${fn}.velocity`, 'time', time) * T) * T;
+      return rampSpeed(ramps, clampUnit(`curvatureLimited.velocity`, 'time', time) * T) * T;
     },
     speedAt(d: number): number {
       return rampSpeedAt(ramps, checkDistance('speedAt', d)) * vmax;
@@ -168,6 +196,8 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
       return limitOf(path.curvatureAt(x));
     },
   };
+  keptPieces.set(made, kept);
+  return made;
 }
 
 interface Limits { vmax: number; alat: number; acc: number; dec: number; startSpeed: number; endSpeed: number }
@@ -176,37 +206,74 @@ interface Limits { vmax: number; alat: number; acc: number; dec: number; startSp
 interface Line { c0: number; slope: number }
 
 /**
- * One piece of a segment: [ta, tb] in t, [sa, sb] in normalized distance, κ at both ends and at tm, the
- * middle in t. Its limit lines: `lower` ≤ L² ≤ `upper` all along it.
+ * One piece of a segment: [ta, tb] in t, [la, lb] in curve units from the segment's start, κ at both ends
+ * and at tm, the middle in t (lm from the segment's start). Its limit lines, slopes per curve unit:
+ * `lower` ≤ L² ≤ `upper` all along it. `stop`: it starts at a stop inside its segment where the curve turns
+ * back (a corner). Pieces are shared between a plan and the plans updated from it: never changed once made.
  */
 interface Piece {
-  seg: number; ta: number; tb: number; sa: number; sb: number; ka: number; kb: number;
-  tm: number; sm: number; km: number;
-  pole: boolean; corner: boolean; lower: Line; upper: Line;
+  seg: number; ta: number; tb: number; la: number; lb: number; ka: number; kb: number;
+  tm: number; lm: number; km: number;
+  pole: boolean; stop: boolean; lower: Line; upper: Line;
 }
+
+const sameLimits = (a: Limits, b: Limits): boolean =>
+  a.vmax === b.vmax && a.alat === b.alat && a.acc === b.acc && a.dec === b.dec && a.startSpeed === b.startSpeed && a.endSpeed === b.endSpeed;
 
 /** The passes over pieces, in units of w = (v / vmax)². */
 interface Solved { w: Float64Array; time: Float64Array; total: number; startMax: number; endMax: number; endCap: number }
 
 /**
- * Plans in normalized units: distance s ∈ [0, 1] (of the length) and speed v / vmax. Returns the breakpoints
- * of the plan's uniform-acceleration pieces and the s of every corner.
+ * What a plan keeps so that updateCurvatureLimited can reuse it: each segment's pieces (in the segment's own
+ * units, so they hold in any path with that segment), and what they were made for.
  */
-function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64Array; v: Float64Array; corners: number[] } {
-  const fn = 'curvatureLimited';
+interface Kept {
+  /**
+   * A copy of the curve's coefficients, as this plan was made for them: a curve and the versions withKeyframe
+   * makes of it share one array (an older version's numbers are swapped in when it is read), so the old curve's
+   * own cannot be read beside the new one's.
+   */
+  coefficients: Float64Array;
+  dimension: number; n: number; limits: Limits; offsets: Int32Array; data: Float64Array;
+}
+
+/**
+ * Pieces packed for the passes and for the plans updated from this one, FIELDS numbers a piece: la, lb, ta,
+ * tb, ka, kb, the lower line's c0 and slope, the upper's, and flags (FLAT: the two are one line; STOP: it
+ * starts at a stop inside its segment; POLE: it ends at a stop with κ = ∞). Typed arrays: a plan of 10,000
+ * segments keeps some 480,000 pieces, which as objects made the collector most of its cost.
+ */
+const FIELDS = 11, FLAT = 1, STOP = 2, POLE = 4;
+
+function pack(p: Piece, out: Float64Array, o: number): void {
+  out[o] = p.la; out[o + 1] = p.lb; out[o + 2] = p.ta; out[o + 3] = p.tb; out[o + 4] = p.ka; out[o + 5] = p.kb;
+  out[o + 6] = p.lower.c0; out[o + 7] = p.lower.slope; out[o + 8] = p.upper.c0; out[o + 9] = p.upper.slope;
+  out[o + 10] = (p.lower === p.upper ? FLAT : 0) | (p.stop ? STOP : 0) | (p.pole ? POLE : 0);
+}
+
+const keptPieces = new WeakMap<object, Kept>();
+
+/**
+ * Plans in normalized units: distance s ∈ [0, 1] (of the length) and speed v / vmax. Returns the breakpoints
+ * of the plan's uniform-acceleration pieces, the s of every corner, and the pieces per segment. `before`: a
+ * plan's pieces whose segments, where their coefficients are the same bit for bit, are reused.
+ */
+function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, before: Kept | null): { s: Float64Array; v: Float64Array; corners: number[]; kept: Kept } {
   const L = path.length, vmax = lim.vmax;
   // w = (v/vmax)², s = distance/L: a_acc becomes a_acc·L/vmax², and κ·v² ≤ a_lat becomes w ≤ lat/κ.
   const a2 = 2 * (lim.acc / vmax) * (L / vmax), d2 = 2 * (lim.dec / vmax) * (L / vmax);
   const lat = (lim.alat / vmax) / vmax;
   const limit2 = (kappa: number) => (kappa > 0 ? lat / kappa : Infinity);
   const start2 = (lim.startSpeed / vmax) ** 2, end2 = (lim.endSpeed / vmax) ** 2;
-  const starts = path.segmentStarts;
-  const sOf = (seg: number, t: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, t === 0 ? starts[seg]! : t === 1 ? starts[seg + 1]! : path.sAt(seg, t)));
-  const shapes = new Map<number, CurvatureShape>();
+  const count = curve.segmentCount;
+  // Each segment's start in curve units (the sums the path's s makes), the total last; a piece's distances
+  // are from its segment's start, so a segment's pieces are the same in every path that holds it.
+  const bases = segmentBases(path);
+  const local = (seg: number, t: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, t === 0 ? 0 : localLength(path, seg, t)));
+  let shape: CurvatureShape | null = null, shapeSeg = -1;
   const shapeOf = (seg: number) => {
-    let sh = shapes.get(seg);
-    if (!sh) shapes.set(seg, (sh = curvatureShape(curve, seg)));
-    return sh;
+    if (shapeSeg !== seg) { shape = curvatureShape(curve, seg); shapeSeg = seg; }
+    return shape!;
   };
   const flat: Line = { c0: 1, slope: 0 };
   // κ, where a stop of C′ found only to rounding (|C′| within 1e-10 of |C″|: a zero tangent of a Hermite
@@ -241,129 +308,239 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     return cross <= 1e-24 * a2 * d2 && turn <= 1e-24 * v2 * a2 ? 0 : Infinity;
   };
 
-  /** The limit lines of a piece from its ends and middle (see the file's header). */
+  /** The limit lines of a piece from its ends and middle (see the file's header), slopes per curve unit. */
   const lines = (p: Piece): void => {
-    const A = limit2(p.ka), B = limit2(p.kb), ds = p.sb - p.sa;
+    const A = limit2(p.ka), B = limit2(p.kb), dl = p.lb - p.la;
     if (p.pole || (A >= 1 && B >= 1)) { p.lower = p.upper = flat; return; }
     const least = Math.min(A, B);
-    if (!(ds > 0) || !(A < 1 && B < 1)) {
+    if (!(dl > 0) || !(A < 1 && B < 1)) {
       // No length, or ends either side of 1 (a crossing found to rounding): the smaller end below, 1 above.
       p.lower = { c0: least, slope: 0 };
       p.upper = flat;
       return;
     }
-    const chord: Line = { c0: A, slope: (B - A) / ds };
-    // The tangent of L² at the middle: dL²/ds = −lat·(dκ/dt) / (|C′|·κ²), per unit of normalized distance.
+    const chord: Line = { c0: A, slope: (B - A) / dl };
+    // The tangent of L² at the middle: dL²/dl = −lat·(dκ/dt) / (|C′|·κ²), per curve unit.
     const speed = curve.speed(p.seg, p.tm);
-    const M = limit2(p.km), xm = p.sm - p.sa;
-    const slope = -(lat * L * shapeOf(p.seg).slope(p.tm, p.km)) / (speed * p.km * p.km);
+    const M = limit2(p.km), xm = p.lm - p.la;
+    const slope = -(lat * shapeOf(p.seg).slope(p.tm, p.km)) / (speed * p.km * p.km);
     const tangent: Line = Number.isFinite(slope) && speed > 0 ? { c0: M - slope * xm, slope } : { c0: least, slope: 0 };
     if (shapeOf(p.seg).bend(p.tm) < 0) {
       p.lower = chord;
       p.upper = tangent;
     } else {
       // Convex: the tangent is below; far from the middle it may fall below the smaller end, even below 0.
-      const low = Math.min(tangent.c0, tangent.c0 + tangent.slope * ds);
+      const low = Math.min(tangent.c0, tangent.c0 + tangent.slope * dl);
       p.lower = low >= 0.5 * least ? tangent : { c0: least, slope: 0 };
       p.upper = chord;
     }
   };
-  const make = (seg: number, ta: number, tb: number, sa: number, sb: number, ka: number, kb: number, corner: boolean): Piece => {
+  const make = (seg: number, ta: number, tb: number, la: number, lb: number, ka: number, kb: number, stop: boolean): Piece => {
     const tm = 0.5 * (ta + tb);
-    const p: Piece = { seg, ta, tb, sa, sb, ka, kb, tm, sm: sOf(seg, tm, sa, sb), km: kappa(seg, tm), pole: false, corner, lower: flat, upper: flat };
+    const p: Piece = { seg, ta, tb, la, lb, ka, kb, tm, lm: local(seg, tm, la, lb), km: kappa(seg, tm), pole: false, stop, lower: flat, upper: flat };
     lines(p);
     return p;
   };
+  /** A packed piece as a piece again (its middle measured anew), for a round that halves it. */
+  const unpack = (seg: number, d: Float64Array, o: number): Piece => {
+    const flags = d[o + 10]!, lower = { c0: d[o + 6]!, slope: d[o + 7]! }, ta = d[o + 2]!, tb = d[o + 3]!, tm = 0.5 * (ta + tb);
+    return {
+      seg, la: d[o]!, lb: d[o + 1]!, ta, tb, tm, lm: local(seg, tm, d[o]!, d[o + 1]!), ka: d[o + 4]!, kb: d[o + 5]!, km: kappa(seg, tm),
+      lower, upper: flags & FLAT ? lower : { c0: d[o + 8]!, slope: d[o + 9]! }, stop: (flags & STOP) !== 0, pole: (flags & POLE) !== 0,
+    };
+  };
   const half = (p: Piece): [Piece, Piece] | null => {
     if (!(p.tm > p.ta && p.tm < p.tb)) return null;
-    return [make(p.seg, p.ta, p.tm, p.sa, p.sm, p.ka, p.km, p.corner), make(p.seg, p.tm, p.tb, p.sm, p.sb, p.km, p.kb, false)];
+    return [make(p.seg, p.ta, p.tm, p.la, p.lm, p.ka, p.km, p.stop), make(p.seg, p.tm, p.tb, p.lm, p.lb, p.km, p.kb, false)];
+  };
+  // Within 1 + 2·GAP of each other at both ends (so all along: the ratio of two lines is monotone), the two
+  // bounds give speeds within 1 + GAP everywhere, and so durations within GAP of each other and of the optimum.
+  const close = (p: Piece): boolean => {
+    if (p.lower === p.upper) return true;
+    const dl = p.lb - p.la;
+    const lo0 = p.lower.c0, lo1 = p.lower.c0 + p.lower.slope * dl, up0 = p.upper.c0, up1 = p.upper.c0 + p.upper.slope * dl;
+    return up0 <= (1 + 4 * GAP) * lo0 && up1 <= (1 + 4 * GAP) * lo1;
+  };
+  // A stop with κ = ∞: the piece ending there is halved towards it until the ramp from rest keeps v²κ ≤ a_lat.
+  const ramp2 = (2 * Math.max(lim.acc, lim.dec)) / (vmax * vmax);
+  const resolve = (p: Piece, depth: number, out: Piece[]): void => {
+    const infA = p.ka === Infinity, infB = p.kb === Infinity;
+    if (infA || infB) {
+      const outer = infA ? p.kb : p.ka;
+      // (a piece with a stop at both ends lies between two stops, within a stop found to rounding: the ramps
+      // from rest at its ends limit it; halving it would halve both halves, 2^200 pieces)
+      const h = depth < 200 && !(infA && infB) && !(outer < Infinity && ramp2 * (p.lb - p.la) * outer <= lat) ? half(p) : null;
+      if (!h) {
+        p.pole = true;
+        lines(p);
+        out.push(p);
+        return;
+      }
+      resolve(h[0], depth + 1, out);
+      resolve(h[1], depth + 1, out);
+      return;
+    }
+    // Halved until its two bounds agree, or until the time it can take at its lower bound is below 1e-4 · GAP
+    // of its segment's length at maxSpeed (a piece next to a turn so sharp that its bounds never meet, whose
+    // time hardly counts), within a budget of pieces a segment; the passes below halve further where it
+    // still matters (the global test of the durations).
+    const h = depth < 40 && budget > 0 && !close(p) && !negligible(p) ? half(p) : null;
+    if (!h) { out.push(p); return; }
+    budget--;
+    resolve(h[0], depth + 1, out);
+    resolve(h[1], depth + 1, out);
+  };
+  /** Halvings left for the segment being cut (segmentPieces sets it). */
+  let budget = 0, segLength = 0;
+  const negligible = (p: Piece): boolean => {
+    const dl = p.lb - p.la, low = Math.min(p.lower.c0, p.lower.c0 + p.lower.slope * dl);
+    return low > 0 && dl / Math.sqrt(low) <= 1e-4 * GAP * segLength;
   };
 
-  // The pieces, segment by segment, cut where κ turns or 1/κ changes its bend; corners where consecutive
-  // segments meet at an angle.
-  let pieces: Piece[] = [];
-  const here = new Array<number>(curve.dimension), there = new Array<number>(curve.dimension);
-  let previous = -1;
-  for (let seg = 0; seg < curve.segmentCount; seg++) {
-    if (!(starts[seg + 1]! > starts[seg]!)) continue;
-    let corner = false;
-    if (previous >= 0) {
-      direction(curve, previous, 1, here);
-      direction(curve, seg, 0, there);
-      let gap = 0;
-      for (let k = 0; k < curve.dimension; k++) gap += (here[k]! - there[k]!) ** 2;
-      corner = gap > 1e-18;
-    }
-    previous = seg;
-    const shape = shapeOf(seg);
-    const knots = [0, ...shape.knots, 1];
-    let ta = 0, sa = starts[seg]!, ka = kappa(seg, 0);
+  /** A segment's pieces: cut where κ turns or 1/κ changes its bend, and where the lateral limit meets maxSpeed. */
+  const segmentPieces = (seg: number): Piece[] => {
+    const sh = shapeOf(seg);
+    const knots = [0, ...sh.knots, 1];
+    const first: Piece[] = [];
+    const total = localLength(path, seg, 1);
+    budget = 4096;
+    segLength = total;
+    let ta = 0, la = 0, ka = kappa(seg, 0), stop = false;
     for (let i = 1; i < knots.length; i++) {
       const tb = knots[i]!, kb = kappa(seg, tb);
-      // Where L² crosses 1 (the lateral limit meets maxSpeed) the piece is cut, so that each part is flat or bent.
       if ((limit2(ka) - 1) * (limit2(kb) - 1) < 0) {
         let lo = ta, hi = tb;
         for (let it = 0; it < 60; it++) {
           const mid = 0.5 * (lo + hi);
           if ((limit2(kappa(seg, mid)) < 1) === (limit2(ka) < 1)) lo = mid; else hi = mid;
         }
-        const tc = 0.5 * (lo + hi), kc = kappa(seg, tc), sc = sOf(seg, tc, sa, 1);
+        const tc = 0.5 * (lo + hi), kc = kappa(seg, tc), lc = local(seg, tc, la, total);
         if (tc > ta && tc < tb) {
-          pieces.push(make(seg, ta, tc, sa, sc, ka, kc, corner));
-          corner = false;
-          ta = tc; sa = sc; ka = kc;
+          first.push(make(seg, ta, tc, la, lc, ka, kc, stop));
+          stop = false;
+          ta = tc; la = lc; ka = kc;
         }
       }
-      const sb = sOf(seg, tb, sa, 1);
-      pieces.push(make(seg, ta, tb, sa, sb, ka, kb, corner));
-      // A stop that turns back inside the segment is a corner too (the knots hold every such stop).
-      corner = shape.stops.includes(tb);
-      ta = tb; sa = sb; ka = kb;
+      const lb = local(seg, tb, la, total);
+      first.push(make(seg, ta, tb, la, lb, ka, kb, stop));
+      // A stop that turns back inside the segment is a corner (the knots hold every such stop).
+      stop = sh.stops.includes(tb);
+      ta = tb; la = lb; ka = kb;
+    }
+    const out: Piece[] = [];
+    for (const p of first) resolve(p, 0, out);
+    return out;
+  };
+
+  // Every segment's pieces: kept from `before` where the segment's coefficients are the same bit for bit
+  // (and the samples per segment and limits, by which its distances and lines were made), else made.
+  const same = before && before.n === path.samplesPerSegment && before.offsets.length === count + 1 && before.dimension === dim
+    && sameLimits(before.limits, lim) ? before : null;
+  const oldCf = same?.coefficients;
+  const offsets = new Int32Array(count + 1);
+  let data = new Float64Array(FIELDS * Math.max(64, same ? same.offsets[count]! + 1024 : 32 * count));
+  let M0 = 0;
+  const room = (more: number): void => {
+    if (FIELDS * (M0 + more) <= data.length) return;
+    const bigger = new Float64Array(Math.max(2 * data.length, FIELDS * (M0 + more)));
+    bigger.set(data.subarray(0, FIELDS * M0));
+    data = bigger;
+  };
+  let run = -1, runAt = 0;
+  const flush = (): void => {
+    if (run < 0) return;
+    const n = M0 - runAt;
+    M0 = runAt;
+    room(n);
+    data.set(same!.data.subarray(FIELDS * run, FIELDS * (run + n)), FIELDS * M0);
+    M0 += n;
+    run = -1;
+  };
+  const here = new Array<number>(dim), there = new Array<number>(dim);
+  // (and the first piece of each segment: a corner where the segment before it ends in another direction)
+  const cornerAt = new Uint8Array(count);
+  let previous = -1;
+  for (let seg = 0; seg < count; seg++) {
+    offsets[seg] = M0;
+    if (!(bases[seg + 1]! > bases[seg]!)) continue;
+    if (previous >= 0) {
+      direction(curve, previous, 1, here);
+      direction(curve, seg, 0, there);
+      let gap = 0;
+      for (let k = 0; k < dim; k++) gap += (here[k]! - there[k]!) ** 2;
+      cornerAt[seg] = gap > 1e-18 ? 1 : 0;
+    }
+    previous = seg;
+    const from = same ? same.offsets[seg]! : 0, to = same ? same.offsets[seg + 1]! : 0;
+    let reuse = !!same && to > from;
+    if (reuse) {
+      const o = seg * 4 * dim;
+      for (let k = 0; k < 4 * dim && reuse; k++) reuse = Object.is(cf[o + k], oldCf![o + k]);
+    }
+    if (reuse) {
+      // (a run of kept segments is copied at once, when it ends)
+      if (run < 0) { run = from; runAt = M0; }
+      M0 += to - from;
+    } else {
+      flush();
+      const list = segmentPieces(seg);
+      room(list.length);
+      for (const p of list) pack(p, data, FIELDS * M0++);
     }
   }
+  flush();
+  offsets[count] = M0;
+  const keptData = data.subarray(0, FIELDS * M0);
 
-  // Pieces ending at a stop with κ = ∞: halved towards the stop until the ramp from rest keeps v²κ ≤ a_lat.
-  const ramp2 = Math.max(a2, d2);
-  const resolved: Piece[] = [];
-  const resolve = (p: Piece, depth: number): void => {
-    const infA = p.ka === Infinity, infB = p.kb === Infinity;
-    if (!infA && !infB) { resolved.push(p); return; }
-    const outer = infA ? p.kb : p.ka;
-    // (a piece with a stop at both ends lies between two stops, within a stop found to rounding: the ramps
-    // from rest at its ends limit it; halving it would halve both halves, 2^200 pieces)
-    const h = depth < 200 && !(infA && infB) && !(outer < Infinity && ramp2 * (p.sb - p.sa) * outer <= lat) ? half(p) : null;
-    if (!h) {
-      p.pole = true;
-      lines(p);
-      resolved.push(p);
-      return;
-    }
-    resolve(h[0], depth + 1);
-    resolve(h[1], depth + 1);
+  // The pieces along the path, for the passes: from the packed numbers, or, once a round has halved some,
+  // from the pieces themselves.
+  let sa = new Float64Array(0), sb = sa, ds = sa, lowC = sa, lowS = sa, upC = sa, upS = sa, ka = sa, kb = sa;
+  let flatLine = new Uint8Array(0), corner = flatLine;
+  const arrays = (M: number): void => {
+    sa = new Float64Array(M); sb = new Float64Array(M); ds = new Float64Array(M);
+    lowC = new Float64Array(M); lowS = new Float64Array(M); upC = new Float64Array(M); upS = new Float64Array(M);
+    ka = new Float64Array(M); kb = new Float64Array(M); flatLine = new Uint8Array(M); corner = new Uint8Array(M);
   };
-  for (const p of pieces) resolve(p, 0);
-  // Pieces of no length stay: their ends' limits still hold at that point, and they take no time.
-  pieces = resolved;
+  // (a segment's last piece ends where the next segment starts: its sums, not this one's start plus its length)
+  const fill = (j: number, seg: number, first: boolean, last: boolean, la: number, lb: number, kA: number, kB: number, lc: number, ls: number, uc: number, us: number, flat: boolean, stop: boolean): void => {
+    const base = bases[seg]!;
+    sa[j] = Math.min(1, (base + la) / L);
+    sb[j] = Math.min(1, (last ? bases[seg + 1]! : base + lb) / L);
+    ds[j] = sb[j]! - sa[j]!;
+    ka[j] = kA; kb[j] = kB;
+    lowC[j] = lc; lowS[j] = ls * L; upC[j] = uc; upS[j] = us * L;
+    flatLine[j] = flat ? 1 : 0;
+    corner[j] = stop || (first && cornerAt[seg] === 1) ? 1 : 0;
+  };
+  arrays(M0);
+  for (let seg = 0; seg < count; seg++) {
+    for (let j = offsets[seg]!, o = FIELDS * j; j < offsets[seg + 1]!; j++, o += FIELDS) {
+      const flags = keptData[o + 10]!;
+      fill(j, seg, j === offsets[seg], j + 1 === offsets[seg + 1], keptData[o]!, keptData[o + 1]!, keptData[o + 4]!, keptData[o + 5]!, keptData[o + 6]!, keptData[o + 7]!,
+        keptData[o + 8]!, keptData[o + 9]!, (flags & FLAT) !== 0, (flags & STOP) !== 0);
+    }
+  }
+  let pieces: Piece[] | null = null;
+  const fromPieces = (list: readonly Piece[]): void => {
+    arrays(list.length);
+    let lastSeg = -1;
+    for (let j = 0; j < list.length; j++) {
+      const p = list[j]!;
+      fill(j, p.seg, p.seg !== lastSeg, j + 1 === list.length || list[j + 1]!.seg !== p.seg, p.la, p.lb, p.ka, p.kb, p.lower.c0, p.lower.slope, p.upper.c0, p.upper.slope, p.lower === p.upper, p.stop);
+      lastSeg = p.seg;
+    }
+  };
 
   let best: Solved | null = null;
   for (let round = 0; ; round++) {
-    const M = pieces.length;
-    const ds = new Float64Array(M);
-    const lowC = new Float64Array(M), lowS = new Float64Array(M), upC = new Float64Array(M), upS = new Float64Array(M);
+    const M = sa.length;
     const point = new Float64Array(M + 1), optimistic = new Float64Array(M + 1);
-    for (let j = 0; j < M; j++) {
-      const p = pieces[j]!;
-      ds[j] = p.sb - p.sa;
-      lowC[j] = p.lower.c0; lowS[j] = p.lower.slope;
-      upC[j] = p.upper.c0; upS[j] = p.upper.slope;
-    }
     for (let j = 0; j <= M; j++) {
-      const left = j > 0 ? pieces[j - 1]! : null, right = j < M ? pieces[j]! : null;
-      const here2 = right?.corner ? 0 : Math.min(1, limit2(Math.max(left ? left.kb : 0, right ? right.ka : 0)));
+      const here2 = j < M && corner[j] ? 0 : Math.min(1, limit2(Math.max(j > 0 ? kb[j - 1]! : 0, j < M ? ka[j]! : 0)));
       optimistic[j] = here2;
       let sure = here2;
-      if (left) sure = Math.min(sure, lowC[j - 1]! + lowS[j - 1]! * ds[j - 1]!);
-      if (right) sure = Math.min(sure, lowC[j]!);
+      if (j > 0) sure = Math.min(sure, lowC[j - 1]! + lowS[j - 1]! * ds[j - 1]!);
+      if (j < M) sure = Math.min(sure, lowC[j]!);
       point[j] = Math.max(0, sure);
     }
     const sure = solve(ds, lowC, lowS, point, a2, d2, start2, end2);
@@ -377,19 +554,16 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
       infeasible(fn, sure, start2, end2, vmax, false);
       break;
     }
-    // Halve the pieces whose times differ most between the two plans, largest first, until what is left would
-    // meet the target: halving a piece cuts its difference about eightfold (both bounds are off by h² over a
-    // length h). While the start or end speed is out of reach, also the pieces around the limit that holds it.
+    // Rarely reached (every piece's bounds already agree): halve the pieces whose times differ most between
+    // the two plans, largest first, until what is left would meet the target: halving a piece cuts its
+    // difference about eightfold (both bounds are off by h² over a length h). While the start or end speed
+    // is out of reach, also the pieces around the limit that holds it.
     const split = new Uint8Array(M);
     const excess = sure.total - fast.total - 0.5 * GAP * sure.total;
     if (excess > 0) {
       // A piece whose two bounds agree (flat at maxSpeed) differs only by what its neighbours hand it.
       const diff = new Float64Array(M);
-      for (let j = 0; j < M; j++) {
-        const p = pieces[j]!;
-        diff[j] = p.lower !== p.upper ? Math.max(0, sure.time[j]! - fast.time[j]!) : 0;
-      }
-      // The smallest difference still worth halving: largest first, until the cuts cover the excess.
+      for (let j = 0; j < M; j++) diff[j] = flatLine[j] ? 0 : Math.max(0, sure.time[j]! - fast.time[j]!);
       const sorted = diff.slice().sort();
       let cut = 0, threshold = Infinity;
       for (let k = M - 1; k >= 0 && cut < excess && sorted[k]! > 0; k--) {
@@ -405,12 +579,16 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     if (!ok) {
       let at = 0, bound = Infinity;
       for (let j = 0; j <= M; j++) {
-        const s = j < M ? pieces[j]!.sa : 1;
+        const s = j < M ? sa[j]! : 1;
         const b = sure.startMax < start2 * (1 - 1e-12) ? point[j]! + d2 * s : point[j]! + a2 * (1 - s);
         if (b < bound) { bound = b; at = j; }
       }
       if (at > 0) split[at - 1] = 1;
       if (at < M) split[at] = 1;
+    }
+    if (!pieces) {
+      pieces = [];
+      for (let seg = 0; seg < count; seg++) for (let j = offsets[seg]!; j < offsets[seg + 1]!; j++) pieces.push(unpack(seg, keptData, FIELDS * j));
     }
     const next: Piece[] = [];
     let changed = false;
@@ -426,17 +604,22 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
       break;
     }
     pieces = next;
+    fromPieces(pieces);
   }
+  M0 = sa.length;
 
   // The plan's breakpoints: each piece's boundary, and inside it where the active line changes.
   const w = best.w;
-  const S: number[] = [pieces[0]!.sa], V: number[] = [Math.sqrt(w[0]!)];
+  // (typed arrays of room enough: each piece adds at most three breakpoints)
+  const S = new Float64Array(3 * M0 + 2), V = new Float64Array(3 * M0 + 2);
+  S[0] = sa[0]!; V[0] = Math.sqrt(w[0]!);
+  let nb = 1;
   const push = (s: number, w2: number) => {
-    const v = Math.sqrt(Math.max(0, w2)), last = S.length - 1;
+    const v = Math.sqrt(Math.max(0, w2)), last = nb - 1;
     // Two stops a rounding apart (the ends of a stop found to rounding: 1e-16 of the length) are one stop:
     // at speed 0 at both ends, a stretch between them would take forever.
     if (v === 0 && V[last] === 0 && s - S[last]! <= 1e-12) S[last] = Math.max(S[last]!, s);
-    else if (s > S[last]!) { S.push(s); V.push(v); }
+    else if (s > S[last]!) { S[nb] = s; V[nb] = v; nb++; }
     // A breakpoint that rounds onto the last one (a ramp of 1e-20 onto a limit line, on a piece 1e-12 long
     // next to a sharp turn) keeps the smaller speed: the two are one point of the envelope, which is concave
     // on each piece, so with the larger one the straight run on to the next breakpoint could pass above a
@@ -444,33 +627,33 @@ function plan(path: ArcLengthPath, curve: CubicCurve, lim: Limits): { s: Float64
     else {
       V[last] = Math.min(V[last]!, v);
       // (and a stop that lands so is one stop with one a rounding before it, as above)
-      if (V[last] === 0 && last > 0 && V[last - 1] === 0 && S[last]! - S[last - 1]! <= 1e-12) { S[last - 1] = S[last]!; S.pop(); V.pop(); }
+      if (V[last] === 0 && last > 0 && V[last - 1] === 0 && S[last]! - S[last - 1]! <= 1e-12) { S[last - 1] = S[last]!; nb--; }
     }
   };
-  for (let j = 0; j < pieces.length; j++) {
-    const p = pieces[j]!;
-    const ds = p.sb - p.sa;
-    const n = envelope(w[j]!, w[j + 1]!, p.lower.c0, p.lower.slope, ds, a2, d2);
-    for (let k = 0; k < n; k += 2) push(p.sa + inner[k]!, inner[k + 1]!);
-    push(p.sb, w[j + 1]!);
+  for (let j = 0; j < M0; j++) {
+    const n = envelope(w[j]!, w[j + 1]!, lowC[j]!, lowS[j]!, ds[j]!, a2, d2);
+    for (let k = 0; k < n; k += 2) push(sa[j]! + inner[k]!, inner[k + 1]!);
+    push(sb[j]!, w[j + 1]!);
   }
   // A run between two stops whose top rounded onto one of them (braking far stronger than speeding up, or the
   // reverse: the top lies within an ulp of a stop) is left at rest at both ends, which would take forever. Its
   // top is put back where the two ramps from rest meet (at least an ulp from each stop), no faster than either.
-  for (let i = 0; i + 1 < S.length; i++) {
-    if (V[i] !== 0 || V[i + 1] !== 0 || !(S[i + 1]! - S[i]! > 1e-12)) continue;
+  const outS = new Float64Array(2 * nb), outV = new Float64Array(2 * nb);
+  let out = 0;
+  for (let i = 0; i < nb; i++) {
+    outS[out] = S[i]!; outV[out] = V[i]!; out++;
+    if (i + 1 === nb || V[i] !== 0 || V[i + 1] !== 0 || !(S[i + 1]! - S[i]! > 1e-12)) continue;
     const ds = S[i + 1]! - S[i]!, ulp = Math.max(Number.MIN_VALUE, S[i + 1]! * Number.EPSILON);
     const x = Math.min(ds - ulp, Math.max(ulp, (ds * d2) / (a2 + d2)));
-    S.splice(i + 1, 0, S[i]! + x);
-    V.splice(i + 1, 0, Math.sqrt(Math.max(0, Math.min(a2 * x, d2 * (ds - x)))));
-    i++;
+    outS[out] = S[i]! + x;
+    outV[out] = Math.sqrt(Math.max(0, Math.min(a2 * x, d2 * (ds - x))));
+    out++;
   }
-  // Rounding may leave the last breakpoint a hair short of 1.
-  S[S.length - 1] = 1;
+  outS[out - 1] = 1;
   // (a corner at each end of a segment of no length, a keyframe repeated, is one corner)
   const corners: number[] = [];
-  for (const p of pieces) if (p.corner && !(corners.length > 0 && p.sa - corners[corners.length - 1]! <= 1e-12)) corners.push(p.sa);
-  return { s: Float64Array.from(S), v: Float64Array.from(V), corners };
+  for (let j = 0; j < M0; j++) if (corner[j] && !(corners.length > 0 && sa[j]! - corners[corners.length - 1]! <= 1e-12)) corners.push(sa[j]!);
+  return { s: outS.slice(0, out), v: outV.slice(0, out), corners, kept: { coefficients: cf.slice(), dimension: dim, n: path.samplesPerSegment, limits: lim, offsets, data: keptData } };
 }
 
 /** The inner breakpoints envelope() found: [x, w, x, w], `count` numbers of them. */

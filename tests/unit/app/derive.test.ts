@@ -80,6 +80,30 @@ describe('derive', () => {
     }
   });
 
+  it("a drag's slow-in-bends plan is updated from the last one, and is a fresh derive's plan (to 1e-12)", () => {
+    const derive = createDerive();
+    const base = withFittedView({ ...PRESETS.random.make(), method: 'exact' as const });
+    const doc: Doc = { ...base, profile: { ...base.profile, kind: 'curvatureLimited', speed: 20, maxLateral: 5, maxAccel: 4 } };
+    const first = derive(doc);
+    expect(first.plan).not.toBe(null);
+    let keyframes = doc.keyframes;
+    let d = first;
+    for (const step of [1, 2, 3]) {
+      keyframes = keyframes.map((p, i) => (i === 30 ? [p[0] + 0.5 * step, p[1] - 0.25] as const : p)) as Doc['keyframes'];
+      d = derive({ ...doc, keyframes });
+      expect(d.rebuilt).toBe('partial');
+    }
+    const fresh = createDerive()({ ...doc, keyframes });
+    expect(Math.abs(d.plan!.duration - fresh.plan!.duration) / fresh.plan!.duration).toBeLessThanOrEqual(1e-12);
+    expect(d.duration).toBe(d.plan!.duration);
+    for (let i = 0; i <= 100; i++) {
+      const at = (i / 100) * d.path.length;
+      expect(Math.abs(d.plan!.speedAt(at) - fresh.plan!.speedAt(at))).toBeLessThanOrEqual(1e-12 * 20);
+    }
+    // (and the plan moved: the edit is in it)
+    expect(d.plan!.duration).not.toBe(first.plan!.duration);
+  });
+
   it('a drag makes the new curve from the last one (withKeyframe), bit for bit the curve built from all the keyframes', () => {
     const base = withFittedView(PRESETS.random.make());
     const types = ['catmullRom', 'centripetal', 'chordal', 'hermite', 'polyline', 'bezier'] as const;

@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   type ArcLengthPath, arcLengthPath, bezier, catmullRom, checkProfile, curvatureLimited, graph, hermite, motion, polyline,
-  type CubicCurve, type CurvatureLimitedOptions, type CurvatureLimitedPlan,
+  updateArcLengthPath, updateCurvatureLimited, type CubicCurve, type CurvatureLimitedOptions, type CurvatureLimitedPlan,
 } from 'arcpace';
 import { bruteForceDuration, sampleCurve, type Samples } from '../../planReference.js';
 
@@ -445,5 +445,93 @@ describe('curvatureLimited on a fuzz of small degenerate curves (issue 24)', () 
       expect(steepest).toBeLessThanOrEqual(lim.maxAcceleration * (1 + 1e-6));
     }), { numRuns: 150 });
     expect(planned).toBeGreaterThan(50);
+  });
+});
+
+describe('updateCurvatureLimited: a plan after an edit, from the plan before it', () => {
+  /** The same plan: duration, corners and speeds to 1e-12, and where it is at 200 times. */
+  function samePlan(a: CurvatureLimitedPlan, b: CurvatureLimitedPlan, label: string): void {
+    expect(Math.abs(a.duration - b.duration) / b.duration, label).toBeLessThanOrEqual(1e-12);
+    expect(a.corners.length, label).toBe(b.corners.length);
+    const L = b.path.length;
+    a.corners.forEach((c, i) => expect(Math.abs(c - b.corners[i]!) / L, label).toBeLessThanOrEqual(1e-12));
+    for (let i = 0; i <= 200; i++) {
+      expect(Math.abs(a.speedAt((i / 200) * L) - b.speedAt((i / 200) * L)), `${label}, speed at ${i}/200`).toBeLessThanOrEqual(1e-12 * b.limits.maxSpeed);
+      expect(Math.abs(a.distance(i / 200) - b.distance(i / 200)), `${label}, distance at ${i}/200`).toBeLessThanOrEqual(1e-12);
+    }
+  }
+  const lim = { maxSpeed: 20, maxLateralAcceleration: 5, maxAcceleration: 4, maxDeceleration: 6 };
+  const walk = (n: number, seed: number): [number, number][] => {
+    let x = 0, y = 0, a = 0, z = seed;
+    const next = () => ((z = (z * 1103515245 + 12345) % 2147483648) / 2147483648);
+    return Array.from({ length: n }, () => { a += (next() - 0.5) * 1.2; x += 10 * Math.cos(a); y += 10 * Math.sin(a); return [x, y] as [number, number]; });
+  };
+  const cases: [string, (k: [number, number][]) => CubicCurve][] = [
+    ['catmullRom', (k) => catmullRom(k)],
+    ['catmullRom, closed', (k) => catmullRom(k, { closed: true })],
+    ['centripetal', (k) => catmullRom(k, { alpha: 0.5 })],
+    ['polyline (corners)', (k) => polyline(k)],
+    ['hermite, zero tangents (cusps)', (k) => hermite(k, k.map(() => [0, 0]))],
+  ];
+
+  it('after a drag step is the plan built afresh (to 1e-12), on open and closed curves, corners and cusps, and a keyframe moved onto its neighbour', () => {
+    for (const [name, make] of cases) {
+      const keys = walk(40, 11);
+      let path = arcLengthPath(make(keys));
+      let plan = curvatureLimited(path, lim);
+      // Moves in a row: a small one, a large one, the first keyframe (a closed curve's range wraps round),
+      // the last, and keyframe 20 onto keyframe 21.
+      const moves: [number, [number, number]][] = [[20, [0.3, -0.2]], [20, [6, 4]], [0, [1, 2]], [keys.length - 1, [-2, 1]], [20, [0, 0]]];
+      for (const [k, [dx, dy]] of moves) {
+        keys[k] = k === 20 && dx === 0 ? [keys[21]![0], keys[21]![1]] : [keys[k]![0] + dx, keys[k]![1] + dy];
+        const curve = make(keys), [first, last] = curve.segmentsAffectedBy(k);
+        path = updateArcLengthPath(path, curve, first, last);
+        plan = updateCurvatureLimited(plan, path);
+        samePlan(plan, curvatureLimited(arcLengthPath(make(keys)), lim), `${name}, keyframe ${k} moved by (${dx}, ${dy})`);
+      }
+    }
+  });
+
+  it('with curves made by withKeyframe (whose versions share one array of numbers), the same', () => {
+    const keys = walk(30, 17);
+    let curve = catmullRom(keys);
+    let path = arcLengthPath(curve);
+    let plan = curvatureLimited(path, lim);
+    for (const [k, dx] of [[10, 2], [10, -1], [11, 3]] as const) {
+      keys[k] = [keys[k]![0] + dx, keys[k]![1]];
+      curve = curve.withKeyframe(k, keys[k]!);
+      const [first, last] = curve.segmentsAffectedBy(k);
+      path = updateArcLengthPath(path, curve, first, last);
+      plan = updateCurvatureLimited(plan, path);
+      samePlan(plan, curvatureLimited(arcLengthPath(catmullRom(keys)), lim), `withKeyframe ${k}`);
+    }
+  });
+
+  it('keeps every limit after an edit (against 10⁶ samples of the moved curve)', () => {
+    const keys = walk(12, 5);
+    const before = curvatureLimited(arcLengthPath(catmullRom(keys)), lim);
+    keys[6] = [keys[6]![0] + 5, keys[6]![1] - 3];
+    const path = arcLengthPath(catmullRom(keys));
+    const plan = updateCurvatureLimited(before, path);
+    const w = worst(plan, sampleCurve(catmullRom(keys), 1e6), lim, path);
+    for (const ratio of [w.speed, w.lateral, w.accel, w.brake]) expect(ratio).toBeLessThanOrEqual(1 + 1e-6);
+  });
+
+  it('on a path of another curve, or another table size, plans it afresh; its limits are the old plan\'s', () => {
+    const a = walk(20, 3), b = walk(20, 4);
+    const plan = curvatureLimited(arcLengthPath(catmullRom(a)), lim);
+    samePlan(updateCurvatureLimited(plan, arcLengthPath(catmullRom(b))), curvatureLimited(arcLengthPath(catmullRom(b)), lim), 'another curve');
+    samePlan(updateCurvatureLimited(plan, arcLengthPath(catmullRom(a), { samplesPerSegment: 5 })), curvatureLimited(arcLengthPath(catmullRom(a), { samplesPerSegment: 5 }), lim), 'another table size');
+    samePlan(updateCurvatureLimited(plan, arcLengthPath(catmullRom(a.slice(0, 12)))), curvatureLimited(arcLengthPath(catmullRom(a.slice(0, 12))), lim), 'fewer segments');
+    expect(updateCurvatureLimited(plan, arcLengthPath(catmullRom(b))).limits).toEqual(plan.limits);
+  });
+
+  it('names what is wrong', () => {
+    const path = arcLengthPath(catmullRom([[0, 0], [1, 1], [2, 0]]));
+    const plan = curvatureLimited(path, lim);
+    expect(() => updateCurvatureLimited(null as never, path)).toThrow(/updateCurvatureLimited: plan must be a CurvatureLimitedPlan/);
+    expect(() => updateCurvatureLimited({ kind: 'uniform' } as never, path)).toThrow(/updateCurvatureLimited: plan must be a CurvatureLimitedPlan/);
+    expect(() => updateCurvatureLimited(plan, arcLengthPath(path.curve, { method: 'lerp' }))).toThrow(/updateCurvatureLimited: the path's method is "lerp"/);
+    expect(() => updateCurvatureLimited(plan, null as never)).toThrow(/updateCurvatureLimited: path must be an ArcLengthPath/);
   });
 });
