@@ -18,9 +18,15 @@
  *     (profiles/ramps.ts), so the plan's time, distance(time) and speed are closed forms, and every limit
  *     holds everywhere, to rounding.
  *   - The same passes with lines above L² (the tangent of a concave piece, the chord of a convex one) give a
- *     plan faster than the optimum. The pieces where the two plans differ most are halved until their
- *     durations agree to 5e-4, which bounds the plan's distance from the optimum; both bounds are off by
- *     O(h²) on a piece of length h.
+ *     plan faster than the optimum; both bounds are off by O(h²) on a piece of length h. Each segment's pieces
+ *     are halved on their own until the two lines agree to 1 + 4·GAP at both ends (so all along: their ratio
+ *     is monotone), which puts the two plans' speeds within about 1 + 2·GAP of each other everywhere; then,
+ *     while the two durations still differ by more than GAP (pieces stopped by a budget, next to turns too
+ *     sharp for their bounds to meet), the pieces whose times differ most are halved. So `duration` is within
+ *     GAP of the optimum.
+ *   - A segment's pieces are in its own units (arc length from its start, as the path measures it), so they
+ *     hold in every path with that segment: updateCurvatureLimited takes them from the plan before an edit
+ *     for every segment whose cubic is unchanged, and gives the plan a fresh start gives.
  *   - A corner (two segments meeting at an angle, or a stop inside a segment where the curve turns back) is
  *     taken at speed 0: the direction turns in no distance. So is a stop whose κ is infinite (a cusp); the
  *     piece ending there is halved towards it until 2·a·Δs·κ(other end) ≤ a_lat, and is then limited only by
