@@ -240,8 +240,13 @@ interface Kept {
    * own cannot be read beside the new one's.
    */
   coefficients: Float64Array;
-  dimension: number; n: number; limits: Limits; offsets: Int32Array; data: Float64Array;
+  dimension: number; n: number; limits: Limits;
+  /** Each segment's pieces, packed (FIELDS numbers a piece), or null for a segment of no length. */
+  segments: readonly (Float64Array | null)[];
 }
+
+/** The passes' arrays, reused from plan to plan and grown as needed (plans are made one at a time). */
+const SCRATCH: { size: number; f: Float64Array[]; u: Uint8Array[] } = { size: 0, f: [], u: [] };
 
 /**
  * Pieces packed for the passes and for the plans updated from this one, FIELDS numbers a piece: la, lb, ta,
@@ -439,35 +444,17 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   };
 
   // Every segment's pieces: kept from `before` where the segment's coefficients are the same bit for bit
-  // (and the samples per segment and limits, by which its distances and lines were made), else made.
-  const same = before && before.n === path.samplesPerSegment && before.offsets.length === count + 1 && before.dimension === dim
+  // (and the samples per segment and limits, by which its distances and lines were made), else made. Each
+  // segment's packed pieces are an array of their own, shared with the plan before: nothing is copied.
+  const same = before && before.n === path.samplesPerSegment && before.segments.length === count && before.dimension === dim
     && sameLimits(before.limits, lim) ? before : null;
   const oldCf = same?.coefficients;
-  const offsets = new Int32Array(count + 1);
-  let data = new Float64Array(FIELDS * Math.max(64, same ? same.offsets[count]! + 1024 : 32 * count));
-  let M0 = 0;
-  const room = (more: number): void => {
-    if (FIELDS * (M0 + more) <= data.length) return;
-    const bigger = new Float64Array(Math.max(2 * data.length, FIELDS * (M0 + more)));
-    bigger.set(data.subarray(0, FIELDS * M0));
-    data = bigger;
-  };
-  let run = -1, runAt = 0;
-  const flush = (): void => {
-    if (run < 0) return;
-    const n = M0 - runAt;
-    M0 = runAt;
-    room(n);
-    data.set(same!.data.subarray(FIELDS * run, FIELDS * (run + n)), FIELDS * M0);
-    M0 += n;
-    run = -1;
-  };
+  const segments: (Float64Array | null)[] = new Array(count).fill(null);
   const here = new Array<number>(dim), there = new Array<number>(dim);
   // (and the first piece of each segment: a corner where the segment before it ends in another direction)
   const cornerAt = new Uint8Array(count);
-  let previous = -1;
+  let previous = -1, M0 = 0;
   for (let seg = 0; seg < count; seg++) {
-    offsets[seg] = M0;
     if (!(bases[seg + 1]! > bases[seg]!)) continue;
     if (previous >= 0) {
       direction(curve, previous, 1, here);
@@ -477,35 +464,34 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
       cornerAt[seg] = gap > 1e-18 ? 1 : 0;
     }
     previous = seg;
-    const from = same ? same.offsets[seg]! : 0, to = same ? same.offsets[seg + 1]! : 0;
-    let reuse = !!same && to > from;
-    if (reuse) {
+    let kept = same ? same.segments[seg] ?? null : null;
+    if (kept) {
       const o = seg * 4 * dim;
-      for (let k = 0; k < 4 * dim && reuse; k++) reuse = Object.is(cf[o + k], oldCf![o + k]);
+      for (let k = 0; k < 4 * dim && kept; k++) if (!Object.is(cf[o + k], oldCf![o + k])) kept = null;
     }
-    if (reuse) {
-      // (a run of kept segments is copied at once, when it ends)
-      if (run < 0) { run = from; runAt = M0; }
-      M0 += to - from;
-    } else {
-      flush();
+    if (!kept) {
       const list = segmentPieces(seg);
-      room(list.length);
-      for (const p of list) pack(p, data, FIELDS * M0++);
+      kept = new Float64Array(FIELDS * list.length);
+      for (let i = 0; i < list.length; i++) pack(list[i]!, kept, FIELDS * i);
     }
+    segments[seg] = kept;
+    M0 += kept.length / FIELDS;
   }
-  flush();
-  offsets[count] = M0;
-  const keptData = data.subarray(0, FIELDS * M0);
 
-  // The pieces along the path, for the passes: from the packed numbers, or, once a round has halved some,
-  // from the pieces themselves.
-  let sa = new Float64Array(0), sb = sa, ds = sa, lowC = sa, lowS = sa, upC = sa, upS = sa, ka = sa, kb = sa;
-  let flatLine = new Uint8Array(0), corner = flatLine;
+  // The pieces along the path, for the passes (in arrays reused from plan to plan: a drag asks for one a
+  // frame), from the packed numbers, or, once a round has halved some, from the pieces themselves.
+  const none: Float64Array = new Float64Array(0), noFlags: Uint8Array = new Uint8Array(0);
+  let sa = none, sb = none, ds = none, lowC = none, lowS = none, upC = none, upS = none, ka = none, kb = none;
+  let flatLine = noFlags, corner = noFlags;
   const arrays = (M: number): void => {
-    sa = new Float64Array(M); sb = new Float64Array(M); ds = new Float64Array(M);
-    lowC = new Float64Array(M); lowS = new Float64Array(M); upC = new Float64Array(M); upS = new Float64Array(M);
-    ka = new Float64Array(M); kb = new Float64Array(M); flatLine = new Uint8Array(M); corner = new Uint8Array(M);
+    if (SCRATCH.size < M) {
+      const size = Math.max(M, 2 * SCRATCH.size);
+      SCRATCH.f = Array.from({ length: 9 }, () => new Float64Array(size));
+      SCRATCH.u = [new Uint8Array(size), new Uint8Array(size)];
+      SCRATCH.size = size;
+    }
+    [sa, sb, ds, lowC, lowS, upC, upS, ka, kb] = SCRATCH.f.map((a) => a.subarray(0, M)) as [Float64Array, Float64Array, Float64Array, Float64Array, Float64Array, Float64Array, Float64Array, Float64Array, Float64Array];
+    [flatLine, corner] = SCRATCH.u.map((a) => a.subarray(0, M)) as [Uint8Array, Uint8Array];
   };
   // (a segment's last piece ends where the next segment starts: its sums, not this one's start plus its length)
   const fill = (j: number, seg: number, first: boolean, last: boolean, la: number, lb: number, kA: number, kB: number, lc: number, ls: number, uc: number, us: number, flat: boolean, stop: boolean): void => {
@@ -519,11 +505,19 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
     corner[j] = stop || (first && cornerAt[seg] === 1) ? 1 : 0;
   };
   arrays(M0);
-  for (let seg = 0; seg < count; seg++) {
-    for (let j = offsets[seg]!, o = FIELDS * j; j < offsets[seg + 1]!; j++, o += FIELDS) {
-      const flags = keptData[o + 10]!;
-      fill(j, seg, j === offsets[seg], j + 1 === offsets[seg + 1], keptData[o]!, keptData[o + 1]!, keptData[o + 4]!, keptData[o + 5]!, keptData[o + 6]!, keptData[o + 7]!,
-        keptData[o + 8]!, keptData[o + 9]!, (flags & FLAT) !== 0, (flags & STOP) !== 0);
+  for (let seg = 0, j = 0; seg < count; seg++) {
+    const d = segments[seg];
+    if (!d) continue;
+    const base = bases[seg]!, end = bases[seg + 1]!, n = d.length / FIELDS, first = cornerAt[seg] === 1;
+    for (let i = 0, o = 0; i < n; i++, o += FIELDS, j++) {
+      const flags = d[o + 10]!;
+      sa[j] = Math.min(1, (base + d[o]!) / L);
+      sb[j] = Math.min(1, (i + 1 === n ? end : base + d[o + 1]!) / L);
+      ds[j] = sb[j]! - sa[j]!;
+      ka[j] = d[o + 4]!; kb[j] = d[o + 5]!;
+      lowC[j] = d[o + 6]!; lowS[j] = d[o + 7]! * L; upC[j] = d[o + 8]!; upS[j] = d[o + 9]! * L;
+      flatLine[j] = flags & FLAT ? 1 : 0;
+      corner[j] = flags & STOP || (i === 0 && first) ? 1 : 0;
     }
   }
   let pieces: Piece[] | null = null;
@@ -594,7 +588,10 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
     }
     if (!pieces) {
       pieces = [];
-      for (let seg = 0; seg < count; seg++) for (let j = offsets[seg]!; j < offsets[seg + 1]!; j++) pieces.push(unpack(seg, keptData, FIELDS * j));
+      for (let seg = 0; seg < count; seg++) {
+        const d = segments[seg];
+        if (d) for (let o = 0; o < d.length; o += FIELDS) pieces.push(unpack(seg, d, o));
+      }
     }
     const next: Piece[] = [];
     let changed = false;
@@ -659,7 +656,7 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   // (a corner at each end of a segment of no length, a keyframe repeated, is one corner)
   const corners: number[] = [];
   for (let j = 0; j < M0; j++) if (corner[j] && !(corners.length > 0 && sa[j]! - corners[corners.length - 1]! <= 1e-12)) corners.push(sa[j]!);
-  return { s: outS.slice(0, out), v: outV.slice(0, out), corners, kept: { coefficients: cf.slice(), dimension: dim, n: path.samplesPerSegment, limits: lim, offsets, data: keptData } };
+  return { s: outS.slice(0, out), v: outV.slice(0, out), corners, kept: { coefficients: cf.slice(), dimension: dim, n: path.samplesPerSegment, limits: lim, segments } };
 }
 
 /** The inner breakpoints envelope() found: [x, w, x, w], `count` numbers of them. */
