@@ -38,8 +38,9 @@ export function setClass(el: Element, name: string, on: boolean): void {
 
 /** Places an absolutely positioned element at (x, y) CSS pixels. */
 export function place(el: HTMLElement, x: number, y: number): void {
-  // A transform, not left and top: moving one handle then needs no layout, where left/top made the browser lay
-  // out all the handles again (3 ms of a frame with 1,000 keyframes).
-  const at = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+  // A transform, not left and top: moving one handle needs no layout. To the whole pixel: a drag moves every
+  // keyframe-timing handle by a fraction of one each frame, and 2,000 of them written each frame were
+  // 10 ms of it (a handle's ring is 18 px across; half a pixel cannot be seen).
+  const at = `translate(${Math.round(x)}px, ${Math.round(y)}px)`;
   if (el.style.transform !== at) el.style.transform = at;
 }

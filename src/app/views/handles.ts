@@ -28,7 +28,7 @@ export function renderHandles(layer: HTMLElement, handles: readonly Handle[], de
     const last = drawn.get(b);
     if (last && last.h === h && last.tabindex === tabindex) return;
     const cls = `handle ${h.kind === 'profile' ? 'profile ' : ''}${h.cls}${h.selected ? ' selected' : ''}`.trim();
-    const sign = `${cls}|${h.name}|${h.title}|${h.index}|${h.kind}|${h.disabled}|${tabindex}|${h.x}|${h.y}`;
+    const sign = `${cls}|${h.name}|${h.title}|${h.index}|${h.kind}|${h.disabled}|${tabindex}|${Math.round(h.x)}|${Math.round(h.y)}`;
     drawn.set(b, { h, tabindex, sign });
     if (last?.sign === sign) return;
     if (b.className !== cls) b.className = cls;
