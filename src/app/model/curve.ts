@@ -3,7 +3,7 @@
  * chain uses its first 3k + 1 (or 3k) control points, and a graph evaluates cos or sin with its derivative.
  */
 import { bezier, catmullRom, graph, hermite, polyline, type CubicCurve, type Curve } from 'arcpace';
-import { bezierLayout, fitView, onCurve, type Doc, type Point, type View } from './doc.js';
+import { bezierLayout, fitBox, onCurve, type Doc, type Point, type View } from './doc.js';
 
 export interface BuiltCurve {
   curve: Curve;
@@ -67,23 +67,26 @@ export function movedCurve(before: BuiltCurve, doc: Pick<Doc, 'keyframes' | 'cur
   return { curve, keyframes: chain ? keys.slice(0, before.used).filter((_, i) => onCurve(i)) : keys, notice: before.notice, used: before.used };
 }
 
-/** Points along a curve dense enough to bound it: 32 per segment and every segment end. */
-export function curveOutline(curve: Curve, perSegment = 32): Point[] {
-  const out: Point[] = [];
+/**
+ * The view that frames the document's curve (and every keyframe, which may lie off it) with a margin: the box
+ * of 32 points a segment, every segment end and the keyframes, found without a list of them (an import of
+ * 2,000 keyframes made 66,000 pairs for it: 17 ms).
+ */
+export function fitDocView(doc: Pick<Doc, 'keyframes' | 'tangents' | 'curve'>): View {
+  const curve = buildCurve(doc).curve, per = 32;
+  const box = { xmin: Infinity, xmax: -Infinity, ymin: Infinity, ymax: -Infinity };
+  const add = (x: number, y: number) => {
+    box.xmin = Math.min(box.xmin, x); box.xmax = Math.max(box.xmax, x); box.ymin = Math.min(box.ymin, y); box.ymax = Math.max(box.ymax, y);
+  };
   const p = [0, 0];
   for (let k = 0; k < curve.segmentCount; k++) {
-    for (let j = 0; j <= perSegment; j++) {
-      curve.point(k, j / perSegment, p);
-      out.push([p[0]!, p[1]!]);
+    for (let j = 0; j <= per; j++) {
+      curve.point(k, j / per, p);
+      add(p[0]!, p[1]!);
     }
   }
-  return out;
-}
-
-/** The view that frames the document's curve (and every keyframe, which may lie off it) with a margin. */
-export function fitDocView(doc: Pick<Doc, 'keyframes' | 'tangents' | 'curve'>): View {
-  const built = buildCurve(doc);
-  return fitView([...curveOutline(built.curve), ...doc.keyframes]);
+  for (const [x, y] of doc.keyframes) add(x, y);
+  return fitBox(box);
 }
 
 /** The document with its view fitted to its curve: what a preset, an import and a lesson step open with. */

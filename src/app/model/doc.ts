@@ -188,6 +188,11 @@ export function fitView(points: readonly (readonly [number, number])[], margin =
   for (const [x, y] of points) {
     xmin = Math.min(xmin, x); xmax = Math.max(xmax, x); ymin = Math.min(ymin, y); ymax = Math.max(ymax, y);
   }
+  return fitBox({ xmin, xmax, ymin, ymax }, margin);
+}
+
+/** fitView of a box (the points' extremes): infinite extremes (no points) give the unit view. */
+export function fitBox({ xmin, xmax, ymin, ymax }: View, margin = 0.08): View {
   if (!Number.isFinite(xmin)) return { xmin: 0, xmax: 1, ymin: 0, ymax: 1 };
   const w = xmax - xmin, h = ymax - ymin;
   const size = Math.max(w, h, 1e-6);
