@@ -115,7 +115,7 @@ export function curvatureLimited(path: ArcLengthPath, options: CurvatureLimitedO
  */
 export function updateCurvatureLimited(plan: CurvatureLimitedPlan, path: ArcLengthPath): CurvatureLimitedPlan {
   const fn = 'updateCurvatureLimited';
-  if (!plan || typeof plan !== 'object' || plan.kind !== 'curvatureLimited' || !plan.limits) {
+  if (!plan || typeof plan !== 'object' || plan.kind !== 'curvatureLimited' || !plan.limits || typeof plan.limits !== 'object') {
     typeError(fn, 'plan must be a CurvatureLimitedPlan (from curvatureLimited)', plan);
   }
   return planned(fn, path, plan.limits, keptPieces.get(plan) ?? null);
@@ -241,6 +241,8 @@ interface Kept {
    */
   coefficients: Float64Array;
   dimension: number; n: number; limits: Limits;
+  /** The path's length to a power of 2, by which pieces too short to count were left whole. */
+  scale: number;
   /** Each segment's pieces, packed (FIELDS numbers a piece), or null for a segment of no length. */
   segments: readonly (Float64Array | null)[];
 }
@@ -264,6 +266,11 @@ function pack(p: Piece, out: Float64Array, o: number): void {
 
 const keptPieces = new WeakMap<object, Kept>();
 
+/** Internal (for tests, not exported by the package): each segment's packed pieces a plan keeps, or null. */
+export function planSegments(plan: CurvatureLimitedPlan): readonly (Float64Array | null)[] | null {
+  return keptPieces.get(plan)?.segments ?? null;
+}
+
 /**
  * Plans in normalized units: distance s ∈ [0, 1] (of the length) and speed v / vmax. Returns the breakpoints
  * of the plan's uniform-acceleration pieces, the s of every corner, and the pieces per segment. `before`: a
@@ -280,6 +287,7 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   // Each segment's start in curve units (the sums the path's s makes), the total last; a piece's distances
   // are from its segment's start, so a segment's pieces are the same in every path that holds it.
   const bases = segmentBases(path);
+  const scale = 2 ** Math.floor(Math.log2(L));
   const local = (seg: number, t: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, t === 0 ? 0 : localLength(path, seg, t)));
   let shape: CurvatureShape | null = null, shapeSeg = -1;
   const shapeOf = (seg: number) => {
@@ -392,20 +400,26 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
       return;
     }
     // Halved until its two bounds agree, or until the time it can take at its lower bound is below 1e-4 · GAP
-    // of its segment's length at maxSpeed (a piece next to a turn so sharp that its bounds never meet, whose
-    // time hardly counts), within a budget of pieces a segment; the passes below halve further where it
-    // still matters (the global test of the durations).
-    const h = depth < 40 && budget > 0 && !close(p) && !negligible(p) ? half(p) : null;
+    // of the path's length at maxSpeed (a piece next to a turn so sharp that its bounds never meet, or in a
+    // segment 1e-7 long, whose time hardly counts), within a budget of pieces a segment; the passes below
+    // halve further where it still matters (the global test of the durations). The length is taken to a power
+    // of 2 (`scale`), so that a segment's pieces hold for every path of about its length (updates compare it).
+    const h = depth < 40 && budget > 0 && made < MAX_PIECES / 2 && !close(p) && !negligible(p) ? half(p) : null;
     if (!h) { out.push(p); return; }
     budget--;
+    made++;
     resolve(h[0], depth + 1, out);
     resolve(h[1], depth + 1, out);
   };
-  /** Halvings left for the segment being cut (segmentPieces sets it). */
-  let budget = 0, segLength = 0;
+  /**
+   * Halvings left for the segment being cut (segmentPieces sets it), and made for this plan: past MAX_PIECES / 2
+   * of them (a curve of thousands of turns too sharp for their bounds) the rest is left to the global rounds,
+   * and an updated plan may then differ from a fresh one by up to GAP (both keep every limit).
+   */
+  let budget = 0, made = 0;
   const negligible = (p: Piece): boolean => {
     const dl = p.lb - p.la, low = Math.min(p.lower.c0, p.lower.c0 + p.lower.slope * dl);
-    return low > 0 && dl / Math.sqrt(low) <= 1e-4 * GAP * segLength;
+    return low > 0 && dl / Math.sqrt(low) <= 1e-4 * GAP * scale;
   };
 
   /** A segment's pieces: cut where κ turns or 1/κ changes its bend, and where the lateral limit meets maxSpeed. */
@@ -415,7 +429,6 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
     const first: Piece[] = [];
     const total = localLength(path, seg, 1);
     budget = 4096;
-    segLength = total;
     let ta = 0, la = 0, ka = kappa(seg, 0), stop = false;
     for (let i = 1; i < knots.length; i++) {
       const tb = knots[i]!, kb = kappa(seg, tb);
@@ -447,7 +460,7 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   // (and the samples per segment and limits, by which its distances and lines were made), else made. Each
   // segment's packed pieces are an array of their own, shared with the plan before: nothing is copied.
   const same = before && before.n === path.samplesPerSegment && before.segments.length === count && before.dimension === dim
-    && sameLimits(before.limits, lim) ? before : null;
+    && before.scale === scale && sameLimits(before.limits, lim) ? before : null;
   const oldCf = same?.coefficients;
   const segments: (Float64Array | null)[] = new Array(count).fill(null);
   const here = new Array<number>(dim), there = new Array<number>(dim);
@@ -611,6 +624,9 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   }
   M0 = sa.length;
 
+  // (a very large plan's arrays are not kept for the next: 74 bytes a piece)
+  if (SCRATCH.size > 1 << 18) { SCRATCH.size = 0; SCRATCH.f = []; SCRATCH.u = []; }
+
   // The plan's breakpoints: each piece's boundary, and inside it where the active line changes.
   const w = best.w;
   // (typed arrays of room enough: each piece adds at most three breakpoints)
@@ -656,7 +672,7 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   // (a corner at each end of a segment of no length, a keyframe repeated, is one corner)
   const corners: number[] = [];
   for (let j = 0; j < M0; j++) if (corner[j] && !(corners.length > 0 && sa[j]! - corners[corners.length - 1]! <= 1e-12)) corners.push(sa[j]!);
-  return { s: outS.slice(0, out), v: outV.slice(0, out), corners, kept: { coefficients: cf.slice(), dimension: dim, n: path.samplesPerSegment, limits: lim, segments } };
+  return { s: outS.slice(0, out), v: outV.slice(0, out), corners, kept: { coefficients: cf.slice(), dimension: dim, n: path.samplesPerSegment, limits: lim, scale, segments } };
 }
 
 /** The inner breakpoints envelope() found: [x, w, x, w], `count` numbers of them. */

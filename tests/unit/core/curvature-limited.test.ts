@@ -8,6 +8,8 @@ import {
   updateArcLengthPath, updateCurvatureLimited, type CubicCurve, type CurvatureLimitedOptions, type CurvatureLimitedPlan,
 } from 'arcpace';
 import { bruteForceDuration, sampleCurve, type Samples } from '../../planReference.js';
+// Internal: the packed pieces a plan keeps per segment, to see which an update shared.
+import { planSegments } from '../../../src/core/plans/curvatureLimited.js';
 
 /**
  * The worst ratio of each limit over the samples (speed, v²κ, dv/dt both ways), for the plan's speeds. With
@@ -507,6 +509,26 @@ describe('updateCurvatureLimited: a plan after an edit, from the plan before it'
     }
   });
 
+  it('shares the pieces of every segment the edit left as it was, and makes those of the others anew', () => {
+    const keys = walk(40, 23);
+    let curve = catmullRom(keys);
+    const path = arcLengthPath(curve);
+    const before = curvatureLimited(path, lim);
+    keys[20] = [keys[20]![0] + 1, keys[20]![1] - 1];
+    curve = curve.withKeyframe(20, keys[20]!);
+    const [first, last] = curve.segmentsAffectedBy(20);
+    const after = updateCurvatureLimited(before, updateArcLengthPath(path, curve, first, last));
+    const a = planSegments(before)!, b = planSegments(after)!;
+    expect(b.length).toBe(a.length);
+    for (let k = 0; k < a.length; k++) {
+      if (k >= first && k <= last) expect(b[k], `segment ${k} moved`).not.toBe(a[k]);
+      else expect(b[k], `segment ${k} kept`).toBe(a[k]);
+    }
+    // A fresh plan shares nothing.
+    const fresh = planSegments(curvatureLimited(arcLengthPath(catmullRom(keys)), lim))!;
+    expect(fresh.some((x, k) => x === a[k])).toBe(false);
+  });
+
   it('keeps every limit after an edit (against 10⁶ samples of the moved curve)', () => {
     const keys = walk(12, 5);
     const before = curvatureLimited(arcLengthPath(catmullRom(keys)), lim);
@@ -533,5 +555,6 @@ describe('updateCurvatureLimited: a plan after an edit, from the plan before it'
     expect(() => updateCurvatureLimited({ kind: 'uniform' } as never, path)).toThrow(/updateCurvatureLimited: plan must be a CurvatureLimitedPlan/);
     expect(() => updateCurvatureLimited(plan, arcLengthPath(path.curve, { method: 'lerp' }))).toThrow(/updateCurvatureLimited: the path's method is "lerp"/);
     expect(() => updateCurvatureLimited(plan, null as never)).toThrow(/updateCurvatureLimited: path must be an ArcLengthPath/);
+    expect(() => updateCurvatureLimited({ ...plan, limits: 5 } as never, path)).toThrow(/updateCurvatureLimited: plan must be a CurvatureLimitedPlan/);
   });
 });
