@@ -85,7 +85,9 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
     for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot]) measured.set(c, [c.clientWidth, c.clientHeight]);
     const box = { height: roots.table.scroller.clientHeight, top: roots.table.scroller.scrollTop };
-    const keyBox = { height: roots.keyframes.scroller.clientHeight, top: roots.keyframes.scroller.scrollTop, row: roots.keyframes.body.rows[1]?.getBoundingClientRect().height ?? 0 };
+    // (one row's height, from a row nobody is typing in: a focused field's row can be half a pixel taller)
+    const sample = Array.from(roots.keyframes.body.rows).reverse().find((tr) => !tr.dataset.spacer && !tr.contains(document.activeElement));
+    const keyBox = { height: roots.keyframes.scroller.clientHeight, top: roots.keyframes.scroller.scrollTop, row: sample?.getBoundingClientRect().height ?? 0 };
     renderBar(vm);
     renderMessage(vm);
     renderControls(vm);

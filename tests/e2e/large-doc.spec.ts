@@ -68,6 +68,9 @@ test('the Keyframes table of 2,000 keyframes shows the rows in view, scrolls, ke
   await frames(page, 2);
   await expect(field).toBeFocused();
   await expect(field).toHaveValue('123.5');
+  // (and the table still holds only the rows in view, with the one being typed in)
+  expect(await rows.count()).toBeLessThan(60);
+  await expect(page.getByLabel('p1999 x', { exact: true })).toBeInViewport();
   await field.press('Enter');
   await expect.poll(async () => (await appState(page)).doc.keyframes[3]![0]).toBe(123.5);
   // A keyframe selected on the canvas (its handle focused) is brought into view in the table.

@@ -182,7 +182,8 @@ export function buildProfile(doc: Doc, path: ArcLengthPath, segmentStarts: Float
       case 'curvatureLimited': {
         const limits = { maxSpeed: p.speed, maxLateralAcceleration: p.maxLateral, maxAcceleration: p.maxAccel };
         const L = lastPlan?.limits;
-        const same = !!L && L.maxSpeed === limits.maxSpeed && L.maxLateralAcceleration === limits.maxLateralAcceleration && L.maxAcceleration === limits.maxAcceleration
+        // (on a path of another method the fresh plan's own error names the function the notice means)
+        const same = !!L && path.method === 'exact' && L.maxSpeed === limits.maxSpeed && L.maxLateralAcceleration === limits.maxLateralAcceleration && L.maxAcceleration === limits.maxAcceleration
           && L.maxDeceleration === limits.maxAcceleration && L.startSpeed === 0 && L.endSpeed === 0;
         const plan = same ? updateCurvatureLimited(lastPlan!, path) : curvatureLimited(path, limits);
         if (plan.duration === 0) return { profile: plan, error: null, timingHandles, duration: doc.duration, plan };

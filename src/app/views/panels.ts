@@ -176,7 +176,7 @@ export function renderLens(vm: ViewModel): void {
 /** What each row of the keyframe table shows, as one string. */
 const keyRows = new WeakMap<Element, string>();
 /** The rows a Keyframes table body shows now, by keyframe index (a DOM cache, keyed by the body). */
-const keyWindows = new WeakMap<HTMLElement, { first: number; last: number; selected: number | null }>();
+const keyWindows = new WeakMap<HTMLElement, { first: number; last: number; selected: number | null; around: boolean }>();
 /** Rows above and below the ones in view, made ahead of a scroll. */
 const KEY_OVERSCAN = 6;
 
@@ -202,40 +202,70 @@ export function renderKeyframes(roots: KeyframeRoots, rows: KeyRows, box: { heig
   }
   let first = Math.max(0, Math.min(n - 1, Math.floor(top / rowH) - KEY_OVERSCAN));
   let last = Math.min(n - 1, Math.ceil((top + viewHeight) / rowH) + KEY_OVERSCAN);
-  // The row being typed in stays (the window stretches to it: a scroll far away from a focused field).
-  const focused = body.contains(document.activeElement) ? Number(document.activeElement!.closest('tr')?.dataset.index) : NaN;
-  if (focused >= 0 && focused < n) { first = Math.min(first, focused); last = Math.max(last, focused); }
   if (n === 0) { first = 0; last = -1; }
-  // The data rows in the page now, in order, between the two spacers.
-  if (body.rows.length < 2 || body.rows[0]!.dataset.spacer !== 'top') body.replaceChildren(keySpacer('top'), keySpacer('bottom'));
-  const bottom = body.rows[body.rows.length - 1]!;
-  const spare: HTMLTableRowElement[] = [];
-  let was = before && body.rows.length > 2 ? { first: before.first, last: before.last } : null;
-  if (was && (was.last < first || was.first > last)) was = null;
-  for (let i = body.rows.length - 2; i >= 1; i--) {
-    const tr = body.rows[i]!, k = Number(tr.dataset.index);
-    if (!was || !(k >= first && k <= last)) { spare.push(tr); tr.remove(); }
-  }
-  const make = (): HTMLTableRowElement => spare.pop() ?? keyRow();
-  if (!was) {
-    const frag = document.createDocumentFragment();
-    for (let k = first; k <= last; k++) frag.append(make());
-    body.insertBefore(frag, bottom);
+  // The row being typed in (its field focused) stays in the page, where it is: never moved, never rebound.
+  const focusedRow = body.contains(document.activeElement) ? document.activeElement!.closest('tr') : null;
+  const focused = focusedRow ? Number(focusedRow.dataset.index) : NaN;
+  if (focusedRow && focused >= 0 && focused < n) {
+    aroundFocused(body, focusedRow, focused, first, last, n, rowH, rows);
+    keyWindows.set(body, { first, last, selected: rows.selected, around: true });
   } else {
-    const head = document.createDocumentFragment(), tail = document.createDocumentFragment();
-    for (let k = first; k < was.first; k++) head.append(make());
-    for (let k = was.last + 1; k <= last; k++) tail.append(make());
-    body.insertBefore(head, body.rows[1]!);
-    body.insertBefore(tail, bottom);
+    // The data rows in the page now, in order, between the two spacers (rebuilt after a render around a
+    // focused row, which may have left a third spacer).
+    if (before?.around || body.rows.length < 2 || body.rows[0]!.dataset.spacer !== 'top') body.replaceChildren(keySpacer('top'), keySpacer('bottom'));
+    const bottom = body.rows[body.rows.length - 1]!;
+    const spare: HTMLTableRowElement[] = [];
+    let was = before && !before.around && body.rows.length > 2 ? { first: before.first, last: before.last } : null;
+    if (was && (was.last < first || was.first > last)) was = null;
+    for (let i = body.rows.length - 2; i >= 1; i--) {
+      const tr = body.rows[i]!, k = Number(tr.dataset.index);
+      if (!was || !(k >= first && k <= last)) { spare.push(tr); tr.remove(); }
+    }
+    const make = (): HTMLTableRowElement => spare.pop() ?? keyRow();
+    if (!was) {
+      const frag = document.createDocumentFragment();
+      for (let k = first; k <= last; k++) frag.append(make());
+      body.insertBefore(frag, bottom);
+    } else {
+      const head = document.createDocumentFragment(), tail = document.createDocumentFragment();
+      for (let k = first; k < was.first; k++) head.append(make());
+      for (let k = was.last + 1; k <= last; k++) tail.append(make());
+      body.insertBefore(head, body.rows[1]!);
+      body.insertBefore(tail, bottom);
+    }
+    keyWindows.set(body, { first, last, selected: rows.selected, around: false });
+    setSpacer(body.rows[0]!, first * rowH);
+    setSpacer(bottom, Math.max(0, n - 1 - last) * rowH);
+    for (let k = first; k <= last; k++) writeKeyRow(body.rows[k - first + 1]!, k, rows.row(k));
   }
-  keyWindows.set(body, { first, last, selected: rows.selected });
-  setSpacer(body.rows[0]!, first * rowH);
-  setSpacer(bottom, Math.max(0, n - 1 - last) * rowH);
   const table = body.parentElement;
   if (table) setAttr(table, 'aria-rowcount', String(n + 1));
-  for (let k = first; k <= last; k++) writeKeyRow(body.rows[k - first + 1]!, k, rows.row(k));
   // (the box, not scrollTop: reading the page after this frame wrote to it would lay the page out there)
   if (top !== box.top) scroller.scrollTop = top;
+}
+
+/**
+ * The rows in view with a focused row kept where it is (its element never leaves the page, so its field keeps
+ * focus and what is typed in it): every other row and spacer is taken out and put back around it, with a
+ * spacer between it and the rows in view when it lies outside them. Only while a field of the table has focus.
+ */
+function aroundFocused(body: HTMLTableSectionElement, focusedRow: HTMLTableRowElement, f: number, first: number, last: number, n: number, rowH: number, rows: KeyRows): void {
+  const spare: HTMLTableRowElement[] = [];
+  for (const tr of Array.from(body.rows)) if (tr !== focusedRow) { tr.remove(); if (!tr.dataset.spacer) spare.push(tr); }
+  const row = (k: number): HTMLTableRowElement => { const tr = spare.pop() ?? keyRow(); writeKeyRow(tr, k, rows.row(k)); return tr; };
+  const gap = (height: number, which: 'top' | 'bottom'): HTMLTableRowElement => { const tr = keySpacer(which); setSpacer(tr, height); return tr; };
+  const before = document.createDocumentFragment(), after = document.createDocumentFragment();
+  const lo = Math.min(first, f), hi = Math.max(last, f);
+  before.append(gap(lo * rowH, 'top'));
+  for (let k = Math.max(first, 0); k <= last && k < f; k++) before.append(row(k));
+  // (between the rows in view and a focused row above or below them)
+  if (f < first) after.append(gap((first - f - 1) * rowH, 'top'));
+  if (f > last && last >= first) before.append(gap((f - last - 1) * rowH, 'top'));
+  for (let k = Math.max(first, f + 1); k <= last; k++) after.append(row(k));
+  after.append(gap(Math.max(0, n - 1 - hi) * rowH, 'bottom'));
+  writeKeyRow(focusedRow, f, rows.row(f));
+  body.insertBefore(before, focusedRow);
+  body.insertBefore(after, focusedRow.nextSibling);
 }
 
 function keySpacer(which: 'top' | 'bottom'): HTMLTableRowElement {

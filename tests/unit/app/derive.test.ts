@@ -102,6 +102,9 @@ describe('derive', () => {
     }
     // (and the plan moved: the edit is in it)
     expect(d.plan!.duration).not.toBe(first.plan!.duration);
+    // Switched to a table method: the notice names curvatureLimited, as a fresh load of that document says.
+    const lerp = derive({ ...doc, keyframes, method: 'lerp' });
+    expect(lerp.profileError).toMatch(/^curvatureLimited: the path's method is "lerp"/);
   });
 
   it('a drag makes the new curve from the last one (withKeyframe), bit for bit the curve built from all the keyframes', () => {
