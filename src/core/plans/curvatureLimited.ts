@@ -521,16 +521,10 @@ function plan(fn: string, path: ArcLengthPath, curve: CubicCurve, lim: Limits, b
   for (let seg = 0, j = 0; seg < count; seg++) {
     const d = segments[seg];
     if (!d) continue;
-    const base = bases[seg]!, end = bases[seg + 1]!, n = d.length / FIELDS, first = cornerAt[seg] === 1;
+    const n = d.length / FIELDS;
     for (let i = 0, o = 0; i < n; i++, o += FIELDS, j++) {
       const flags = d[o + 10]!;
-      sa[j] = Math.min(1, (base + d[o]!) / L);
-      sb[j] = Math.min(1, (i + 1 === n ? end : base + d[o + 1]!) / L);
-      ds[j] = sb[j]! - sa[j]!;
-      ka[j] = d[o + 4]!; kb[j] = d[o + 5]!;
-      lowC[j] = d[o + 6]!; lowS[j] = d[o + 7]! * L; upC[j] = d[o + 8]!; upS[j] = d[o + 9]! * L;
-      flatLine[j] = flags & FLAT ? 1 : 0;
-      corner[j] = flags & STOP || (i === 0 && first) ? 1 : 0;
+      fill(j, seg, i === 0, i + 1 === n, d[o]!, d[o + 1]!, d[o + 4]!, d[o + 5]!, d[o + 6]!, d[o + 7]!, d[o + 8]!, d[o + 9]!, (flags & FLAT) !== 0, (flags & STOP) !== 0);
     }
   }
   let pieces: Piece[] | null = null;
