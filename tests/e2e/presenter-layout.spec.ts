@@ -84,6 +84,9 @@ test('at 1280×720: the Lookup box shows all its steps, the keyframe hint can be
   await ready(page);
   for (const kind of ['uniform', 'curvatureLimited', 'parabolicEase']) {
     await page.locator('#profile-kind').selectOption(kind);
+    // The render follows the choice on the next frame: wait for it (CI's slower machine measured the frame before).
+    if (kind === 'curvatureLimited') await expect(page.locator('#limit-legend')).toBeVisible();
+    else await expect(page.locator('#limit-legend')).toBeHidden();
     const m = await page.evaluate(() => {
       const side = document.querySelector('.side')!.getBoundingClientRect();
       const steps = [...document.querySelectorAll('.lookup .steps li')].map((li) => li.getBoundingClientRect());
@@ -110,6 +113,7 @@ test('at 1280×720: the Lookup box shows all its steps, the keyframe hint can be
   expect(clip.inside, `hint ${clip.bottom} within panel ${clip.panel}`).toBe(true);
   // The caption of the speed plot says more for Method 2 (its wobble) than for the exact method: the canvas stays.
   await page.locator('#profile-kind').selectOption('uniform');
+  await expect(page.locator('#limit-legend')).toBeHidden();
   const height = () => page.locator('#curve').evaluate((c) => c.getBoundingClientRect().height);
   const captionLines = () => page.locator('#speed-caption').evaluate((c) => Math.round(c.getBoundingClientRect().height / parseFloat(getComputedStyle(c).lineHeight || '16')));
   const before = await height();
