@@ -4,8 +4,15 @@
  * never as HTML.
  */
 
-/** A piece of text, or a number tagged with a key. */
-export type Part = string | { k: string; v: string };
+/**
+ * A number the reader can scrub: drawn as a slider in the text (role "slider", arrow keys and drag). `id`
+ * names it for the lesson step, which says what a new value does (an Action); `min`, `max` and `step` are
+ * its range and its keyboard step.
+ */
+export interface Scrub { id: string; label: string; min: number; max: number; step: number; value: number }
+
+/** A piece of text, a number tagged with a key, or a tagged number the reader can scrub. */
+export type Part = string | { k: string; v: string; scrub?: Scrub };
 
 export type Block =
   | { p: Part[] }
@@ -15,6 +22,8 @@ export type Block =
   | { lines: Part[][]; current?: number; caption?: string };
 
 export const K = (k: string, v: string): Part => ({ k, v });
+/** A tagged number that is also a slider in the text. */
+export const S = (k: string, v: string, scrub: Scrub): Part => ({ k, v, scrub });
 
 /** The plain text of some parts (what a screen reader or a test reads). */
 export const plainText = (parts: Part[]): string => parts.map((p) => (typeof p === 'string' ? p : p.v)).join('');

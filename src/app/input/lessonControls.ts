@@ -2,7 +2,8 @@
  * The lesson's inputs: Previous / Next / Leave, the Lesson button, the step's own controls (whose Actions
  * the lesson describes), the arrow keys, and the address (#lesson/N, so Back goes back a step).
  */
-import { lessonControls } from '../lesson/lesson.js';
+import { lessonControls, lessonScrub } from '../lesson/lesson.js';
+import { mountScrubs } from './scrub.js';
 import { STEPS, STEP_COUNT, stepFromHash } from '../lesson/steps.js';
 import { goToStep, leaveLessonAddress, nameStep } from '../platform/address.js';
 import { byId, type AppContext } from './context.js';
@@ -50,6 +51,12 @@ export function mountLesson(ctx: AppContext): void {
   controls.addEventListener('input', (e) => {
     const hit = controlOf(e);
     if (hit?.control?.kind === 'slider') store.dispatch(hit.control.toAction(Number((hit.el as HTMLInputElement).value)));
+  });
+
+  // Numbers scrubbed in the step's text.
+  mountScrubs(ctx, byId('lesson-text'), (id, value) => {
+    const s = store.getState();
+    return lessonScrub(s, ctx.derive(s.doc), id, value);
   });
 
   window.addEventListener('keydown', (e) => {

@@ -6,6 +6,7 @@ import type { Derived } from '../derive/derive.js';
 import type { ControlLook, LessonView } from '../derive/lessonView.js';
 import type { AppState } from '../model/session.js';
 import type { Block } from '../derive/text.js';
+import type { Edit } from '../update/actions.js';
 import { STEPS, STEP_COUNT, type LessonContext, type LessonControl, type LessonStep } from './steps.js';
 
 /**
@@ -27,6 +28,13 @@ export function lessonControls(state: AppState, d: Derived): LessonControl[] {
   if (!l) return [];
   const step = STEPS[l.step - 1]!;
   return step.controls?.(d, { time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows) }) ?? [];
+}
+
+/** What a number scrubbed in the current step's text (by its id) to `value` does, or null. */
+export function lessonScrub(state: AppState, d: Derived, id: string, value: number): Edit | null {
+  const l = state.lesson;
+  if (!l) return null;
+  return STEPS[l.step - 1]!.scrub?.(d, id, value) ?? null;
 }
 
 /** How a control looks, without what it does. */

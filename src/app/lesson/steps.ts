@@ -9,14 +9,14 @@ import {
 } from 'arcpace';
 import { createDerive, type Derived } from '../derive/derive.js';
 import { alike, chordFacts, controlledFacts, segmentWiseFacts, tightestBend, type SegmentWiseFacts } from '../derive/facts.js';
-import { fmt, fmtPoint, sci } from '../derive/format.js';
+import { fmt, fmtPoint, plain, sci } from '../derive/format.js';
 import { convergenceOf, exactPath } from '../derive/reference.js';
 import type { CurveOverlay } from '../derive/lessonView.js';
-import { K, type Block, type Part } from '../derive/text.js';
+import { K, S, type Block, type Part } from '../derive/text.js';
 import { buildCurve } from '../model/curve.js';
 import { fitView, type Doc, type Point } from '../model/doc.js';
 import { PRESETS } from '../model/presets.js';
-import type { Action } from '../update/actions.js';
+import type { Action, Edit } from '../update/actions.js';
 import { LECTURE_NORMALIZED, LECTURE_ROWS, LECTURE_ROWS_WITH_ENDS, LECTURE_SAMPLE_WITH_ENDS } from './lectureData.js';
 
 export interface LessonContext {
@@ -47,6 +47,8 @@ export interface LessonStep {
   /** Reveal the table row by row. */
   rowByRow?: boolean;
   controls?(d: Derived, ctx: LessonContext): LessonControl[];
+  /** What a new value of a number scrubbed in the text does (the Part's scrub id), or null for none of its own. */
+  scrub?(d: Derived, id: string, value: number): Edit | null;
   text(d: Derived, ctx: LessonContext): Block[];
 }
 
@@ -65,6 +67,11 @@ const LECTURE_KEYS = PRESETS.lecture.make().keyframes.length;
 /** Whether the curve is the lecture's kind: uniform Catmull-Rom, open, with duplicated ends (the matrix form's). */
 const lectureKind = (doc: Doc) => doc.curve.type === 'catmullRom' && doc.curve.ends === 'duplicate' && !doc.curve.closed;
 
+
+/** The arc length steps 5 and 6 look up: the document's (0.7 in the lecture), a number the reader scrubs. */
+const lookupOf = (d: Derived): number => d.doc.lookup ?? 0.7;
+const lookupScrub = (s: number): Part => S('lookup-scrub', plain(s, 4), { id: 'lookup', label: 'Arc length looked up', min: 0, max: 1, step: 0.01, value: s });
+const scrubLookup = (_d: Derived, id: string, value: number): Edit | null => (id === 'lookup' ? { type: 'lookup', value } : null);
 
 const sample = (t: SampleTable, r: number) => t.samples.subarray(r * t.dimension, r * t.dimension + 2);
 
@@ -414,8 +421,9 @@ export const STEPS: readonly LessonStep[] = [
     overlay: { ...FULL, watsons: 'none' },
     table: printedTable,
     normalized: () => LECTURE_NORMALIZED,
+    scrub: scrubLookup,
     text(d) {
-      const s = 0.7;
+      const s = lookupOf(d);
       const P = printedTable();
       const { index: i, fraction: f } = locate(P, s);
       const v0 = LECTURE_NORMALIZED[i]!, v1 = LECTURE_NORMALIZED[i + 1]!;
@@ -432,11 +440,12 @@ export const STEPS: readonly LessonStep[] = [
         ? ['; Method 1 lands on the same point to four decimals', chords.offCurve ? '.' : ': on this curve the chords between samples lie on the curve.']
         : ['; Method 1 misses it by ', fmt(miss, 4), chords.offCurve ? ', because it cuts the corners between samples.' : '.'];
       return [
-        { p: ['Look s = 0.7 up in the lecture\'s printed table: it lies between rows ', K('printed-rows', `${i} and ${i + 1}`), ' (normalized ', fmt(v0, 4), ' and ', fmt(v1, 4), ').'] },
+        { p: ['Look s = ', lookupScrub(s), ' up in the lecture\'s printed table: it lies between rows ', K('printed-rows', `${i} and ${i + 1}`), ' (normalized ', fmt(v0, 4), ' and ', fmt(v1, 4), ').'] },
         printedRule(),
-        { p: ['Inverse lerp, where 0.7 sits between them: t = (v − v0) / (v1 − v0) = (0.7 − ', fmt(v0, 4), ') / (', fmt(v1, 4), ' − ', fmt(v0, 4), ') = ', fmt(s - v0, 4), ' / ', fmt(v1 - v0, 4), ' ≈ ', K('printed-fraction', fmt(fRounded, 4)), '.'] },
+        { p: ['Inverse lerp, where ', plain(s, 4), ' sits between them: t = (v − v0) / (v1 − v0) = (', plain(s, 4), ' − ', fmt(v0, 4), ') / (', fmt(v1, 4), ' − ', fmt(v0, 4), ') = ', fmt(s - v0, 4), ' / ', fmt(v1 - v0, 4), ' ≈ ', K('printed-fraction', fmt(fRounded, 4)), '.'] },
         { p: ['Lerp the two samples: p = (1 − t)·s', String(i), ' + t·s', String(i + 1), ' = ', fmt(1 - fRounded, 4), '·', fmtPoint(sample(P, i), 3), ' + ', fmt(fRounded, 4), '·', fmtPoint(sample(P, i + 1), 3), ' ≈ ', K('printed-point', fmtPoint(pRounded, 2)), '.'] },
-        { note: ['From the lecture\'s own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), '), unrounded, the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ' and the lerp gives ', K('printed-point-exact', fmtPoint(pl, 4)), ': still (4.21, 1.24) to two places.'] },
+        { note: ['From the lecture\'s own arc lengths (', fmt(LECTURE_ROWS[i]!.arcLength, 4), ' and ', fmt(LECTURE_ROWS[i + 1]!.arcLength, 4), ' of ', fmt(P.totalLength, 4), '), unrounded, the fraction is ', K('printed-fraction-exact', fmt(f, 4)), ' and the lerp gives ', K('printed-point-exact', fmtPoint(pl, 4)),
+          ...(fmtPoint(pl, 2) === fmtPoint(pRounded, 2) ? [': still ', fmtPoint(pRounded, 2), ' to two places.'] : [': ', fmtPoint(pl, 2), ' to two places, where the rounded fraction gave ', fmtPoint(pRounded, 2), '.'])] },
         {
           caption: 'The same steps, unrounded (4 samples per segment)',
           head: ['', 'lecture\'s table', 'real table'],
@@ -448,7 +457,7 @@ export const STEPS: readonly LessonStep[] = [
             ['point', fmtPoint(pl, 4), K('real-point', fmtPoint(rl, 4))],
           ],
         },
-        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pl[0]! - rl[0]!, pl[1]! - rl[1]!), 4)), ' away. The exact point at s = 0.7 is ', K('exact-point', fmtPoint(exact, 4)), ...missSays] },
+        { p: ['The lecture\'s samples are estimates made for its slides, not Catmull-Rom values, so the same lookup lands ', K('printed-vs-real', fmt(Math.hypot(pl[0]! - rl[0]!, pl[1]! - rl[1]!), 4)), ' away. The exact point at s = ', plain(s, 4), ' is ', K('exact-point', fmtPoint(exact, 4)), ...missSays] },
       ];
     },
   },
@@ -459,8 +468,9 @@ export const STEPS: readonly LessonStep[] = [
     doc: () => lectureDoc((d) => { d.segmentEnds = true; d.method = 'spline'; }),
     overlay: { ...FULL, watsons: 'none' },
     table: printedTableWithEnds,
+    scrub: scrubLookup,
     text(d) {
-      const s = 0.7;
+      const s = lookupOf(d);
       const P = printedTableWithEnds();
       const { index: i, fraction: f } = locate(P, s);
       const tp = paramAt(P, s);
@@ -481,8 +491,10 @@ export const STEPS: readonly LessonStep[] = [
       return [
         { p: ['Method 2 keeps the curve: the table also stores each segment\'s end (its t = 1 row repeats the next segment\'s first sample), ', String(P.rows), ' rows in all.'] },
         { note: ['The lecture prints this table with its arc lengths already divided by the total, so here the Arc length column runs from 0 to 1, like Normalized.'] },
-        { p: ['The lookup is the same: 0.7 lies between rows ', K('rows', `${i} and ${i + 1}`), ' (the lecture\'s samples s', String(LECTURE_SAMPLE_WITH_ENDS[i]), ' and s', String(LECTURE_SAMPLE_WITH_ENDS[i + 1]), '), fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
-        { note: ['The lecture prints t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), ', from the fraction rounded to ', fmt(fRounded, 4), ' first.'] },
+        { p: ['The lookup is the same: ', lookupScrub(s), ' lies between rows ', K('rows', `${i} and ${i + 1}`), ' (the lecture\'s samples s', String(LECTURE_SAMPLE_WITH_ENDS[i]), ' and s', String(LECTURE_SAMPLE_WITH_ENDS[i + 1]), '), fraction ', fmt(f, 4), '. Now lerp their t values instead of their samples: t′ = (1 − f)·', fmt(t0, 2), ' + f·', fmt(t1, 2), ' ≈ ', K('t-prime', fmt(tp.t, 4)), ' on segment ', K('segment', String(tp.segment)), '.'] },
+        { note: s === 0.7
+          ? ['The lecture prints t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), ', from the fraction rounded to ', fmt(fRounded, 4), ' first.']
+          : ['With the fraction rounded to ', fmt(fRounded, 4), ' first, as the lecture does for 0.7, t′ = ', K('t-prime-lecture', String(Number(tLecture.toFixed(6)))), '.'] },
         { p: ['Then evaluate the lecture\'s Catmull-Rom curve on segment ', String(tp.segment), ' (between p', String(tp.segment), ' and p', String(tp.segment + 1), ', influences ', influences(tp.segment, LECTURE_KEYS), ') at t′: p = ', K('spline-point', fmtPoint(onCurve, 4)), ' (the core\'s Method 2 on this table: ', fmtPoint(spline, 4), '). It lies on the curve, not on a chord.'] },
         {
           caption: 'The same on the real table, and the exact answer',
@@ -551,6 +563,7 @@ export const STEPS: readonly LessonStep[] = [
     show: 'playback profile',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'parabolicEase', t1: 0.25, t2: 0.75 }; }),
     overlay: { ...FULL, watsons: 'both', lookup: false },
+    scrub: (d, id, value) => (id === 't1' ? { type: 'ease', t1: value, t2: d.doc.profile.t2 } : id === 't2' ? { type: 'ease', t1: d.doc.profile.t1, t2: value } : null),
     controls: (d) => profileButtons(d, [
       { label: 'Uniform', profile: withProfile(d, 'uniform') },
       { label: 'Parabolic ease', profile: withProfile(d, 'parabolicEase') },
@@ -578,11 +591,12 @@ export const STEPS: readonly LessonStep[] = [
       ][piece]!;
       return [
         { p: ['Parabolic ease: the velocity ramps up linearly until t1, holds vMax until t2, and ramps down to 0 at t = 1. The area under v(t) must be 1 (the whole curve), which fixes vMax.'] },
-        { p: ['vMax = 2 / (1 + t2 − t1) = 2 / (1 + ', K('t2', fmt(p.t2, 3)), ' − ', K('t1', fmt(p.t1, 3)), ') = ', K('vmax', fmt(vMax, 4)), '.'] },
+        { p: ['vMax = 2 / (1 + t2 − t1) = 2 / (1 + ', S('t2', fmt(p.t2, 3), { id: 't2', label: 't2, where the ease-out begins', min: p.t1, max: 1, step: 0.01, value: p.t2 }), ' − ',
+          S('t1', fmt(p.t1, 3), { id: 't1', label: 't1, where the ease-in ends', min: 0, max: p.t2, step: 0.01, value: p.t1 }), ') = ', K('vmax', fmt(vMax, 4)), '.'] },
         { caption: 'velocity', current: piece, lines: [['v(t) = vMax·(t / t1)', '  if t < t1'], ['v(t) = vMax', '  if t1 ≤ t ≤ t2'], ['v(t) = vMax·(1 − (t − t2) / (1 − t2))', '  if t2 < t']] },
         { caption: 'distance', current: piece, lines: [['s(t) = vMax·(t² / (2·t1))', '  if t < t1'], ['s(t) = vMax·(t − t1/2)', '  if t1 ≤ t ≤ t2'], ['s(t) = vMax·(t − t1/2 − (t − t2)² / (2(1 − t2)))', '  if t2 < t']] },
         { p: ['Now t = ', K('t', fmt(t, 3)), ' (', ['ease in', 'constant', 'ease out'][piece]!, '): ', withNumbers[0]!, ' = ', K('v-formula', fmt(d.profile.velocity(t), 4)), '; ', withNumbers[1]!, ' = ', K('s-formula', fmt(d.profile.distance(t), 4)), '.'] },
-        { note: ['Drag the two handles on the s(t) plot to move t1 and t2; scrub the time slider to move t.'] },
+        { note: ['Drag t1 and t2 in the formula above (or the two handles on the s(t) plot) to move them; scrub the time slider to move t.'] },
       ];
     },
   },
@@ -626,6 +640,7 @@ export const STEPS: readonly LessonStep[] = [
     show: 'playback',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; d.profile = { ...d.profile, kind: 'curvatureLimited' }; }),
     overlay: { ...FULL, lookup: false },
+    scrub: (_d, id, value) => (id === 'maxLateral' ? { type: 'field', field: 'maxLateral', text: String(value) } : null),
     controls: (d) => [
       {
         kind: 'slider', id: 'lesson-lateral', label: 'Max lateral acceleration', min: 0.05, max: 3, step: 0.05, value: d.doc.profile.maxLateral,
@@ -638,7 +653,8 @@ export const STEPS: readonly LessonStep[] = [
       const bendLimit = Math.sqrt(p.maxLateral / bend.kappa);
       const atTop = d.path.length / p.speed;
       const blocks: Block[] = [
-        { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
+        { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit, a_lat = ',
+          S('lateral-scrub', fmt(p.maxLateral, 2), { id: 'maxLateral', label: 'Max lateral acceleration', min: 0.05, max: 3, step: 0.05, value: p.maxLateral }), ' units/s² here. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
         {
           caption: 'the plan, in w = v² (a steady acceleration a makes w grow by 2·a per unit of distance: a straight line)',
           lines: [

@@ -361,3 +361,27 @@ describe('a step whose text cannot be computed for the curve', () => {
     expect(stepText(STEPS[5]!, d, { time: 0, rows: 1 })).toEqual(STEPS[5]!.text(d, { time: 0, rows: 1 }));
   });
 });
+
+describe('steps 5 and 6 with the looked-up arc length scrubbed away from 0.7 (issue 21)', () => {
+  it('step 5 finds the printed rows around s, its inverse lerp and the exact point at s, and claims (4.21, 1.24) only where it holds', () => {
+    for (const s of [0, 0.31, 0.7, 0.8, 1]) {
+      const { d, blocks } = stepState(5, (doc) => { doc.lookup = s; });
+      const i = Math.max(0, Math.min(LECTURE_NORMALIZED.length - 2, LECTURE_NORMALIZED.findIndex((v, r) => r > 0 && v >= s) - 1));
+      expect(value(blocks, 'printed-rows')).toBe(`${i} and ${i + 1}`);
+      const v0 = LECTURE_NORMALIZED[i]!, v1 = LECTURE_NORMALIZED[i + 1]!;
+      expect(num(blocks, 'printed-fraction')).toBeCloseTo((s - v0) / (v1 - v0), 4);
+      const exact = arcLengthPath(catmullRom(LECTURE)).pointAt(s);
+      expect(value(blocks, 'exact-point')).toBe(`(${exact[0]!.toFixed(4)}, ${exact[1]!.toFixed(4)})`);
+      expect(value(blocks, 'lookup-scrub')).toBe(String(s));
+      expect(text(blocks).includes('(4.21, 1.24) to two places')).toBe(s === 0.7);
+      expect(d.doc.lookup).toBe(s);
+    }
+  });
+  it('step 6 says "the lecture prints" t′ only at 0.7, and its scrub sets the lookup', () => {
+    expect(text(stepState(6).blocks)).toContain('The lecture prints t′ = 0.349375');
+    const { d, blocks } = stepState(6, (doc) => { doc.lookup = 0.4; });
+    expect(text(blocks)).not.toContain('The lecture prints t′');
+    expect(STEPS[5]!.scrub!(d, 'lookup', 0.42)).toEqual({ type: 'lookup', value: 0.42 });
+    expect(STEPS[5]!.scrub!(d, 'other', 0.42)).toBe(null);
+  });
+});
