@@ -10,6 +10,7 @@ import { mountFiles } from './input/files.js';
 import { mountKeyframesTable, trackEditing } from './input/keyframesTable.js';
 import { mountLinkedRows } from './input/linkedRows.js';
 import { mountLesson } from './input/lessonControls.js';
+import { mountChart } from './input/chart.js';
 import { mountProfileHandles } from './input/profileHandles.js';
 import { focusKeeper, mountShortcuts } from './input/shortcuts.js';
 import { decodeFromUrl } from './model/parse.js';
@@ -40,6 +41,9 @@ async function boot(): Promise<void> {
     profileHandles: byId('profile-handles'),
     velocity: byId<HTMLCanvasElement>('velocity'),
     speedPlot: byId<HTMLCanvasElement>('speed-plot'),
+    magnifier: byId<HTMLCanvasElement>('magnifier'),
+    chart: byId<HTMLCanvasElement>('error-chart'),
+    lensChart: byId<HTMLCanvasElement>('lens-error-chart'),
     keyframes: { scroller: byId('keyframes-scroll'), body: byId<HTMLTableElement>('keyframes').tBodies[0]! },
     table: { scroller: byId('table-scroll'), table: byId<HTMLTableElement>('sample-table'), count: byId('row-count') },
   };
@@ -72,6 +76,8 @@ async function boot(): Promise<void> {
   mountLinkedRows(ctx, roots.table.table.tBodies[0]!, roots.curve);
   mountFiles(ctx, renderer.png);
   mountLesson(ctx);
+  mountChart(ctx, '');
+  mountChart(ctx, 'lens-');
   mountShortcuts(ctx);
   // A canvas whose size changes (the window, a lesson step's layout, presenter mode) is drawn again.
   const resized = new ResizeObserver(() => store.refresh());

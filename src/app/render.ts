@@ -16,6 +16,8 @@ import {
 import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
 import { COLORS, measured } from './views/canvas.js';
+import { setHidden } from './views/dom.js';
+import { drawChart, drawMagnifier, magnifierScale, renderChart, renderMagnifierCaption } from './views/figures.js';
 
 export interface Roots {
   curve: HTMLCanvasElement;
@@ -24,6 +26,9 @@ export interface Roots {
   profileHandles: HTMLElement;
   velocity: HTMLCanvasElement;
   speedPlot: HTMLCanvasElement;
+  magnifier: HTMLCanvasElement;
+  chart: HTMLCanvasElement;
+  lensChart: HTMLCanvasElement;
   keyframes: KeyframeRoots;
   table: TableRoots;
 }
@@ -78,12 +83,15 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     const vm = build(state, (lesson) => {
       renderPresenter(state.session.presenter);
       renderLesson(lesson);
+      showFigures(state, lesson);
       return { width: roots.curve.clientWidth, height: roots.curve.clientHeight };
     });
     // Strokes, marks and text on the canvases scale with the page's text (presenter mode, large screens).
     const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
     // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
-    for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot]) measured.set(c, [c.clientWidth, c.clientHeight]);
+    const figureCanvases = [roots.magnifier, roots.chart, roots.lensChart];
+    for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot, ...figureCanvases]) measured.set(c, [c.clientWidth, c.clientHeight]);
+    const figureSizes = figureCanvases.map((c) => measured.get(c)!);
     const box = { height: roots.table.scroller.clientHeight, top: roots.table.scroller.scrollTop };
     // (one row's height, from a row nobody is typing in: a focused field's row can be half a pixel taller)
     const sample = Array.from(roots.keyframes.body.rows).reverse().find((tr) => !tr.dataset.spacer && !tr.contains(document.activeElement));
@@ -105,6 +113,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     }
     renderProfileText(vm);
     renderLookup(vm);
+    renderFigures(vm, figureSizes, ui);
     // The table scrolls to its highlighted rows when they change (not at every frame of playback).
     const moved = vm.table.highlight !== memo.highlight || state.doc !== memo.doc;
     renderTable(roots.table, vm.table, moved, box);
@@ -145,6 +154,40 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     }
     drawLegend(ctx, 0, height, width, vm);
     return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+  };
+
+  /**
+   * Which figures the page shows (and the lens panel that holds one), set with the lesson's layout, before the
+   * canvases are measured: a figure shown this frame is drawn at its size this frame.
+   */
+  const showFigures = (state: AppState, lesson: LessonView | null) => {
+    const show = lesson ? lesson.figures : 'magnifier';
+    if (document.body.dataset.figures !== show) document.body.dataset.figures = show;
+    // The Magnifier sits beside the Lookup panel's controls, or with the lesson's figures.
+    const magnifier = document.getElementById('magnifier-figure')!;
+    const host = document.getElementById(lesson ? 'figures' : 'lookup-figure')!;
+    if (magnifier.parentElement !== host) host.prepend(magnifier);
+    setHidden(document.getElementById('magnifier-figure')!, !show.includes('magnifier'));
+    setHidden(document.getElementById('chart-figure')!, !show.includes('chart'));
+    const lens = state.session.lens.on && !lesson;
+    setHidden(document.getElementById('lens-panel')!, !lens);
+    setHidden(document.getElementById('lens-chart-figure')!, !lens);
+  };
+
+  /** The Magnifier and the two error charts (the lesson's and the lens's): drawn when shown and stale. */
+  const renderFigures = (vm: ViewModel, sizes: [number, number][], ui: number) => {
+    const f = vm.figures;
+    if (f.magnifier) {
+      const m = f.magnifier.m;
+      setHidden(roots.magnifier, !m);
+      const [w, h] = sizes[0]!;
+      if (m && stale(roots.magnifier, [m, ui])) drawMagnifier(roots.magnifier, m, ui);
+      renderMagnifierCaption(document.getElementById('magnifier-caption')!, m, m && f.curveScale > 0 ? magnifierScale(m, w, h, ui) / f.curveScale : 0, !vm.lesson);
+    }
+    for (const [prefix, chart, canvas, size] of [['', f.chart, roots.chart, sizes[1]!], ['lens-', f.lensChart, roots.lensChart, sizes[2]!]] as const) {
+      renderChart(prefix, chart, f.n, ui, size[0]);
+      if (chart && stale(canvas, [chart, f.n, ui])) drawChart(canvas, chart, f.n, ui);
+    }
   };
 
   return { render, last: () => memo.vm, frames, png };

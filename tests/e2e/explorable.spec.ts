@@ -104,3 +104,150 @@ test('step 8: t1 and t2 in the vMax formula are sliders, t1 never past t2; step 
   await expect(lat).toBeAttached();
   await expect(page.locator('#lesson-lateral')).toHaveValue('0.55');
 });
+
+/** The colours a canvas has, counted (pixels of each exact colour). */
+async function inkOf(page: Page, selector: string, colors: Record<string, [number, number, number]>): Promise<Record<string, number>> {
+  return page.locator(selector).evaluate((c: HTMLCanvasElement, want) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const out: Record<string, number> = {};
+    for (const [k, [r, g, b]] of Object.entries(want)) {
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - r) < 6 && Math.abs(d[i + 1]! - g) < 6 && Math.abs(d[i + 2]! - b) < 6) n++;
+      out[k] = n;
+    }
+    return out;
+  }, colors);
+}
+const MARK_COLORS = { m1: [0xd5, 0x5e, 0x00], m2: [0x00, 0x9e, 0x73], curve: [0x00, 0x72, 0xb2] } as Record<string, [number, number, number]>;
+
+test('the Magnifier in steps 5 to 7 and beside the Lookup panel: the three points enlarged, their distances as the step computes them', async ({ page }) => {
+  await openFresh(page, '/#lesson/5');
+  const fig = page.getByRole('figure', { name: 'Magnifier' });
+  await expect(fig).toBeVisible();
+  // Step 5 says Method 1 misses the exact point by 0.0030 on the real table; the Magnifier shows the same.
+  await expect(page.locator('#lesson-text')).toContainText('Method 1 misses it by 0.0030');
+  await expect(fig.locator('output[data-k="magnifier-m1"]')).toHaveText('0.0030');
+  const zoom = Number((await fig.locator('output[data-k="zoom"]').textContent())!.replace(/,/g, ''));
+  expect(zoom).toBeGreaterThanOrEqual(20);
+  const ink = await inkOf(page, '#magnifier', MARK_COLORS);
+  for (const k of ['m1', 'm2', 'curve']) expect(ink[k], k).toBeGreaterThan(20);
+  await page.screenshot({ path: `${shots}/magnifier-step-5.png` });
+  // It follows the scrubbed arc length; its distance is the step's sentence's, at the new s too.
+  const s = page.getByRole('slider', { name: 'Arc length looked up' });
+  await s.focus();
+  await page.keyboard.press('Shift+ArrowLeft');
+  await expect(s).toHaveAttribute('aria-valuenow', '0.6');
+  const said = /Method 1 (?:misses it by ([0-9.]+)|lands on the same point)/.exec((await page.locator('#lesson-text').textContent())!)!;
+  await expect(fig.locator('output[data-k="magnifier-m1"]')).toHaveText(said[1] ?? /^[0-9.e-]+$/);
+  await expect(fig).toContainText('around s = 0.6');
+  // Steps 6 and 7 show it too; step 8 does not.
+  for (const [n, shown] of [[6, true], [7, true], [8, false]] as const) {
+    await page.goto(`/#lesson/${n}`);
+    await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
+    if (shown) await expect(fig).toBeVisible(); else await expect(fig).toBeHidden();
+  }
+  // Beside the Lookup panel, outside the lesson: a one-line caption that follows the typed arc length.
+  await page.locator('#lesson-leave').click();
+  await expect(fig).toBeVisible();
+  await page.getByLabel('Look up arc length').fill('0.3');
+  await page.getByLabel('Look up arc length').press('Enter');
+  await expect(fig.locator('output[data-k="magnifier-m1"]')).toBeVisible();
+  const lookupBox = (await page.getByRole('region', { name: 'Lookup' }).boundingBox())!, figBox = (await fig.boundingBox())!;
+  expect(figBox.y).toBeGreaterThanOrEqual(lookupBox.y - 1);
+  expect(figBox.y + figBox.height).toBeLessThanOrEqual(lookupBox.y + lookupBox.height + 1);
+  await page.screenshot({ path: `${shots}/magnifier-lookup.png` });
+});
+
+test('Error against samples per segment: in steps 6 and 7 and the lens; its n marked, moved by keys, a click, a drag and a finger; a table for screen readers', async ({ browser }) => {
+  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await openFresh(page, '/#lesson/6');
+  const fig = page.getByRole('figure', { name: 'Error against samples per segment' });
+  await expect(fig).toBeVisible();
+  // The data table: the header names the count and the three measures; a row per count, 1 to 64.
+  const table = fig.getByRole('table');
+  await expect(table.locator('th')).toHaveText([/samples per segment/, /shortfall/, /Method 1/, /Method 2/]);
+  await expect(table.locator('tbody tr')).toHaveCount(7);
+  await expect(table.locator('tbody tr td:first-child')).toHaveText(['1', '2', '4', '8', '16', '32', '64']);
+  // Method 2's ripple at 4 per segment is the one step 7 prints (63.2 %).
+  await expect(table.locator('tbody tr').nth(2).locator('td').nth(3)).toHaveText(/^63\.2\d %$/);
+  const n = fig.getByRole('slider', { name: 'Current n on the error chart' });
+  await expect(n).toHaveAttribute('aria-valuenow', '4');
+  await n.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(n).toHaveAttribute('aria-valuenow', '5');
+  expect((await appState(page)).doc.samplesPerSegment).toBe(5);
+  await page.keyboard.press('PageUp');
+  await expect(n).toHaveAttribute('aria-valuenow', '10');
+  await page.keyboard.press('End');
+  await expect(n).toHaveAttribute('aria-valuenow', '64');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 6 of 10');
+  // A click where 16 is on the log axis sets 16; the step's text follows (its real table has 16 per segment).
+  const box = (await page.locator('#error-chart').boundingBox())!;
+  // Where a count is on the chart's log axis: from the canvas's content box, 36 and 10 px of axis margins.
+  const xAt = (c: number) => page.locator('#error-chart').evaluate((el: HTMLCanvasElement, c) => {
+    const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15;
+    const left = 36 * ui, right = 10 * ui;
+    return el.clientLeft + left + (Math.log2(c) / 6) * (el.clientWidth - left - right);
+  }, c);
+  await page.mouse.click(box.x + await xAt(16), box.y + box.height / 2);
+  await expect(n).toHaveAttribute('aria-valuenow', '16');
+  await expect(page.locator('#lesson-text')).toContainText('real table, 16 per segment');
+  // A drag from 16 to 2 is one Undo step.
+  await page.mouse.move(box.x + await xAt(16), box.y + 20);
+  await page.mouse.down();
+  for (const c of [8, 4, 2]) await page.mouse.move(box.x + await xAt(c), box.y + 20);
+  await page.mouse.up();
+  await expect(n).toHaveAttribute('aria-valuenow', '2');
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect(n).toHaveAttribute('aria-valuenow', '16');
+  // By touch: a finger from 16 to 32.
+  const cdp = await page.context().newCDPSession(page);
+  const y = box.y + 30;
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: box.x + await xAt(16), y }] });
+  for (const c of [20, 26, 32]) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: box.x + await xAt(c), y }] });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await expect(n).toHaveAttribute('aria-valuenow', '32');
+  const ink = await inkOf(page, '#error-chart', MARK_COLORS);
+  for (const k of ['m1', 'm2', 'curve']) expect(ink[k], k).toBeGreaterThan(20);
+  await page.screenshot({ path: `${shots}/error-chart-step-6.png` });
+  await page.goto('/#lesson/7');
+  await expect(fig).toBeVisible();
+  await page.goto('/#lesson/5');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 5 of 10');
+  await expect(fig).toBeHidden();
+  // The accuracy lens has its own.
+  await page.locator('#lesson-leave').click();
+  await page.locator('#lens').check();
+  const lensFig = page.getByRole('region', { name: 'Accuracy lens figures' }).getByRole('figure', { name: 'Error against samples per segment' });
+  await expect(lensFig).toBeVisible();
+  await expect(lensFig.getByRole('table').locator('tbody tr')).toHaveCount(7);
+  await context.close();
+});
+
+for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as const) {
+  test(`presenter mode at ${width}×${height}${scale !== 1 ? ' at 150 %' : ''}: the figures of steps 5 to 7 are whole, in the window, and their captions shown`, async ({ browser }) => {
+    const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: scale });
+    const page = await context.newPage();
+    await openFresh(page, '/');
+    await page.getByRole('button', { name: 'Presenter mode' }).click();
+    for (const [n, figs] of [[5, ['Magnifier']], [6, ['Magnifier', 'Error against samples per segment']], [7, ['Magnifier', 'Error against samples per segment']]] as const) {
+      await page.goto(`/#lesson/${n}`);
+      await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
+      for (const name of figs) {
+        const fig = page.getByRole('figure', { name });
+        await expect(fig).toBeVisible();
+        const r = await fig.evaluate((el) => {
+          const b = el.getBoundingClientRect(), cap = el.querySelector('figcaption')!.getBoundingClientRect(), c = el.querySelector('canvas')!.getBoundingClientRect();
+          return { bottom: Math.max(b.bottom, cap.bottom), right: b.right, canvas: c.height, caption: cap.height };
+        });
+        expect(r.bottom, `step ${n}: ${name} ends in the window`).toBeLessThanOrEqual(height + 1);
+        expect(r.right, `step ${n}: ${name}`).toBeLessThanOrEqual(width + 1);
+        expect(r.canvas, `step ${n}: ${name} tall enough to read`).toBeGreaterThanOrEqual(60);
+        expect(r.caption, `step ${n}: ${name} caption shown`).toBeGreaterThan(10);
+      }
+      if (width === 1920) await page.screenshot({ path: `${shots}/presenter-figures-${n}.png` });
+    }
+    await context.close();
+  });
+}

@@ -28,6 +28,8 @@ export interface LessonView {
   title: string;
   /** The views the step needs, for the page's layout ('playback', 'profile', 'table', 'lookup'). */
   show: string;
+  /** The figures it shows beside them: any of 'magnifier', 'chart'. */
+  figures: string;
   overlay: CurveOverlay;
   controls: ControlLook[];
   blocks: Block[];

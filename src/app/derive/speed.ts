@@ -10,7 +10,7 @@
  * The profile's planned speed (the core's motion.speedAt) is v(τ)·L/duration: the two agree for the exact
  * method, and differ for the table methods by exactly the ripple the lecture's table causes.
  */
-import { locate } from 'arcpace';
+import { locate, type ArcLengthPath, type Curve, type SampleTable } from 'arcpace';
 import type { Derived } from './derive.js';
 
 /** The normalized playback time τ of `time` seconds (wrapped when looping, clamped otherwise). */
@@ -25,9 +25,12 @@ export function normalizedTime(d: Derived, time: number): number {
 
 /** |dP/ds|: distance along the drawn position per unit of normalized arc length s, at s. */
 export function positionRate(d: Derived, s: number): number {
-  const path = d.path;
+  return d.path.method === 'exact' ? d.path.length : rateOn(d.path, d.pathTable(), d.curve, s);
+}
+
+/** |dP/ds| at s for a path, its own table and its curve (any path: the error chart's have no Derived). */
+export function rateOn(path: ArcLengthPath, table: SampleTable, curve: Curve, s: number): number {
   if (path.method === 'exact') return path.length;
-  const table = d.pathTable();
   const { index: i } = locate(table, s);
   const ds = table.normalized[i + 1]! - table.normalized[i]!;
   if (!(ds > 0)) return 0;
@@ -42,7 +45,7 @@ export function positionRate(d: Derived, s: number): number {
   }
   const dt = table.t[i + 1]! + (table.segment[i + 1]! - table.segment[i]!) - table.t[i]!;
   const at = path.paramAt(s);
-  const v = d.curve.derivative(at.segment, at.t);
+  const v = curve.derivative(at.segment, at.t);
   let sum = 0;
   for (const x of v) sum += x * x;
   return (Math.sqrt(sum) * dt) / ds;

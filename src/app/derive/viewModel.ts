@@ -13,6 +13,7 @@ import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
 import { exactPath } from './reference.js';
+import { errorChartOf, magnifierOf, type ErrorChart, type Magnifier } from './figures.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -145,6 +146,11 @@ export interface ViewModel {
   profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
   lookup: { value: string; follow: boolean; steps: string[]; picked: string | null };
   table: TableView;
+  /**
+   * The figures: the Magnifier (beside the Lookup panel, and in the lesson steps that name it), the error
+   * chart (in those steps, and in the accuracy lens), with the document's samples per segment marked.
+   */
+  figures: { magnifier: { m: Magnifier | null } | null; chart: ErrorChart | null; lensChart: ErrorChart | null; n: number; curveScale: number; show: string };
 }
 
 const ROUND = (v: number) => String(Number(v.toFixed(4)));
@@ -424,6 +430,17 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     legend: drawn,
     samplesLegend: lessonV?.table ? printedSamplesLegend(d, lessonV.table) : 'samples',
     lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
+    figures: {
+      // (m is null during a drag of a long curve under a table method, where the exact point would take a second
+      // path build a frame: the figure says it follows when the drag ends)
+      magnifier: !lessonV || lessonV.figures.includes('magnifier')
+        ? { m: state.gesture && d.path.method !== 'exact' && d.curve.segmentCount > 200 ? null : magnifierOf(d, lookupS) } : null,
+      chart: lessonV?.figures.includes('chart') ? errorChartOf(d.curve) : null,
+      lensChart: L ? errorChartOf(d.curve) : null,
+      n: doc.samplesPerSegment,
+      curveScale: frame.scale,
+      show: lessonV ? lessonV.figures : 'magnifier',
+    },
     playback: {
       playing: session.playing, time, duration: d.duration, loop: doc.loop,
       timeText: `${time.toFixed(2)} s / ${d.duration.toFixed(2)} s`, durationText: timedByCurve(doc.profile.kind) ? d.duration.toFixed(3) : String(doc.duration),

@@ -18,9 +18,12 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
     if (row === null ? now !== null : now?.row !== row || now.from !== from) store.dispatch({ type: 'hoverRow', row, from });
   };
   body.addEventListener('pointerover', (e) => { const r = rowOf(e); if (r !== null) hover(r, 'table'); });
-  body.addEventListener('pointerleave', () => hover(null, 'table'));
+  // Leaving clears only the table's own mark: a focused row scrolled out of the page (the table follows a
+  // sample hovered on the curve) loses its focus, and must not clear the mark the curve has just made.
+  const leave = () => { if (store.getState().session.hover?.from === 'table') hover(null, 'table'); };
+  body.addEventListener('pointerleave', leave);
   body.addEventListener('focusin', (e) => { const r = rowOf(e); if (r !== null) hover(r, 'table'); });
-  body.addEventListener('focusout', () => hover(null, 'table'));
+  body.addEventListener('focusout', leave);
   // Arrow keys move the focused row (the rows are focusable by click; Tab reaches the table's scroller).
   body.addEventListener('keydown', (e) => {
     const r = rowOf(e);

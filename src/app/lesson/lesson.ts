@@ -53,6 +53,7 @@ export function lessonView(state: AppState, d: Derived): LessonView | null {
     count: STEP_COUNT,
     title: `${l.step}. ${step.title}`,
     show: step.show,
+    figures: step.figures ?? '',
     overlay: { ...step.overlay, rows: step.rowByRow ? rows : step.overlay.rows },
     controls: (step.controls?.(d, ctx) ?? []).map(look),
     blocks: stepText(step, d, ctx),

@@ -38,6 +38,8 @@ export interface LessonStep {
   title: string;
   /** The app views the step needs: any of 'playback', 'profile', 'lookup', 'table'. */
   show: string;
+  /** The figures beside them: any of 'magnifier' (the looked-up point enlarged), 'chart' (error against samples per segment). */
+  figures?: string;
   doc(): Doc;
   overlay: CurveOverlay;
   /** The table the Sample table shows instead of the document's (the lecture's printed one). */
@@ -417,6 +419,7 @@ export const STEPS: readonly LessonStep[] = [
     slug: 'method-1',
     title: 'Method 1: lerp the samples',
     show: 'table',
+    figures: 'magnifier',
     doc: () => lectureDoc((d) => { d.segmentEnds = false; d.method = 'lerp'; }),
     overlay: { ...FULL, watsons: 'none' },
     table: printedTable,
@@ -465,6 +468,7 @@ export const STEPS: readonly LessonStep[] = [
     slug: 'method-2',
     title: 'Method 2: evaluate the spline at t′',
     show: 'table',
+    figures: 'magnifier chart',
     doc: () => lectureDoc((d) => { d.segmentEnds = true; d.method = 'spline'; }),
     overlay: { ...FULL, watsons: 'none' },
     table: printedTableWithEnds,
@@ -515,6 +519,7 @@ export const STEPS: readonly LessonStep[] = [
     slug: 'constant-speed',
     title: 'Constant speed',
     show: 'playback',
+    figures: 'magnifier chart',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, lookup: false },
     controls: (d) => [{

@@ -1,0 +1,58 @@
+/**
+ * The error chart's current count, draggable (issue 21): a press or a drag on the chart (mouse, pen or
+ * finger) sets the samples per segment to the count under it, on the chart's log scale (one Undo step a
+ * drag); its slider takes the arrow keys (±1), Page Up / Down (×2, ÷2), Home and End (1, 64).
+ */
+import { CHART_PAD, chartN } from '../derive/figures.js';
+import { byId, type AppContext } from './context.js';
+
+const uiScale = () => parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
+
+export function mountChart(ctx: AppContext, prefix: '' | 'lens-'): void {
+  const { store } = ctx;
+  const canvas = byId<HTMLCanvasElement>(`${prefix}error-chart`);
+  const handle = byId(`${prefix}chart-n`);
+  const wrap = canvas.parentElement!;
+  const current = () => store.getState().doc.samplesPerSegment;
+  const set = (n: number) => { if (n !== current()) store.dispatch({ type: 'samplesPerSegment', value: n }); };
+
+  handle.addEventListener('keydown', (e) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    const n = current();
+    const to = {
+      ArrowRight: n + 1, ArrowUp: n + 1, ArrowLeft: n - 1, ArrowDown: n - 1,
+      PageUp: n * 2, PageDown: Math.floor(n / 2), Home: 1, End: 64,
+    }[e.key];
+    if (to === undefined) return;
+    e.preventDefault();
+    set(Math.max(1, Math.min(64, to)));
+  });
+
+  wrap.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0) return;
+    e.preventDefault();
+    handle.focus({ preventScroll: true });
+    // (the drawing's x is from the canvas's content box, inside its border)
+    const at = (x: number) => chartN(x - canvas.getBoundingClientRect().left - canvas.clientLeft, canvas.clientWidth, CHART_PAD(uiScale()));
+    store.dispatch({ type: 'dragBegin', target: `chart:${prefix || 'lesson'}` });
+    let last = -1;
+    const move = (m: PointerEvent) => {
+      if (m.pointerId !== e.pointerId) return;
+      const n = at(m.clientX);
+      if (n === last) return;
+      last = n;
+      store.dispatch({ type: 'dragMove', edit: { type: 'samplesPerSegment', value: n } });
+    };
+    const end = (u: PointerEvent) => {
+      if (u.pointerId !== e.pointerId) return;
+      window.removeEventListener('pointermove', move);
+      window.removeEventListener('pointerup', end);
+      window.removeEventListener('pointercancel', end);
+      store.dispatch(u.type === 'pointercancel' ? { type: 'dragCancel' } : { type: 'dragCommit' });
+    };
+    move(e);
+    window.addEventListener('pointermove', move);
+    window.addEventListener('pointerup', end);
+    window.addEventListener('pointercancel', end);
+  });
+}
