@@ -251,3 +251,46 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as cons
     await context.close();
   });
 }
+
+test('Predict in steps 2 and 7: pick where Watson will be, then Show me puts the playhead there and says where he is; by mouse, keyboard and touch', async ({ browser }) => {
+  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await openFresh(page, '/#lesson/2');
+  const predict = page.getByRole('group', { name: 'Predict' });
+  await expect(page.locator('.lesson-prompt')).toHaveText('Predict: at 1.50 s (1/4 of the 6.0 s), where will Watson be?');
+  await expect(page.locator('#lesson-text')).not.toContainText('The answer');
+  // A tap picks a choice (marked, nothing else changes: no score, no answer yet).
+  await predict.getByRole('button', { name: '1/4 of the way along the curve' }).tap();
+  await expect(predict.getByRole('button', { name: '1/4 of the way along the curve' })).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.locator('#lesson-text')).not.toContainText('The answer');
+  expect((await appState(page)).session.time).toBe(0);
+  // The keyboard: Show me is a button.
+  await predict.getByRole('button', { name: 'Show me' }).focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#lesson-text')).toContainText('The answer: at p1');
+  const s = await appState(page);
+  expect(s.session.time).toBe(1.5);
+  expect(s.session.playing).toBe(false);
+  // What it says is where the segment-wise Watson is drawn: at p1, the start of segment 1.
+  await expect(val(page, 'predict-point')).toHaveText('(3.0000, 0.8500)');
+  await expect(page.locator('#seg-segment')).toHaveText('1');
+  await expect(page.locator('#seg-t')).toHaveText('0.000');
+  // The choice stays marked; Ask again clears it.
+  await expect(predict.getByRole('button', { name: '1/4 of the way along the curve' })).toHaveAttribute('aria-pressed', 'true');
+  await predict.getByRole('button', { name: 'Ask again' }).click();
+  await expect(page.locator('#lesson-text')).not.toContainText('The answer');
+  await expect(predict.getByRole('button', { name: 'Show me' })).toBeVisible();
+  // Step 7: the speed-controlled Watson at half the time is halfway along (s = 0.5), the segment-wise one at p2.
+  await page.goto('/#lesson/7');
+  await expect(page.locator('.lesson-prompt')).toContainText('at 3.00 s, half the time');
+  await page.getByRole('group', { name: 'Predict' }).getByRole('button', { name: 'Halfway along the curve' }).click();
+  await page.getByRole('group', { name: 'Predict' }).getByRole('button', { name: 'Show me' }).click();
+  await expect(val(page, 'predict-s')).toHaveText('0.5000');
+  await expect(page.locator('#spd-s')).toHaveText('0.500');
+  await expect(page.locator('#lesson-text')).toContainText('The segment-wise Watson is at p2');
+  await page.screenshot({ path: `${shots}/predict-step-7.png` });
+  // A new step starts with no prediction.
+  await page.goto('/#lesson/2');
+  await expect(page.locator('#lesson-text')).not.toContainText('The answer');
+  await context.close();
+});

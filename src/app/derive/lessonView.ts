@@ -19,7 +19,8 @@ export interface CurveOverlay {
 export interface ButtonLook { label: string; pressed?: boolean; disabled?: boolean; id?: string }
 
 export type ControlLook =
-  | { kind: 'buttons'; label: string; buttons: ButtonLook[] }
+  /** `prompt`: a question shown before the buttons (the Predict prompt). */
+  | { kind: 'buttons'; label: string; buttons: ButtonLook[]; prompt?: string }
   | { kind: 'slider'; id: string; label: string; min: number; max: number; step?: number; value: number };
 
 export interface LessonView {

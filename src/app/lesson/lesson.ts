@@ -22,12 +22,18 @@ export function stepText(step: LessonStep, d: Derived, ctx: LessonContext): Bloc
   }
 }
 
+/** What a step's text and controls are computed from, besides the curve: the playhead, the rows, the prediction. */
+function contextOf(state: AppState, d: Derived): LessonContext {
+  const l = state.lesson!;
+  return { time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows), predict: l.predict ?? { choice: null, shown: false } };
+}
+
 /** The current step's controls, with what they do (the input handler dispatches their Actions). */
 export function lessonControls(state: AppState, d: Derived): LessonControl[] {
   const l = state.lesson;
   if (!l) return [];
   const step = STEPS[l.step - 1]!;
-  return step.controls?.(d, { time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows) }) ?? [];
+  return step.controls?.(d, contextOf(state, d)) ?? [];
 }
 
 /** What a number scrubbed in the current step's text (by its id) to `value` does, or null. */
@@ -40,14 +46,14 @@ export function lessonScrub(state: AppState, d: Derived, id: string, value: numb
 /** How a control looks, without what it does. */
 const look = (c: LessonControl): ControlLook => (c.kind === 'slider'
   ? { kind: 'slider', id: c.id, label: c.label, min: c.min, max: c.max, value: c.value, ...(c.step !== undefined ? { step: c.step } : {}) }
-  : { kind: 'buttons', label: c.label, buttons: c.buttons.map(({ action: _, ...b }) => b) });
+  : { kind: 'buttons', label: c.label, buttons: c.buttons.map(({ action: _, ...b }) => b), ...(c.prompt ? { prompt: c.prompt } : {}) });
 
 export function lessonView(state: AppState, d: Derived): LessonView | null {
   const l = state.lesson;
   if (!l) return null;
   const step = STEPS[l.step - 1]!;
   const rows = Math.min(l.rows, d.table.rows);
-  const ctx = { time: Math.min(1, state.session.time / d.duration), rows };
+  const ctx = contextOf(state, d);
   return {
     step: l.step,
     count: STEP_COUNT,

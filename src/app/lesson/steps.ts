@@ -24,13 +24,15 @@ export interface LessonContext {
   time: number;
   /** Rows revealed so far (the row-by-row step). */
   rows: number;
+  /** The Predict prompt's state: the choice made, and whether the answer is shown (none made, not shown, if left out). */
+  predict?: { choice: number | null; shown: boolean };
 }
 
 export interface LessonButton { label: string; action: Action; pressed?: boolean; disabled?: boolean; id?: string }
 export type { CurveOverlay };
 
 export type LessonControl =
-  | { kind: 'buttons'; label: string; buttons: LessonButton[] }
+  | { kind: 'buttons'; label: string; buttons: LessonButton[]; prompt?: string }
   | { kind: 'slider'; id: string; label: string; min: number; max: number; step?: number; value: number; toAction: (value: number) => Action };
 
 export interface LessonStep {
@@ -271,6 +273,80 @@ export function printedRule(): Block {
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Predict before you see (steps 2 and 7): a question about where Watson will be at a given time, choices to
+// pick from (no score), and "Show me", which puts the playhead there and says the answer, computed.
+
+interface Prediction { question: string; time: number; choices: string[]; answer: Part[] }
+
+const NO_PREDICTION = { choice: null, shown: false };
+
+/** The prompt: its choices and "Show me"; once shown, the choice made (pressed) and "Ask again". */
+function predictControl(p: Prediction, ctx: LessonContext): LessonControl {
+  const now = ctx.predict ?? NO_PREDICTION;
+  if (now.shown) {
+    const chosen = now.choice !== null && p.choices[now.choice] ? [{ label: p.choices[now.choice]!, action: { type: 'lessonPredict', choice: now.choice, shown: true } as Action, pressed: true }] : [];
+    return { kind: 'buttons', label: 'Predict', prompt: `Predict: ${p.question}`, buttons: [...chosen, { label: 'Ask again', id: 'lesson-predict-again', action: { type: 'lessonPredict', choice: null, shown: false } }] };
+  }
+  return {
+    kind: 'buttons', label: 'Predict', prompt: `Predict: ${p.question}`,
+    buttons: [
+      ...p.choices.map((label, i): LessonButton => ({ label, action: { type: 'lessonPredict', choice: i, shown: false }, pressed: now.choice === i })),
+      { label: 'Show me', id: 'lesson-predict-show', action: { type: 'lessonPredict', choice: now.choice, shown: true, time: p.time } },
+    ],
+  };
+}
+
+/** The answer, first in the step's text once shown (next to the prompt). */
+function predictBlocks(p: Prediction | null, ctx: LessonContext): Block[] {
+  return p && (ctx.predict ?? NO_PREDICTION).shown ? [{ p: [K('predict-answer-head', 'The answer: '), ...p.answer] }] : [];
+}
+
+/** Curves that pass through their keyframes, so the end of segment k is keyframe p(k+1). */
+const throughKeys = (d: Derived) => ['catmullRom', 'centripetal', 'chordal', 'hermite', 'polyline'].includes(d.doc.curve.type);
+
+/** Step 2: after 1/N of the time the segment-wise Watson has done segment 0, wherever 1/N of the length is. */
+export function segmentWisePrediction(d: Derived): Prediction | null {
+  const N = d.curve.segmentCount, L = d.path.length;
+  if (N < 2 || !(L > 0)) return null;
+  const T = d.duration / N;
+  const end = throughKeys(d) ? 'p1' : 'the end of segment 0';
+  const share = d.segmentStarts[1]!;
+  const where = Math.abs(share - 1 / N) < 5e-5 ? [`, so ${end} is also 1/${N} of the way along.`]
+    : share > 1 / N ? [`, so s = ${plain(1 / N, 4)} comes before ${end}.`]
+      : [`, so s = ${plain(1 / N, 4)} lies beyond ${end}.`];
+  return {
+    question: `at ${fmt(T, 2)} s (1/${N} of the ${fmt(d.duration, 1)} s), where will Watson be?`,
+    time: T,
+    choices: [`At ${end}`, `1/${N} of the way along the curve`, 'Somewhere else'],
+    answer: [`at ${end}, `, K('predict-point', fmtPoint(d.curve.point(1, 0), 4)), `: each of the ${N} segments takes 1/${N} of the time. Segment 0 is `,
+      K('predict-share', fmt(100 * share, 1)), ' % of the length', ...where],
+  };
+}
+
+/** Step 7: at half the time the speed-controlled Watson is halfway along the curve; the segment-wise one is where half the segments end. */
+export function controlledPrediction(d: Derived): Prediction | null {
+  const L = d.path.length;
+  if (!(L > 0)) return null;
+  const T = d.duration / 2;
+  const s = d.controlled.sAt(Math.min(T, d.duration * (1 - 1e-9)));
+  const at = d.path.pointAt(s);
+  // The segment-wise Watson at half the time: segment floor(N/2), t the rest (as the app plays him).
+  const { segment: c, t } = d.segmentWise.paramAt(T);
+  const segS = d.path.sAt(c, t);
+  const segAt = d.curve.point(c, t);
+  const segWhere = t === 0 && throughKeys(d) ? `at p${c}` : `half-way through segment ${c}`;
+  const method = d.doc.method === 'exact' ? '' : ` (where ${d.doc.method === 'lerp' ? 'Method 1' : 'Method 2'} draws him)`;
+  return {
+    question: `at ${fmt(T, 2)} s, half the time, where will the speed-controlled Watson be?`,
+    time: T,
+    choices: ['Halfway along the curve', 'Where the segment-wise Watson is', 'Somewhere else'],
+    answer: ['halfway along the curve, s = ', K('predict-s', fmt(s, 4)), ', at ', K('predict-point', fmtPoint(at, 4)), method, ': equal times, equal distances. The segment-wise Watson is ', segWhere, ', ',
+      fmtPoint(segAt, 4), ', s = ', K('predict-seg-s', fmt(segS, 4)),
+      Math.abs(segS - 0.5) < 5e-5 ? ': the same place, as half the segments are half the length here.' : ': elsewhere, as half the segments are not half the length.'],
+  };
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // The steps.
 
 /**
@@ -335,7 +411,8 @@ export const STEPS: readonly LessonStep[] = [
     show: 'playback',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, watsons: 'segment', lookup: false },
-    text(d) {
+    controls: (d, ctx) => { const p = segmentWisePrediction(d); return p ? [predictControl(p, ctx)] : []; },
+    text(d, ctx) {
       const f = segmentWiseFacts(d);
       const rows: Part[][] = f.lengths.map((len, k) => [String(k), fmt(len, 4), fmt(f.perSegment, 3), K(`seg-avg-${k}`, fmt(f.averages[k]!, 4))]);
       const N = d.curve.segmentCount;
@@ -350,6 +427,7 @@ export const STEPS: readonly LessonStep[] = [
         : f.shortest === 0 ? [' One segment has no length at all: he stands still there for ', fmt(f.perSegment, 2), ' s, as long as the longest segment takes.']
           : [' The longest segment takes as long as the shortest, though it is ', K('length-ratio', fmt(f.lengthRatio, 2)), ' times as long: its average speed is ', K('speed-ratio', fmt(f.lengthRatio, 2)), ' times as high.'];
       return [
+        ...predictBlocks(segmentWisePrediction(d), ctx),
         { p: ['Played segment by segment, Watson spends the same time on every segment: ', formula, ', with c = floor(u·N) and t the rest.', lengths] },
         { caption: 'Segment-wise playback, from the core', head: ['segment', 'length', 'time (s)', 'average speed'], rows },
         { p: [...range, ...ratio] },
@@ -522,7 +600,7 @@ export const STEPS: readonly LessonStep[] = [
     figures: 'magnifier chart',
     doc: () => lectureDoc((d) => { d.method = 'exact'; d.lookup = null; }),
     overlay: { ...FULL, lookup: false },
-    controls: (d) => [{
+    controls: (d, ctx) => [{
       kind: 'buttons',
       label: 'Look up s by',
       buttons: [
@@ -530,8 +608,8 @@ export const STEPS: readonly LessonStep[] = [
         { label: 'Method 2', action: { type: 'method', value: 'spline' }, pressed: d.doc.method === 'spline' },
         { label: 'Method 1', action: { type: 'method', value: 'lerp' }, pressed: d.doc.method === 'lerp' },
       ],
-    }],
-    text(d) {
+    }, ...((p) => (p ? [predictControl(p, ctx)] : []))(controlledPrediction(d))],
+    text(d, ctx) {
       const seg = segmentWiseFacts(d);
       const { min: lo, max: hi } = seg;
       const c = controlledFacts(d);
@@ -555,6 +633,7 @@ export const STEPS: readonly LessonStep[] = [
       const orange = segSteady ? 'a second flat line: on this curve the segment-wise Watson keeps one speed too'
         : seg.jumps ? 'one that jumps at the keyframes (segment-wise)' : 'one that rises and falls, with no jump at the keyframes (segment-wise)';
       return [
+        ...predictBlocks(controlledPrediction(d), ctx),
         { p: ['Both Watsons cover the whole curve in ', fmt(d.duration, 1), ' s. The speed-controlled one asks the table for the point at s = time / duration, so equal times mean equal distances.'] },
         controlled,
         ...(method === 'exact' ? [samplesNote(d)] : []),

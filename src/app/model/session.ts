@@ -33,6 +33,8 @@ export interface LessonState {
   /** Rows revealed so far (the row-by-row step). */
   rows: number;
   saved: Kept;
+  /** The step's "Predict" prompt: the choice made (null: none yet) and whether the answer is shown. */
+  predict?: { choice: number | null; shown: boolean };
 }
 
 /** What this tab knows about where its work is kept. */

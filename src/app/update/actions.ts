@@ -85,7 +85,9 @@ export type SessionAction =
 export type LessonAction =
   | { type: 'openStep'; step: number; doc: Doc }
   | { type: 'closeLesson' }
-  | { type: 'lessonRows'; rows: number };
+  | { type: 'lessonRows'; rows: number }
+  /** The Predict prompt: a choice, or the answer shown (with the playhead put at the asked time, paused). */
+  | { type: 'lessonPredict'; choice: number | null; shown: boolean; time?: number };
 
 export type Action = Edit | ViewAction | GestureAction | SessionAction | LessonAction | { type: 'undo' } | { type: 'redo' };
 

@@ -188,6 +188,13 @@ function apply(state: AppState, action: Action): AppState {
       return { ...state, doc: withFittedView(action.doc), past: [], future: [], gesture: null, lesson: { step: action.step, rows: 1, saved }, session: s };
     }
     case 'closeLesson': return closeLesson(state);
+    case 'lessonPredict': {
+      if (!state.lesson) return state;
+      const predict = { choice: action.choice !== null && action.choice >= 0 ? action.choice : null, shown: action.shown };
+      const lesson = { ...state.lesson, predict };
+      if (action.time === undefined || !Number.isFinite(action.time)) return { ...state, lesson };
+      return { ...state, lesson, session: { ...session, time: clamp(action.time, 0, durationOf(state, undefined)), playing: false } };
+    }
     case 'lessonRows': {
       if (!state.lesson || !Number.isFinite(action.rows)) return state;
       const rows = Math.max(1, Math.round(Math.min(action.rows, 1e9)));

@@ -161,7 +161,16 @@ function renderControls(container: HTMLElement, view: LessonView): void {
         el.dataset.button = String(j);
         return el;
       }));
-      return wrap;
+      if (!c.prompt) return wrap;
+      // A question before its choices (the Predict prompt): the group is named by its label, described by it.
+      const box = document.createElement('div');
+      box.className = 'lesson-predict';
+      const prompt = document.createElement('p');
+      prompt.className = 'lesson-prompt';
+      prompt.id = `lesson-prompt-${i}`;
+      wrap.setAttribute('aria-describedby', prompt.id);
+      box.append(prompt, wrap);
+      return box;
     }));
   }
   view.controls.forEach((c, i) => {
@@ -171,8 +180,10 @@ function renderControls(container: HTMLElement, view: LessonView): void {
       if (document.activeElement !== input && input.value !== String(c.value)) input.value = String(c.value);
       return;
     }
+    const group = el.classList.contains('lesson-buttons') ? el : el.querySelector<HTMLElement>('.lesson-buttons')!;
+    if (c.prompt) setText(el.querySelector('.lesson-prompt')!, c.prompt);
     c.buttons.forEach((b, j) => {
-      const button = el.children[j] as HTMLButtonElement;
+      const button = group.children[j] as HTMLButtonElement;
       setAttr(button, 'aria-pressed', b.pressed === undefined ? null : String(b.pressed));
       setDisabled(button, !!b.disabled);
     });

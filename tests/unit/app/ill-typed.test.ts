@@ -72,6 +72,7 @@ const GOOD: Action[] = [
   { type: 'openStep', step: 3, doc: STEPS[2]!.doc() },
   { type: 'closeLesson' },
   { type: 'lessonRows', rows: 4 },
+  { type: 'lessonPredict', choice: 1, shown: true, time: 1.5 },
   { type: 'undo' },
   { type: 'redo' },
 ];
@@ -90,7 +91,7 @@ function refused(state: AppState, next: AppState, label: string): void {
 describe('ill-typed actions are refused, never half applied', () => {
   it('every well-typed action passes the check', () => {
     const types = new Set(GOOD.map((a) => a.type));
-    expect(types.size).toBe(56);
+    expect(types.size).toBe(57);
     for (const a of GOOD) expect(actionError(a), a.type).toBe(null);
   });
 

@@ -11,7 +11,7 @@ import { withFittedView } from '../../../src/app/model/curve.js';
 import type { Doc } from '../../../src/app/model/doc.js';
 import { PRESETS } from '../../../src/app/model/presets.js';
 import { LECTURE_NORMALIZED, LECTURE_ROWS } from '../../../src/app/lesson/lectureData.js';
-import { STEPS, continuity, convergenceNote, matrixForm, printedRule } from '../../../src/app/lesson/steps.js';
+import { STEPS, continuity, controlledPrediction, convergenceNote, matrixForm, printedRule, segmentWisePrediction } from '../../../src/app/lesson/steps.js';
 import { stepText } from '../../../src/app/lesson/lesson.js';
 
 const LECTURE = [[1, 1], [3, 0.85], [4, 1.25], [4.6, 1.175], [5.6, 1.3]] as [number, number][];
@@ -383,5 +383,40 @@ describe('steps 5 and 6 with the looked-up arc length scrubbed away from 0.7 (is
     expect(text(blocks)).not.toContain('The lecture prints t′');
     expect(STEPS[5]!.scrub!(d, 'lookup', 0.42)).toEqual({ type: 'lookup', value: 0.42 });
     expect(STEPS[5]!.scrub!(d, 'other', 0.42)).toBe(null);
+  });
+});
+
+describe('Predict (issue 21): the answers are computed for the curve on screen', () => {
+  const partsOf = (ps: Part[]) => plainText(ps);
+  const keyed = (ps: Part[], k: string) => (ps.find((p) => typeof p !== 'string' && p.k === k) as { v: string }).v;
+  it('step 2: after 1/N of the time the segment-wise Watson is at p1; where 1/N of the length is depends on segment 0', () => {
+    const { d } = stepState(2);
+    const p = segmentWisePrediction(d)!;
+    const path = arcLengthPath(catmullRom(LECTURE));
+    expect(p.time).toBe(d.duration / 4);
+    const share = path.segmentStarts[1]!;
+    expect(keyed(p.answer, 'predict-share')).toBe((100 * share).toFixed(1));
+    expect(share).toBeGreaterThan(0.25);
+    expect(partsOf(p.answer)).toContain('so s = 0.25 comes before p1');
+    // Where the app plays him then: the start of segment 1.
+    expect(d.segmentWise.paramAt(p.time)).toEqual({ segment: 1, t: 0 });
+    // Four equal chords: p1 is 1/4 of the way along too.
+    const { d: even } = stepState(2, (doc) => { doc.curve = { ...doc.curve, type: 'polyline' }; doc.keyframes = [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0]]; });
+    expect(partsOf(segmentWisePrediction(even)!.answer)).toContain('so p1 is also 1/4 of the way along');
+    // One segment: nothing to predict about keyframes.
+    const { d: one } = stepState(2, (doc) => { doc.keyframes = doc.keyframes.slice(0, 2); doc.profile = { ...doc.profile, times: [0, 1] }; });
+    expect(segmentWisePrediction(one)).toBe(null);
+  });
+  it('step 7: at half the time the speed-controlled Watson is at s = 0.5, the segment-wise one at p2, elsewhere on this curve', () => {
+    const { d } = stepState(7);
+    const p = controlledPrediction(d)!;
+    expect(p.time).toBe(d.duration / 2);
+    expect(keyed(p.answer, 'predict-s')).toBe('0.5000');
+    const path = arcLengthPath(catmullRom(LECTURE));
+    const q = path.pointAt(0.5);
+    expect(keyed(p.answer, 'predict-point')).toBe(`(${q[0]!.toFixed(4)}, ${q[1]!.toFixed(4)})`);
+    expect(keyed(p.answer, 'predict-seg-s')).toBe(path.segmentStarts[2]!.toFixed(4));
+    expect(partsOf(p.answer)).toContain('The segment-wise Watson is at p2');
+    expect(partsOf(p.answer)).toContain('elsewhere');
   });
 });
