@@ -105,11 +105,11 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     // A plot whose inputs are the last frame's is left as it is (a drag on the uniform profile changes the
     // curve, not its profile plots): each canvas drawn is also a bitmap the browser copies to the screen.
     const p = vm.profile, sp = vm.speedPlot;
-    if (stale(roots.profile, [p.plot, p.frame, p.playhead, ui])) drawProfile(roots.profile, p.plot, p.frame, p.playhead, ui);
+    if (stale(roots.profile, [p.plot, p.frame, p.playhead, ui, p.hover?.t, p.hover?.s])) drawProfile(roots.profile, p.plot, p.frame, p.playhead, ui, p.hover);
     renderHandles(roots.profileHandles, p.handles, false);
     if (stale(roots.velocity, [p.plot, p.playhead, ui])) drawVelocity(roots.velocity, p.plot, p.playhead, ui);
-    if (stale(roots.speedPlot, [sp.series, sp.playhead, ui, sp.show.segment, sp.show.speed, sp.seconds])) {
-      drawSpeedPlot(roots.speedPlot, sp.series, sp.playhead, ui, sp.show, sp.seconds);
+    if (stale(roots.speedPlot, [sp.series, sp.playhead, ui, sp.show.segment, sp.show.speed, sp.seconds, sp.hover?.segment, sp.hover?.speed])) {
+      drawSpeedPlot(roots.speedPlot, sp.series, sp.playhead, ui, sp.show, sp.seconds, sp.hover);
     }
     renderProfileText(vm);
     renderLookup(vm);

@@ -37,3 +37,60 @@ test('a row hovered or focused in the Sample table marks its sample on the curve
   await page.mouse.move(5, 5);
   await expect.poll(async () => (await appState(page)).session.hover).toBe(null);
 });
+
+test('a marked row shows on the plots: its s on s(t), and when each Watson passes it on the speed plot', async ({ page }) => {
+  await openFresh(page);
+  const inkPixels = () => page.locator('#speed-plot').evaluate((c: HTMLCanvasElement) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i]! < 40 && d[i + 1]! < 45 && d[i + 2]! < 55 && d[i + 3]! > 200) n++;
+    return n;
+  });
+  const before = await inkPixels();
+  await page.locator('#sample-table tr[data-row="5"]').hover();
+  const vm = await page.evaluate(() => { const v = window.__arcpace!.vm()!; return { sp: v.speedPlot.hover, pr: v.profile.hover, s: v.table.table.normalized[5], seg: v.table.table.segment[5], t: v.table.table.t[5] }; });
+  // Row 5 is segment 1 at t = 0: the segment-wise Watson passes it at 1/4 of the time; under the uniform
+  // profile the speed-controlled one at its normalized arc length.
+  expect(vm.sp!.segment).toBeCloseTo((vm.seg + vm.t) / 4, 12);
+  expect(vm.sp!.speed!).toBeCloseTo(vm.s, 9);
+  expect(vm.pr).toEqual({ t: vm.sp!.speed, s: vm.s });
+  await expect.poll(inkPixels).toBeGreaterThan(before + 20);
+  await page.mouse.move(5, 5);
+  await expect.poll(inkPixels).toBe(before);
+});
+
+test('a lookup step, a row number in the lesson and a chord on the curve mark the rows they come from', async ({ page }) => {
+  await openFresh(page);
+  // The Lookup panel's first step names rows 11 and 12 (s = 0.7): under the pointer, both are marked.
+  const step = page.locator('#lookup-steps li').first();
+  await expect(step).toContainText('between rows 11 and 12');
+  await step.hover();
+  await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 11, to: 12, from: 'lookup' });
+  for (const r of [11, 12]) await expect(page.locator(`#sample-table tr[data-row="${r}"]`)).toHaveAttribute('aria-selected', 'true');
+  await expect(page.locator('#sample-table tr[data-row="13"]')).toHaveAttribute('aria-selected', 'false');
+  await page.mouse.move(5, 5);
+  await expect.poll(async () => (await appState(page)).session.hover).toBe(null);
+  // By keyboard: the step takes the focus.
+  await page.locator('#lookup-steps li').nth(2).focus();
+  await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 11, to: 12, from: 'lookup' });
+  await page.locator('h1').click();
+  // In step 5 the rows the text names (the printed table's 9 and 10).
+  await page.goto('/#lesson/5');
+  await page.locator('#lesson-text output[data-k="printed-rows"]').hover();
+  await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 9, to: 10, from: 'lookup' });
+  await expect(page.locator('#sample-table tr[data-row="10"]')).toHaveAttribute('aria-selected', 'true');
+  await page.screenshot({ path: `${shots}/linked-lesson-rows.png` });
+  await page.mouse.move(5, 5);
+  // In step 4 the chords are drawn: the middle of the chord from row 2 to row 3 marks both.
+  await page.goto('/#lesson/4');
+  await expect(page.locator('#lesson-counter')).toHaveText('Step 4 of 10');
+  const { x, y } = await page.evaluate(() => {
+    const vm = window.__arcpace!.vm()!, t = vm.table.table, f = vm.frame;
+    const [ax, ay] = f.toScreen(t.samples[4]!, t.samples[5]!), [bx, by] = f.toScreen(t.samples[6]!, t.samples[7]!);
+    const box = document.getElementById('curve')!.getBoundingClientRect();
+    return { x: box.x + (ax + bx) / 2, y: box.y + (ay + by) / 2 };
+  });
+  await page.mouse.move(x, y);
+  await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 2, to: 3, from: 'curve' });
+  await expect(page.locator('#sample-table tr[data-row="3"]')).toHaveAttribute('aria-selected', 'true');
+});

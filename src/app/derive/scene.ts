@@ -47,6 +47,8 @@ export interface CurveScene {
   ring: number | null;
   /** The Sample table row under the pointer or focus: its sample marked, with its row number (linked highlighting). */
   hover: number | null;
+  /** The last row marked with it (a chord's or a lookup step's second row), or null for one row. */
+  hoverTo: number | null;
   trails: { segment: TrailMark[]; speed: TrailMark[] };
   lookup: [number, number] | null;
   picked: [number, number] | null;
@@ -171,11 +173,12 @@ export interface SceneInput {
   table: Derived['table'] | null;
   /** The hovered row of that table, if any. */
   hover?: number | null;
+  hoverTo?: number | null;
   /** A keyframe drag in progress: the document when it began (the same object while it lasts). */
   drag?: { start: { keyframes: readonly (readonly number[])[]; tangents: readonly (readonly number[])[] } } | null;
 }
 
-export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null, drag = null }: SceneInput): CurveScene {
+export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null, hoverTo = null, drag = null }: SceneInput): CurveScene {
   const ov: CurveOverlay = overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
   const { points, steps } = curvePoints(d);
   const table = shownTable ?? d.table;
@@ -210,6 +213,7 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
     chords: ov.chords && rows > 1,
     ring: ov.rows !== null && rows > 0 ? rows - 1 : null,
     hover: hover !== null && hover < rows ? hover : null,
+    hoverTo: hover !== null && hoverTo !== null && hoverTo > hover && hoverTo < rows ? hoverTo : null,
     trails: { segment: trail('segment'), speed: trail('speed') },
     lookup: ov.lookup ? at(lookupS) : null,
     picked: at(pickedS),

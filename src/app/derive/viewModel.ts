@@ -74,6 +74,8 @@ export interface TableView {
   pending: boolean;
   /** The row under the pointer or focus (here or at its sample on the curve), and whether to scroll it into view. */
   hover: number | null;
+  /** The last row marked with it (two rows: a chord, a lookup step), or null. */
+  hoverTo: number | null;
   hoverFollow: boolean;
 }
 
@@ -142,9 +144,12 @@ export interface ViewModel {
   /** Slow in bends: the limit's range for the curve's colours (their legend). */
   limitLegend: { lo: string; hi: string; ramp: string } | null;
   /** `show`: the lines drawn (a lesson step that has not met the speed-controlled Watson shows only the segment-wise one). */
-  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string; show: { segment: boolean; speed: boolean }; seconds: number };
-  profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[] };
-  lookup: { value: string; follow: boolean; steps: string[]; picked: string | null };
+  /** `hover`: the marked row's times (0 … 1 of the playback): the segment-wise Watson's, the speed-controlled one's (null: never there). */
+  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string; show: { segment: boolean; speed: boolean }; seconds: number; hover: { segment: number; speed: number | null } | null };
+  /** `hover`: the marked row's s, and when the profile reaches it. */
+  profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[]; hover: { t: number; s: number } | null };
+  /** `rows`: the two rows the first four steps read (linked with the table). */
+  lookup: { value: string; follow: boolean; steps: string[]; rows: [number, number]; picked: string | null };
   table: TableView;
   /**
    * The figures: the Magnifier (beside the Lookup panel, and in the lesson steps that name it), the error
@@ -315,6 +320,28 @@ function keyHandle(k: readonly number[], i: number, frame: Frame, editable: bool
   return { name, x, y, kind: 'key', index: i, title, selected, disabled: !editable, cls: editable ? '' : 'fixed' };
 }
 
+/** The first normalized time at which the profile reaches s (a scan of 256 steps, then bisection), or null if it never does. */
+export function timeAtS(distance: (t: number) => number, s: number): number | null {
+  const n = 256;
+  if (s <= distance(0)) return 0;
+  for (let i = 1; i <= n; i++) {
+    if (distance(i / n) < s) continue;
+    let lo = (i - 1) / n, hi = i / n;
+    for (let k = 0; k < 40; k++) { const mid = (lo + hi) / 2; if (distance(mid) >= s) hi = mid; else lo = mid; }
+    return hi;
+  }
+  return null;
+}
+
+/** Where a row of the shown table is on the plots: its s, the segment-wise Watson's time there ((segment + t) / N), the profile's. */
+function rowOnPlots(d: Derived, table: SampleTable, normalized: readonly number[] | null, row: number | null) {
+  if (row === null || row >= table.rows) return { speed: null, profile: null };
+  const s = normalized?.[row] ?? table.normalized[row]!;
+  const tau = timeAtS((t) => d.profile.distance(t), s);
+  const segment = Math.min(1, (table.segment[row]! + table.t[row]!) / d.curve.segmentCount);
+  return { speed: { segment, speed: tau }, profile: tau === null ? null : { t: tau, s } };
+}
+
 export function viewModel(state: AppState, d: Derived, lessonV: LessonView | null, sizes: Sizes): ViewModel {
   const doc = state.doc;
   const session = state.session;
@@ -327,7 +354,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const overlay = lessonV?.overlay ?? null;
   const scene = curveScene({
     d, frame, time, lookupS, pickedS: session.picked?.s ?? null, overlay,
-    lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null, hover: session.hover?.row ?? null,
+    lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null, hover: session.hover?.row ?? null, hoverTo: session.hover?.to ?? null,
     drag: state.gesture && state.gesture.target !== 'pan' ? state.gesture : null,
   });
   const editable = doc.curve.type !== 'graph';
@@ -360,15 +387,17 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const lookup = lookupSteps(d, d.table, lookupS);
   let table: TableView;
   if (lessonV?.rowLimit !== null && lessonV?.rowLimit !== undefined) {
-    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null, pending: lessonV.rowLimit < shownTable.rows, hover: null, hoverFollow: false };
+    table = { table: shownTable, highlight: lessonV.rowLimit - 1, follow: true, limit: lessonV.rowLimit, errors: null, countText: '', normalized: null, pending: lessonV.rowLimit < shownTable.rows, hover: null, hoverTo: null, hoverFollow: false };
   } else if (lessonV?.table) {
-    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized, pending: false, hover: null, hoverFollow: false };
+    table = { table: shownTable, highlight: locate(shownTable, lookupS).index, follow: true, limit: null, errors: null, countText: '', normalized: lessonV.normalized, pending: false, hover: null, hoverTo: null, hoverFollow: false };
   } else {
     // (a lesson step that shows no lookup highlights no rows: nothing on screen would say why those two)
-    table = { table: shownTable, highlight: overlay && !overlay.lookup ? -1 : lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null, pending: false, hover: null, hoverFollow: false };
+    table = { table: shownTable, highlight: overlay && !overlay.lookup ? -1 : lookup.index, follow: doc.lookup === null || !session.playing, limit: null, errors: L ? L.rowErrors : null, countText: '', normalized: null, pending: false, hover: null, hoverTo: null, hoverFollow: false };
   }
   table.hover = session.hover && session.hover.row < table.table.rows ? session.hover.row : null;
+  table.hoverTo = table.hover !== null && session.hover!.to !== undefined && session.hover!.to < table.table.rows ? session.hover!.to : null;
   table.hoverFollow = session.hover?.from === 'curve';
+  const marked = rowOnPlots(d, table.table, table.normalized, table.hover);
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
   table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
 
@@ -456,11 +485,11 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     },
     // The legend's low end is step 10's number (lowestLimit), at its digits: not the least of the 600 colour samples.
     limitLegend: scene.limits ? { lo: fmt(lowestLimit(d) ?? scene.limits.lo, 4), hi: fmt(scene.limits.hi, 3), ramp: rampOf() } : null,
-    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration },
-    profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems },
+    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration, hover: marked.speed },
+    profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems, hover: marked.profile },
     lookup: {
       // Written for people: a pick's s (0.5574567407521672) at 6 decimals; the document keeps it whole.
-      value: doc.lookup === null ? lookupS.toFixed(4) : plain(doc.lookup, 6), follow: doc.lookup === null, steps: lookup.steps,
+      value: doc.lookup === null ? lookupS.toFixed(4) : plain(doc.lookup, 6), follow: doc.lookup === null, steps: lookup.steps, rows: [lookup.index, lookup.index + 1],
       // The note about a pick stays while the lookup is the picked s: Undo takes both back (it left the note).
       picked: session.picked && doc.lookup === session.picked.s ? `Picked on the curve: arc length ${fmt(session.picked.s * d.path.length, 4)} of ${fmt(d.path.length, 4)}, so s = ${fmt(session.picked.s, 4)}.` : null,
     },

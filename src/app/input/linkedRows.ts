@@ -4,7 +4,7 @@
  * in the table and brings it into view. Leaving either clears the mark.
  */
 import { STEPS } from '../lesson/steps.js';
-import type { AppContext } from './context.js';
+import { byId, type AppContext } from './context.js';
 import { frameOf } from './curveHandles.js';
 
 export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, canvas: HTMLCanvasElement): void {
@@ -13,9 +13,9 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
     const tr = (e.target as HTMLElement).closest<HTMLTableRowElement>('tr[data-row]');
     return tr ? Number(tr.dataset.row) : null;
   };
-  const hover = (row: number | null, from: 'table' | 'curve') => {
+  const hover = (row: number | null, from: 'table' | 'curve' | 'lookup', to?: number) => {
     const now = store.getState().session.hover;
-    if (row === null ? now !== null : now?.row !== row || now.from !== from) store.dispatch({ type: 'hoverRow', row, from });
+    if (row === null ? now !== null : now?.row !== row || now.from !== from || now.to !== to) store.dispatch({ type: 'hoverRow', row, from, ...(to !== undefined ? { to } : {}) });
   };
   body.addEventListener('pointerover', (e) => { const r = rowOf(e); if (r !== null) hover(r, 'table'); });
   // Leaving clears only the table's own mark: a focused row scrolled out of the page (the table follows a
@@ -48,12 +48,46 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
     }
     let best = 64, row: number | null = null;
     const dim = table.dimension;
-    for (let r = 0; r < table.rows; r += stride) {
+    const overlay = state.lesson ? STEPS[state.lesson.step - 1]?.overlay : undefined;
+    const shown = overlay?.rows === null || overlay === undefined ? table.rows : Math.min(table.rows, state.lesson!.rows);
+    for (let r = 0; r < shown; r += stride) {
       const [x, y] = frame.toScreen(table.samples[r * dim]!, table.samples[r * dim + 1]!);
       const d2 = (x - e.offsetX) ** 2 + (y - e.offsetY) ** 2;
       if (d2 < best) { best = d2; row = r; }
     }
-    hover(row, 'curve');
+    if (row !== null || !overlay?.chords) { hover(row, 'curve'); return; }
+    // Where the chords are drawn (the lesson's first steps): a chord within 6 px marks the two rows it joins.
+    let bestChord = 36, chord: number | null = null;
+    for (let r = 0; r + stride < shown; r += stride) {
+      const [ax, ay] = frame.toScreen(table.samples[r * dim]!, table.samples[r * dim + 1]!);
+      const [bx, by] = frame.toScreen(table.samples[(r + stride) * dim]!, table.samples[(r + stride) * dim + 1]!);
+      const vx = bx - ax, vy = by - ay, len2 = vx * vx + vy * vy;
+      const u = len2 > 0 ? Math.max(0, Math.min(1, ((e.offsetX - ax) * vx + (e.offsetY - ay) * vy) / len2)) : 0;
+      const d2 = (ax + u * vx - e.offsetX) ** 2 + (ay + u * vy - e.offsetY) ** 2;
+      if (d2 < bestChord) { bestChord = d2; chord = r; }
+    }
+    hover(chord, 'curve', chord === null ? undefined : chord + stride);
   });
   canvas.addEventListener('pointerleave', () => { if (store.getState().session.hover?.from === 'curve') hover(null, 'curve'); });
+
+  // The numbers of the lookup that name rows: the Lookup panel's first four steps, and the rows a lesson step
+  // looks up between ("9 and 10"): under the pointer or focused, they mark those rows everywhere.
+  const leaveLookup = () => { if (store.getState().session.hover?.from === 'lookup') hover(null, 'lookup'); };
+  const rowsOf = (el: HTMLElement | null): [number, number | undefined] | null => {
+    if (!el) return null;
+    const ns = (el.dataset.rows ?? el.textContent ?? '').match(/\d+/g)?.map(Number) ?? [];
+    return ns.length ? [ns[0]!, ns[1] !== undefined && ns[1] > ns[0]! ? ns[1] : undefined] : null;
+  };
+  const lookupRows = (e: Event) => rowsOf((e.target as HTMLElement).closest<HTMLElement>('#lookup-steps li[data-rows]'));
+  const textRows = (e: Event) => rowsOf((e.target as HTMLElement).closest<HTMLElement>(ROW_NUMBERS));
+  for (const [el, find] of [[byId('lookup-steps'), lookupRows], [byId('lesson-text'), textRows]] as const) {
+    const mark = (e: Event) => { const r = find(e); if (r) hover(r[0], 'lookup', r[1]); else leaveLookup(); };
+    el.addEventListener('pointerover', mark);
+    el.addEventListener('focusin', mark);
+    el.addEventListener('pointerleave', leaveLookup);
+    el.addEventListener('focusout', leaveLookup);
+  }
 }
+
+/** The numbers in a lesson step's text that are rows of the Sample table (data-k keys of lessonView's steps). */
+const ROW_NUMBERS = ['row', 'rows', 'printed-rows', 'real-rows'].map((k) => `output[data-k="${k}"]`).join(', ');

@@ -68,7 +68,8 @@ export interface Session {
    * The Sample table's row under the pointer or focus, marked in the table and on the curve (linked
    * highlighting), and whether the curve asked (then the table scrolls it into view).
    */
-  hover: { row: number; from: 'table' | 'curve' } | null;
+  /** Rows row … to (to: row when left out) linked between the table, the curve and the lookup's steps. */
+  hover: { row: number; to?: number; from: 'table' | 'curve' | 'lookup' } | null;
 }
 
 export interface AppState {

@@ -80,7 +80,8 @@ export type SessionAction =
   /** A point picked on the curve (click, tap, or Enter on a keyframe): its s goes to the lookup. */
   | { type: 'pick'; s: number }
   /** A Sample table row under the pointer or focus, from the table or from its sample on the curve (null: none). */
-  | { type: 'hoverRow'; row: number | null; from?: 'table' | 'curve' };
+  /** Linked highlighting: a row (or the rows row … to: a chord, a lookup step) marked everywhere it shows. */
+  | { type: 'hoverRow'; row: number | null; to?: number; from?: 'table' | 'curve' | 'lookup' };
 
 export type LessonAction =
   | { type: 'openStep'; step: number; doc: Doc }

@@ -98,7 +98,7 @@ const SHAPES: { readonly [K in Action['type']]: Readonly<Record<string, Check>> 
   takeOtherTab: {},
   presenter: { on: boolean },
   pick: { s: number },
-  hoverRow: { row: orNull(integer), from: optional(oneOf(['table', 'curve'])) },
+  hoverRow: { row: orNull(integer), to: optional(integer), from: optional(oneOf(['table', 'curve', 'lookup'])) },
   openStep: { step: integer, doc: document },
   closeLesson: {},
   lessonRows: { rows: number },

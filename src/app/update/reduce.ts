@@ -170,8 +170,9 @@ function apply(state: AppState, action: Action): AppState {
     case 'hoverRow': {
       const row = action.row !== null && action.row >= 0 ? action.row : null;
       const from = action.from ?? 'table';
-      const same = row === null ? session.hover === null : session.hover?.row === row && session.hover.from === from;
-      return same ? state : withSession(state, { ...session, hover: row === null ? null : { row, from } });
+      const to = row !== null && action.to !== undefined && action.to > row ? action.to : undefined;
+      const same = row === null ? session.hover === null : session.hover?.row === row && session.hover.from === from && session.hover.to === to;
+      return same ? state : withSession(state, { ...session, hover: row === null ? null : { row, from, ...(to !== undefined ? { to } : {}) } });
     }
     case 'presenter':
       return action.on === session.presenter ? state : withSession(state, { ...session, presenter: action.on });

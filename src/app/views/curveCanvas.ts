@@ -154,14 +154,17 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
     ctx.beginPath(); ctx.arc(x, y, 8 * ui, 0, Math.PI * 2); ctx.stroke();
   }
   if (scene.hover !== null) {
-    // The hovered row's sample: a ring in ink and its row number, on a halo (linked with the Sample table).
-    const [x, y] = S(samples[2 * scene.hover]!, samples[2 * scene.hover + 1]!);
+    // The hovered rows' samples: rings in ink and their row numbers, on a halo (linked with the Sample table);
+    // two rows (a chord, a lookup step) are joined by their chord.
+    const rowsMarked = scene.hoverTo === null ? [scene.hover] : [scene.hover, scene.hoverTo];
+    const at = rowsMarked.map((r) => S(samples[2 * r]!, samples[2 * r + 1]!));
     ctx.strokeStyle = COLORS.ink;
     ctx.lineWidth = 2 * ui;
-    ctx.beginPath(); ctx.arc(x, y, 6 * ui, 0, Math.PI * 2); ctx.stroke();
+    if (at.length === 2) { ctx.beginPath(); ctx.moveTo(at[0]![0], at[0]![1]); ctx.lineTo(at[1]![0], at[1]![1]); ctx.stroke(); }
+    for (const [x, y] of at) { ctx.beginPath(); ctx.arc(x, y, 6 * ui, 0, Math.PI * 2); ctx.stroke(); }
     ctx.font = `600 ${12 * ui}px system-ui, sans-serif`;
     ctx.fillStyle = COLORS.ink;
-    haloText(ctx, [[`row ${scene.hover}`, x + 8 * ui, y + 20 * ui]], ui);
+    haloText(ctx, rowsMarked.map((r, i): [string, number, number] => [`row ${r}`, at[i]![0] + 8 * ui, at[i]![1] + (i === 0 ? 20 : -10) * ui]), ui);
   }
   if (scene.showDots) {
     // One path for all the dots: a fill per dot costs more than the rest of the frame on large tables.

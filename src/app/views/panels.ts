@@ -146,6 +146,12 @@ export function renderLookup(vm: ViewModel): void {
     list.dataset.key = key;
     list.replaceChildren(...vm.lookup.steps.map((text) => Object.assign(document.createElement('li'), { textContent: text })));
   }
+  // The first four steps read two rows: hovering or focusing one marks them (linked highlighting).
+  const rows = `${vm.lookup.rows[0]} ${vm.lookup.rows[1]}`;
+  [...list.children].forEach((li, i) => {
+    const el = li as HTMLElement;
+    if (i < 4 && el.dataset.rows !== rows) { el.dataset.rows = rows; el.tabIndex = 0; }
+  });
 }
 
 export function renderLens(vm: ViewModel): void {

@@ -61,7 +61,18 @@ function line(ctx: CanvasRenderingContext2D, f: PlotFrame, values: ArrayLike<num
 }
 
 /** s(t) with the uniform diagonal for reference, the keyframes' arc lengths for keyframe timing, and the playhead. */
-export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: PlotFrame, time: number, ui: number): void {
+/** A row of the Sample table marked on a plot (linked highlighting): a dotted line, in ink. */
+function rowMark(ctx: CanvasRenderingContext2D, x0: number, y0: number, x1: number, y1: number, ui: number): void {
+  ctx.save();
+  ctx.strokeStyle = COLORS.ink;
+  ctx.lineWidth = 1.5 * ui;
+  ctx.setLineDash([2 * ui, 3 * ui]);
+  ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+  ctx.restore();
+}
+
+/** `hover`: a row of the Sample table marked, at its s and the time the speed-controlled Watson passes it. */
+export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: PlotFrame, time: number, ui: number, hover: { t: number; s: number } | null = null): void {
   const { ctx } = surface(canvas);
   const ticks = f.lo < 0 || f.hi > 1 ? { values: [f.lo, 0, 0.5, 1, f.hi], digits: 1 } : { values: [0, 0.5, 1], digits: 1 };
   axes(ctx, f, ticks, ui);
@@ -75,6 +86,12 @@ export function drawProfile(canvas: HTMLCanvasElement, plot: ProfilePlot, f: Plo
   ctx.lineWidth = 1;
   for (const y of plot.guides) { ctx.beginPath(); ctx.moveTo(f.x(0), f.y(y)); ctx.lineTo(f.x(1), f.y(y)); ctx.stroke(); }
   playhead(ctx, f, time, ui);
+  if (hover) {
+    rowMark(ctx, f.x(0), f.y(hover.s), f.x(hover.t), f.y(hover.s), ui);
+    rowMark(ctx, f.x(hover.t), f.y(hover.s), f.x(hover.t), f.y(f.lo), ui);
+    ctx.fillStyle = COLORS.ink;
+    ctx.beginPath(); ctx.arc(f.x(hover.t), f.y(hover.s), 4 * ui, 0, 2 * Math.PI); ctx.fill();
+  }
   title(ctx, f, 's(t)  distance', ui);
 }
 
@@ -90,7 +107,9 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
 }
 
 /** `show`: which Watsons' lines to draw (and scale the axis for). */
-export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number, show = { segment: true, speed: true }, seconds?: number): void {
+/** `hover`: a row of the Sample table marked at the times (0 … 1 of the playback) each Watson passes it. */
+export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number, show = { segment: true, speed: true }, seconds?: number,
+  hover: { segment: number; speed: number | null } | null = null): void {
   const { ctx, width, height } = surface(canvas);
   let hi = 0;
   const drawn = [show.segment ? series.segmentWise : [], show.speed ? series.controlled : [], show.speed ? series.limit ?? [] : []];
@@ -108,5 +127,13 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, ti
   }
   if (show.speed) line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
   playhead(ctx, f, time, ui);
+  if (hover) {
+    const marks = [...(show.segment ? [[hover.segment, COLORS.wseg] as const] : []), ...(show.speed && hover.speed !== null ? [[hover.speed, COLORS.wspd] as const] : [])];
+    for (const [t, color] of marks) {
+      rowMark(ctx, f.x(t), f.y(f.lo), f.x(t), f.y(f.hi), ui);
+      ctx.fillStyle = color;
+      ctx.beginPath(); ctx.arc(f.x(t), f.y(f.lo), 4 * ui, 0, 2 * Math.PI); ctx.fill();
+    }
+  }
   title(ctx, f, 'true speed (units/s) over time', ui);
 }

@@ -38,7 +38,7 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
   }
   const first = Math.max(0, Math.floor(scrollTop / ROW_HEIGHT) - OVERSCAN);
   const last = Math.min(rows - 1, Math.ceil((scrollTop + viewHeight) / ROW_HEIGHT) + OVERSCAN);
-  const key = `${first}:${last}:${v.highlight}:${rows}:${v.hover}`;
+  const key = `${first}:${last}:${v.highlight}:${rows}:${v.hover}:${v.hoverTo}`;
   const before = shown.get(body);
   if (before && before.table === table && before.errors === v.errors && before.key === key && before.normalized === v.normalized && before.pending === v.pending) {
     if ((box ? box.top : scroller.scrollTop) !== scrollTop) scroller.scrollTop = scrollTop;
@@ -72,9 +72,10 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const tr = body.rows[r - first + 1]!;
     const at = String(r);
     if (tr.dataset.row !== at) tr.dataset.row = at;
-    const cls = `${r === v.highlight || r === v.highlight + 1 ? 'enclosing' : ''}${r === v.hover ? ' hovered' : ''}`.trim();
+    const marked = v.hover !== null && (r === v.hover || (v.hoverTo !== null && r > v.hover && r <= v.hoverTo));
+    const cls = `${r === v.highlight || r === v.highlight + 1 ? 'enclosing' : ''}${marked ? ' hovered' : ''}`.trim();
     if (tr.className !== cls) tr.className = cls;
-    const selected = r === v.hover ? 'true' : 'false';
+    const selected = marked ? 'true' : 'false';
     if (tr.getAttribute('aria-selected') !== selected) tr.setAttribute('aria-selected', selected);
     if (!tr.hasAttribute('tabindex')) tr.setAttribute('tabindex', '-1');
     const normalized = v.normalized?.[r] ?? table.normalized[r]!;
