@@ -44,6 +44,7 @@ async function boot(): Promise<void> {
     magnifier: byId<HTMLCanvasElement>('magnifier'),
     chart: byId<HTMLCanvasElement>('error-chart'),
     lensChart: byId<HTMLCanvasElement>('lens-error-chart'),
+    unrolled: byId<HTMLCanvasElement>('unrolled'),
     keyframes: { scroller: byId('keyframes-scroll'), body: byId<HTMLTableElement>('keyframes').tBodies[0]! },
     table: { scroller: byId('table-scroll'), table: byId<HTMLTableElement>('sample-table'), count: byId('row-count') },
   };

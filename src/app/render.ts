@@ -17,7 +17,7 @@ import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
 import { COLORS, measured } from './views/canvas.js';
 import { setHidden } from './views/dom.js';
-import { drawChart, drawMagnifier, magnifierScale, renderChart, renderMagnifierCaption } from './views/figures.js';
+import { drawChart, drawMagnifier, drawUnrolled, magnifierScale, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
 
 export interface Roots {
   curve: HTMLCanvasElement;
@@ -29,6 +29,7 @@ export interface Roots {
   magnifier: HTMLCanvasElement;
   chart: HTMLCanvasElement;
   lensChart: HTMLCanvasElement;
+  unrolled: HTMLCanvasElement;
   keyframes: KeyframeRoots;
   table: TableRoots;
 }
@@ -89,7 +90,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     // Strokes, marks and text on the canvases scale with the page's text (presenter mode, large screens).
     const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
     // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
-    const figureCanvases = [roots.magnifier, roots.chart, roots.lensChart];
+    const figureCanvases = [roots.magnifier, roots.chart, roots.lensChart, roots.unrolled];
     for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot, ...figureCanvases]) measured.set(c, [c.clientWidth, c.clientHeight]);
     const figureSizes = figureCanvases.map((c) => measured.get(c)!);
     const box = { height: roots.table.scroller.clientHeight, top: roots.table.scroller.scrollTop };
@@ -169,6 +170,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     if (magnifier.parentElement !== host) host.prepend(magnifier);
     setHidden(document.getElementById('magnifier-figure')!, !show.includes('magnifier'));
     setHidden(document.getElementById('chart-figure')!, !show.includes('chart'));
+    setHidden(document.getElementById('unrolled-figure')!, !show.includes('unrolled'));
     const lens = state.session.lens.on && !lesson;
     setHidden(document.getElementById('lens-panel')!, !lens);
     setHidden(document.getElementById('lens-chart-figure')!, !lens);
@@ -183,6 +185,10 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
       const [w, h] = sizes[0]!;
       if (m && stale(roots.magnifier, [m, ui])) drawMagnifier(roots.magnifier, m, ui);
       renderMagnifierCaption(document.getElementById('magnifier-caption')!, m, m && f.curveScale > 0 ? magnifierScale(m, w, h, ui) / f.curveScale : 0, !vm.lesson);
+    }
+    if (f.unrolled) {
+      if (stale(roots.unrolled, [f.unrolled.total, f.unrolled.lookup.s, f.unrolled.lookup.i, f.unrolled.normalized, f.unrolled.watson, f.reveal, ui])) drawUnrolled(roots.unrolled, f.unrolled, f.reveal, ui);
+      renderUnrolledCaption(document.getElementById('unrolled-caption')!, f.unrolled, f.reveal);
     }
     for (const [prefix, chart, canvas, size] of [['', f.chart, roots.chart, sizes[1]!], ['lens-', f.lensChart, roots.lensChart, sizes[2]!]] as const) {
       renderChart(prefix, chart, f.n, ui, size[0]);

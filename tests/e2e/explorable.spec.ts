@@ -294,3 +294,42 @@ test('Predict in steps 2 and 7: pick where Watson will be, then Show me puts the
   await expect(page.locator('#lesson-text')).not.toContainText('The answer');
   await context.close();
 });
+
+test('step 4: the Unrolled curve, a ruler of arc length with a tick per row; the lookup revealed on it step by step; Watson\'s s while he plays', async ({ page }) => {
+  await openFresh(page, '/#lesson/4');
+  const fig = page.getByRole('figure', { name: 'Unrolled curve' });
+  await expect(fig).toBeVisible();
+  await expect(fig.locator('figcaption')).toContainText('0 to 4.7104');
+  // A tick per row: the ruler's ink where each row's normalized value puts it.
+  const ticks = await page.locator('#unrolled').evaluate((c: HTMLCanvasElement) => {
+    const vm = window.__arcpace!.vm()!, t = vm.table.table, ctx = c.getContext('2d')!, dpr = c.width / c.clientWidth;
+    const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15, left = 16 * ui, right = 16 * ui, y = Math.round(c.clientHeight * 0.5);
+    let hits = 0;
+    for (let r = 0; r < t.rows; r++) {
+      const x = left + t.normalized[r]! * (c.clientWidth - left - right);
+      const d = ctx.getImageData(Math.round((x - 1) * dpr), Math.round((y + 5 * ui) * dpr), Math.round(3 * dpr), 1).data;
+      for (let i = 0; i < d.length; i += 4) if (d[i]! < 60 && d[i + 1]! < 60 && d[i + 2]! < 70 && d[i + 3]! > 150) { hits++; break; }
+    }
+    return { hits, rows: t.rows };
+  });
+  expect(ticks.hits).toBe(ticks.rows);
+  // The lookup of s = 0.7, one step at a time; the table marks the two rows from the first.
+  await expect(fig).not.toContainText('lies between rows');
+  await page.getByRole('button', { name: 'Find the rows', exact: true }).click();
+  await expect(fig.locator('output[data-k="unrolled-rows"]')).toHaveText('9 and 10');
+  await expect(page.locator('#sample-table tr.enclosing')).toHaveCount(2);
+  await expect(fig.locator('output[data-k="unrolled-f"]')).toHaveCount(0);
+  await page.getByRole('button', { name: 'Inverse lerp', exact: true }).click();
+  // The real table's fraction, as step 5 gives it for the real table (0.2677).
+  await expect(fig.locator('output[data-k="unrolled-f"]')).toHaveText('0.2677');
+  await page.getByRole('button', { name: 'Lerp', exact: true }).focus();
+  await page.keyboard.press('Enter');
+  await expect(fig.locator('output[data-k="unrolled-point"]')).toHaveText('(4.2039, 1.2519)');
+  // Watson: not on the ruler until the playback starts; then his s, as the app moves him.
+  await expect(fig.locator('output[data-k="unrolled-watson"]')).toHaveCount(0);
+  await page.evaluate(() => window.__arcpace!.clock.manual(true));
+  await page.getByRole('button', { name: 'Play Watson' }).click();
+  await page.evaluate(() => window.__arcpace!.dispatch({ type: 'seek', time: 3 }));
+  await expect(fig.locator('output[data-k="unrolled-watson"]')).toHaveText('0.500');
+  await page.screenshot({ path: `${shots}/unrolled-step-4.png` });
+});

@@ -48,7 +48,7 @@ test('a marked row shows on the plots: its s on s(t), and when each Watson passe
   });
   const before = await inkPixels();
   await page.locator('#sample-table tr[data-row="5"]').hover();
-  const vm = await page.evaluate(() => { const v = window.__arcpace!.vm()!; return { sp: v.speedPlot.hover, pr: v.profile.hover, s: v.table.table.normalized[5], seg: v.table.table.segment[5], t: v.table.table.t[5] }; });
+  const vm = await page.evaluate(() => { const v = window.__arcpace!.vm()!; return { sp: v.speedPlot.hover, pr: v.profile.hover, s: v.table.table.normalized[5]!, seg: v.table.table.segment[5]!, t: v.table.table.t[5]! }; });
   // Row 5 is segment 1 at t = 0: the segment-wise Watson passes it at 1/4 of the time; under the uniform
   // profile the speed-controlled one at its normalized arc length.
   expect(vm.sp!.segment).toBeCloseTo((vm.seg + vm.t) / 4, 12);

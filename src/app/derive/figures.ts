@@ -7,7 +7,7 @@
  *    ripple, each by the definition the rest of the app uses (lens.ts, speed.ts).
  * Memoized by curve (the chart) and by derived state and s (the magnifier).
  */
-import { arcLengthPath, locate, pointAtLerp, pointAtSpline, type Curve } from 'arcpace';
+import { arcLengthPath, locate, pointAtLerp, pointAtSpline, type Curve, type SampleTable } from 'arcpace';
 import type { Derived } from './derive.js';
 import { maxErrorOf } from './lens.js';
 import { exactPath } from './reference.js';
@@ -145,3 +145,35 @@ export function chartN(x: number, width: number, pad: ChartLayout): number {
   return Math.max(1, Math.min(64, Math.abs(u - near) < 0.12 ? 2 ** near : Math.round(2 ** u)));
 }
 
+
+// ---------------------------------------------------------------------------------------------------------
+// The Unrolled curve: the curve laid straight on a ruler of arc length.
+
+export interface Unrolled {
+  /** The table's total (the ruler's length) and each row's arc length and normalized value. */
+  total: number;
+  arc: ArrayLike<number>;
+  normalized: ArrayLike<number>;
+  /** Where each segment starts on the ruler (normalized), with its keyframe's name. */
+  keys: { name: string; s: number }[];
+  /** The lookup: s, the rows around it, its fraction between them and the lerped point (Method 1). */
+  lookup: { s: number; i: number; f: number; v0: number; v1: number; point: [number, number] };
+  /** The speed-controlled Watson's s now, or null when the playback is at its start and stopped. */
+  watson: number | null;
+}
+
+/** The ruler for the shown table (its normalized column: the lecture's printed one, or the table's own). */
+export function unrolledOf(table: SampleTable, normalized: readonly number[] | null, s: number, watson: number | null, letter: string): Unrolled {
+  const norm: ArrayLike<number> = normalized ?? table.normalized;
+  const keys: Unrolled['keys'] = [];
+  for (let r = 0; r < table.rows; r++) {
+    const seg = table.segment[r]!;
+    if (table.t[r] === 0 && (keys.length === 0 || keys[keys.length - 1]!.name !== `${letter}${seg}`)) keys.push({ name: `${letter}${seg}`, s: norm[r]! });
+  }
+  keys.push({ name: `${letter}${table.segment[table.rows - 1]! + 1}`, s: 1 });
+  const { index: i } = locate(table, s);
+  const v0 = norm[i]!, v1 = norm[i + 1]!;
+  const f = v1 > v0 ? (s - v0) / (v1 - v0) : 0;
+  const p = pointAtLerp(table, s);
+  return { total: table.totalLength, arc: table.arcLength, normalized: norm, keys, lookup: { s, i, f, v0, v1, point: [p[0]!, p[1]!] }, watson };
+}

@@ -13,7 +13,7 @@ import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
 import { exactPath } from './reference.js';
-import { errorChartOf, magnifierOf, type ErrorChart, type Magnifier } from './figures.js';
+import { errorChartOf, magnifierOf, unrolledOf, type ErrorChart, type Magnifier, type Unrolled } from './figures.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -155,7 +155,11 @@ export interface ViewModel {
    * The figures: the Magnifier (beside the Lookup panel, and in the lesson steps that name it), the error
    * chart (in those steps, and in the accuracy lens), with the document's samples per segment marked.
    */
-  figures: { magnifier: { m: Magnifier | null } | null; chart: ErrorChart | null; lensChart: ErrorChart | null; n: number; curveScale: number; show: string };
+  figures: {
+    magnifier: { m: Magnifier | null } | null; chart: ErrorChart | null; lensChart: ErrorChart | null; n: number; curveScale: number; show: string;
+    /** The Unrolled curve (step 4), and how many of the lookup's steps it shows. */
+    unrolled: Unrolled | null; reveal: number;
+  };
 }
 
 const ROUND = (v: number) => String(Number(v.toFixed(4)));
@@ -397,6 +401,12 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   table.hover = session.hover && session.hover.row < table.table.rows ? session.hover.row : null;
   table.hoverTo = table.hover !== null && session.hover!.to !== undefined && session.hover!.to < table.table.rows ? session.hover!.to : null;
   table.hoverFollow = session.hover?.from === 'curve';
+  // The Unrolled curve (step 4): the shown table straightened, the lookup of s revealed step by step (and the
+  // table marks the two rows once the first step is shown), Watson's s once the playback has started.
+  const reveal = state.lesson?.reveal ?? 0;
+  const unrolled = lessonV?.figures.includes('unrolled')
+    ? unrolledOf(table.table, table.normalized, doc.lookup ?? 0.7, session.playing || time > 0 ? d.controlled.sAt(playT) : null, letter) : null;
+  if (unrolled && reveal >= 1) table.highlight = unrolled.lookup.i;
   const marked = rowOnPlots(d, table.table, table.normalized, table.hover);
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
   table.countText = shownRows < table.table.rows ? `${shownRows} of ${table.table.rows} rows` : `${shownRows} rows`;
@@ -469,6 +479,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       n: doc.samplesPerSegment,
       curveScale: frame.scale,
       show: lessonV ? lessonV.figures : 'magnifier',
+      unrolled, reveal,
     },
     playback: {
       playing: session.playing, time, duration: d.duration, loop: doc.loop,

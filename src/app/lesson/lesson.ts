@@ -25,7 +25,10 @@ export function stepText(step: LessonStep, d: Derived, ctx: LessonContext): Bloc
 /** What a step's text and controls are computed from, besides the curve: the playhead, the rows, the prediction. */
 function contextOf(state: AppState, d: Derived): LessonContext {
   const l = state.lesson!;
-  return { time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows), predict: l.predict ?? { choice: null, shown: false } };
+  return {
+    time: Math.min(1, state.session.time / d.duration), rows: Math.min(l.rows, d.table.rows), predict: l.predict ?? { choice: null, shown: false },
+    reveal: l.reveal ?? 0, playing: state.session.playing,
+  };
 }
 
 /** The current step's controls, with what they do (the input handler dispatches their Actions). */

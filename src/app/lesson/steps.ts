@@ -26,6 +26,10 @@ export interface LessonContext {
   rows: number;
   /** The Predict prompt's state: the choice made, and whether the answer is shown (none made, not shown, if left out). */
   predict?: { choice: number | null; shown: boolean };
+  /** The Unrolled curve's lookup steps shown (0 … 3; 0 if left out). */
+  reveal?: number;
+  /** Whether the playback is running. */
+  playing?: boolean;
 }
 
 export interface LessonButton { label: string; action: Action; pressed?: boolean; disabled?: boolean; id?: string }
@@ -481,15 +485,26 @@ export const STEPS: readonly LessonStep[] = [
     slug: 'normalized',
     title: 'Normalized arc length',
     show: 'table',
+    figures: 'unrolled',
     doc: () => lectureDoc((d) => { d.segmentEnds = false; d.lookup = null; }),
     overlay: { rows: null, chords: true, watsons: 'none', lookup: false, ticks: true },
+    controls: (d, ctx) => {
+      const reveal = ctx.reveal ?? 0, s = plain(lookupOf(d), 4);
+      return [{
+        kind: 'buttons', label: `Look up s = ${s} on the ruler`,
+        buttons: [
+          ...['Find the rows', 'Inverse lerp', 'Lerp'].map((label, k): LessonButton => ({ label, action: { type: 'lessonReveal', stage: k + 1 }, pressed: reveal === k + 1 })),
+          { label: ctx.playing ? 'Pause Watson' : 'Play Watson', id: 'lesson-unrolled-play', action: { type: 'togglePlay' } },
+        ],
+      }];
+    },
     text(d) {
       const t = d.table;
       const rows = [0, 4, 8, 9, 10, 12, 16].filter((r) => r < t.rows).map((r) => [String(r), fmt(t.arcLength[r]!, 4), K(`norm-${r}`, fmt(t.normalized[r]!, 4)), LECTURE_NORMALIZED[r] === undefined ? '' : fmt(LECTURE_NORMALIZED[r]!, 4)]);
       return [
         { p: ['Divide every arc length by the total, ', K('total', fmt(t.totalLength, 4)), ': now 0 is the start of the path and 1 its end, one control value s for the whole curve instead of one t per segment.'] },
         { caption: 'Some rows (the whole table is on the right)', head: ['row', 'arc length', '÷ total', 'lecture'], rows },
-        { note: ['The lecture\'s column divides its own example arc lengths, not these. The ticks across the curve are at equal steps of s: equal distances, whatever the segment.'] },
+        { note: ['The lecture\'s column divides its own example arc lengths, not these. The ticks across the curve are at equal steps of s: equal distances, whatever the segment. Under the curve it is laid straight, a ruler of arc length with a tick per row: the buttons look s up on it, step by step.'] },
       ];
     },
   },

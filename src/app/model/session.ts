@@ -35,6 +35,8 @@ export interface LessonState {
   saved: Kept;
   /** The step's "Predict" prompt: the choice made (null: none yet) and whether the answer is shown. */
   predict?: { choice: number | null; shown: boolean };
+  /** How many of the lookup's steps the Unrolled curve shows (0: none; 1 the rows, 2 the inverse lerp, 3 the lerp). */
+  reveal?: number;
 }
 
 /** What this tab knows about where its work is kept. */

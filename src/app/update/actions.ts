@@ -88,7 +88,9 @@ export type LessonAction =
   | { type: 'closeLesson' }
   | { type: 'lessonRows'; rows: number }
   /** The Predict prompt: a choice, or the answer shown (with the playhead put at the asked time, paused). */
-  | { type: 'lessonPredict'; choice: number | null; shown: boolean; time?: number };
+  | { type: 'lessonPredict'; choice: number | null; shown: boolean; time?: number }
+  /** The Unrolled curve: how many of the lookup's steps to show on it (0 … 3). */
+  | { type: 'lessonReveal'; stage: number };
 
 export type Action = Edit | ViewAction | GestureAction | SessionAction | LessonAction | { type: 'undo' } | { type: 'redo' };
 

@@ -103,6 +103,7 @@ const SHAPES: { readonly [K in Action['type']]: Readonly<Record<string, Check>> 
   closeLesson: {},
   lessonRows: { rows: number },
   lessonPredict: { choice: orNull(integer), shown: boolean, time: optional(number) },
+  lessonReveal: { stage: integer },
   undo: {},
   redo: {},
 };
@@ -110,7 +111,7 @@ const SHAPES: { readonly [K in Action['type']]: Readonly<Record<string, Check>> 
 /** What a drag's move may carry: the document's edits (the type Edit) and the view's changes (not history, playback or the lesson). */
 const DRAGGABLE: ReadonlySet<string> = new Set(Object.keys(SHAPES).filter((t) => !['dragBegin', 'dragMove', 'dragCommit', 'dragCancel', 'tick', 'seek', 'play',
   'pause', 'togglePlay', 'restart', 'select', 'lens', 'message', 'dismissMessage', 'saveFailed', 'saved', 'otherTabSaved', 'takeOtherTab', 'presenter',
-  'pick', 'hoverRow', 'openStep', 'closeLesson', 'lessonRows', 'lessonPredict', 'undo', 'redo'].includes(t)));
+  'pick', 'hoverRow', 'openStep', 'closeLesson', 'lessonRows', 'lessonPredict', 'lessonReveal', 'undo', 'redo'].includes(t)));
 
 function shapeError(a: Record<string, unknown>, whose = 'its'): string | null {
   const shape = SHAPES[a.type as Action['type']];

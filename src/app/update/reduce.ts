@@ -196,6 +196,11 @@ function apply(state: AppState, action: Action): AppState {
       if (action.time === undefined || !Number.isFinite(action.time)) return { ...state, lesson };
       return { ...state, lesson, session: { ...session, time: clamp(action.time, 0, durationOf(state, undefined)), playing: false } };
     }
+    case 'lessonReveal': {
+      if (!state.lesson) return state;
+      const reveal = Math.max(0, Math.min(3, action.stage));
+      return reveal === (state.lesson.reveal ?? 0) ? state : { ...state, lesson: { ...state.lesson, reveal } };
+    }
     case 'lessonRows': {
       if (!state.lesson || !Number.isFinite(action.rows)) return state;
       const rows = Math.max(1, Math.round(Math.min(action.rows, 1e9)));

@@ -2,8 +2,8 @@
  * The figures beside the Lookup panel and in the lesson (issue 21): the Magnifier and "Error against samples
  * per segment". They draw what the view model gives them (derive/figures.ts computes it from the core).
  */
-import { CHART_COUNTS, CHART_PAD, chartX, type ErrorChart, type Magnifier } from '../derive/figures.js';
-import { fmt, plain, sci } from '../derive/format.js';
+import { CHART_COUNTS, CHART_PAD, chartX, type ErrorChart, type Magnifier, type Unrolled } from '../derive/figures.js';
+import { fmt, fmtPoint, plain, sci } from '../derive/format.js';
 import { COLORS, surface } from './canvas.js';
 import { setAttr, setHidden, setText } from './dom.js';
 
@@ -222,4 +222,80 @@ export function renderChart(prefix: '' | 'lens-', chart: ErrorChart | null, n: n
     }
     return tr;
   }));
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The Unrolled curve.
+
+/** The ruler: the segments in their colours, a tick per row, the keyframes named, the lookup's steps as far as revealed, Watson's s. */
+export function drawUnrolled(canvas: HTMLCanvasElement, u: Unrolled, reveal: number, ui: number): void {
+  const { ctx, width, height } = surface(canvas);
+  const left = 16 * ui, right = 16 * ui, y = Math.round(height * 0.5);
+  const X = (s: number) => left + s * (width - left - right);
+  ctx.font = `${10 * ui}px system-ui, sans-serif`;
+  ctx.textBaseline = 'alphabetic';
+  // The segments, as on the curve.
+  u.keys.forEach((k, j) => {
+    const next = u.keys[j + 1];
+    if (!next) return;
+    ctx.strokeStyle = j % 2 === 0 ? COLORS.seg0 : COLORS.seg1;
+    ctx.lineWidth = 4 * ui;
+    ctx.beginPath(); ctx.moveTo(X(k.s), y); ctx.lineTo(X(next.s), y); ctx.stroke();
+  });
+  // A tick per row.
+  ctx.strokeStyle = COLORS.ink;
+  ctx.lineWidth = 1.2 * ui;
+  for (let r = 0; r < u.normalized.length; r++) {
+    const x = X(u.normalized[r]!);
+    ctx.beginPath(); ctx.moveTo(x, y - 6 * ui); ctx.lineTo(x, y + 6 * ui); ctx.stroke();
+  }
+  // The keyframes above, the ends' arc lengths below.
+  ctx.fillStyle = COLORS.ink;
+  ctx.font = `600 ${11 * ui}px system-ui, sans-serif`;
+  for (const k of u.keys) { const w = ctx.measureText(k.name).width; ctx.fillText(k.name, Math.min(width - w - 2, Math.max(2, X(k.s) - w / 2)), y - 10 * ui); }
+  ctx.font = `${10 * ui}px system-ui, sans-serif`;
+  ctx.fillStyle = COLORS.muted;
+  ctx.fillText('0', X(0) - 3 * ui, y + 18 * ui);
+  const end = `${fmt(u.total, 4)} (s = 1)`, we = ctx.measureText(end).width;
+  ctx.fillText(end, width - we - 2, y + 18 * ui);
+  const L = u.lookup;
+  if (reveal >= 1) {
+    // The two rows around s, and s.
+    ctx.strokeStyle = COLORS.lookup;
+    ctx.lineWidth = 2.5 * ui;
+    for (const v of [L.v0, L.v1]) { ctx.beginPath(); ctx.moveTo(X(v), y - 11 * ui); ctx.lineTo(X(v), y + 11 * ui); ctx.stroke(); }
+    ctx.fillStyle = COLORS.ink;
+    ctx.font = `600 ${10 * ui}px system-ui, sans-serif`;
+    ctx.beginPath(); ctx.moveTo(X(L.s), y - 3 * ui); ctx.lineTo(X(L.s) - 5 * ui, y - 12 * ui); ctx.lineTo(X(L.s) + 5 * ui, y - 12 * ui); ctx.closePath(); ctx.fill();
+  }
+  if (reveal >= 2) {
+    // The fraction: a bracket from row i to s.
+    ctx.strokeStyle = COLORS.wseg;
+    ctx.lineWidth = 2 * ui;
+    const by = y + 13 * ui;
+    ctx.beginPath(); ctx.moveTo(X(L.v0), by - 3 * ui); ctx.lineTo(X(L.v0), by); ctx.lineTo(X(L.s), by); ctx.lineTo(X(L.s), by - 3 * ui); ctx.stroke();
+  }
+  if (u.watson !== null) {
+    const x = X(u.watson);
+    ctx.fillStyle = COLORS.wspd;
+    ctx.beginPath(); ctx.arc(x, y, 5 * ui, 0, 2 * Math.PI); ctx.fill();
+    ctx.strokeStyle = '#ffffff';
+    ctx.lineWidth = 1.5 * ui;
+    ctx.stroke();
+  }
+}
+
+/** The Unrolled curve's caption: what it shows, then the lookup's steps as far as revealed, and Watson's s. */
+export function renderUnrolledCaption(el: HTMLElement, u: Unrolled, reveal: number): void {
+  const L = u.lookup;
+  const key = `${u.total}|${L.s}|${L.i}|${reveal}|${u.watson === null ? '' : fmt(u.watson, 3)}`;
+  if (el.dataset.key === key) return;
+  el.dataset.key = key;
+  const s = plain(L.s, 4);
+  const parts: (string | HTMLElement)[] = [`The curve laid straight: a tick per row at its arc length, 0 to ${fmt(u.total, 4)} (normalized 0 to 1), the keyframes where the segments meet.`];
+  if (reveal >= 1) parts.push(` s = ${s} lies between rows `, output('unrolled-rows', `${L.i} and ${L.i + 1}`), ` (${fmt(L.v0, 4)} and ${fmt(L.v1, 4)}).`);
+  if (reveal >= 2) parts.push(` Inverse lerp: f = (${s} − ${fmt(L.v0, 4)}) / (${fmt(L.v1, 4)} − ${fmt(L.v0, 4)}) = `, output('unrolled-f', fmt(L.f, 4)), '.');
+  if (reveal >= 3) parts.push(` Lerp: p = (1 − f)·s${L.i} + f·s${L.i + 1} = `, output('unrolled-point', fmtPoint(L.point, 4)), '.');
+  if (u.watson !== null) parts.push(' Watson (green) is at s = ', output('unrolled-watson', fmt(u.watson, 3)), '.');
+  el.replaceChildren(...parts);
 }

@@ -73,7 +73,8 @@ export function renderTable(roots: TableRoots, v: TableView, scrollToHighlight: 
     const at = String(r);
     if (tr.dataset.row !== at) tr.dataset.row = at;
     const marked = v.hover !== null && (r === v.hover || (v.hoverTo !== null && r > v.hover && r <= v.hoverTo));
-    const cls = `${r === v.highlight || r === v.highlight + 1 ? 'enclosing' : ''}${marked ? ' hovered' : ''}`.trim();
+    // (highlight −1: no lookup on show, no rows enclose it)
+    const cls = `${v.highlight >= 0 && (r === v.highlight || r === v.highlight + 1) ? 'enclosing' : ''}${marked ? ' hovered' : ''}`.trim();
     if (tr.className !== cls) tr.className = cls;
     const selected = marked ? 'true' : 'false';
     if (tr.getAttribute('aria-selected') !== selected) tr.setAttribute('aria-selected', selected);

@@ -1,10 +1,10 @@
 // The lesson's figures (issue 21): the error chart's numbers and the magnifier's points come from the core;
 // checked here against the core computed independently (buildSampleTable, pointAtLerp, the exact path).
 import { describe, expect, it } from 'vitest';
-import { arcLengthPath, buildSampleTable, catmullRom, pointAtLerp, pointAtSpline } from 'arcpace';
+import { arcLengthPath, buildSampleTable, catmullRom, locate, pointAtLerp, pointAtSpline } from 'arcpace';
 import { createDerive } from '../../../src/app/derive/derive.js';
 import { controlledFacts } from '../../../src/app/derive/facts.js';
-import { CHART_COUNTS, errorChartOf, magnifierOf } from '../../../src/app/derive/figures.js';
+import { CHART_COUNTS, errorChartOf, magnifierOf, unrolledOf } from '../../../src/app/derive/figures.js';
 import { withFittedView } from '../../../src/app/model/curve.js';
 import { STEPS } from '../../../src/app/lesson/steps.js';
 
@@ -73,5 +73,27 @@ describe('the Magnifier', () => {
   it('shows a window wide enough for all three points', () => {
     for (const p of [m.m1, m.m2]) expect(Math.hypot(p[0] - m.exact[0], p[1] - m.exact[1])).toBeLessThan(m.radius);
     expect(m.curve.length).toBeGreaterThan(10);
+  });
+});
+
+describe('the Unrolled curve', () => {
+  const curve = catmullRom(LECTURE);
+  const table = buildSampleTable(curve, { samplesPerSegment: 4, segmentEnds: false });
+  it('is the table on a ruler: its total, a tick per row at its normalized arc length, the keyframes where the segments start', () => {
+    const u = unrolledOf(table, null, 0.7, null, 'p');
+    expect(u.total).toBe(table.totalLength);
+    expect(Array.from(u.normalized)).toEqual(Array.from(table.normalized));
+    expect(u.keys.map((k) => k.name)).toEqual(['p0', 'p1', 'p2', 'p3', 'p4']);
+    expect(u.keys.map((k) => k.s)).toEqual([0, table.normalized[4], table.normalized[8], table.normalized[12], 1]);
+  });
+  it('looks s up as Method 1 does: the rows around it, the inverse lerp and the lerped point', () => {
+    for (const s of [0, 0.31, 0.7, 1]) {
+      const u = unrolledOf(table, null, s, 0.25, 'p');
+      const { index, fraction } = locate(table, s);
+      expect(u.lookup.i).toBe(index);
+      expect(u.lookup.f).toBeCloseTo(fraction, 12);
+      expect(u.lookup.point).toEqual([...pointAtLerp(table, s)]);
+      expect(u.watson).toBe(0.25);
+    }
   });
 });

@@ -73,6 +73,7 @@ const GOOD: Action[] = [
   { type: 'closeLesson' },
   { type: 'lessonRows', rows: 4 },
   { type: 'lessonPredict', choice: 1, shown: true, time: 1.5 },
+  { type: 'lessonReveal', stage: 2 },
   { type: 'undo' },
   { type: 'redo' },
 ];
@@ -91,7 +92,7 @@ function refused(state: AppState, next: AppState, label: string): void {
 describe('ill-typed actions are refused, never half applied', () => {
   it('every well-typed action passes the check', () => {
     const types = new Set(GOOD.map((a) => a.type));
-    expect(types.size).toBe(57);
+    expect(types.size).toBe(58);
     for (const a of GOOD) expect(actionError(a), a.type).toBe(null);
   });
 
