@@ -22,6 +22,7 @@ import { persist, startState } from './platform/persistence.js';
 import { browserStorage, tabId, tabStorage } from './platform/storage.js';
 import { createRenderer, type Roots } from './render.js';
 import { createStore } from './store.js';
+import { makeLensChart } from './views/figures.js';
 import { installTestHook } from './testHook.js';
 import { reduce } from './update/reduce.js';
 import type { Sprites } from './views/curveCanvas.js';
@@ -34,6 +35,7 @@ function loadImage(src: string): Promise<HTMLImageElement> {
 }
 
 async function boot(): Promise<void> {
+  makeLensChart();
   const roots: Roots = {
     curve: byId<HTMLCanvasElement>('curve'),
     handles: byId('handles'),

@@ -231,7 +231,7 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as cons
     const page = await context.newPage();
     await openFresh(page, '/');
     await page.getByRole('button', { name: 'Presenter mode' }).click();
-    for (const [n, figs] of [[5, ['Magnifier']], [6, ['Magnifier', 'Error against samples per segment']], [7, ['Magnifier', 'Error against samples per segment']]] as const) {
+    for (const [n, figs] of [[4, ['Unrolled curve']], [5, ['Magnifier']], [6, ['Magnifier', 'Error against samples per segment']], [7, ['Magnifier', 'Error against samples per segment']]] as const) {
       await page.goto(`/#lesson/${n}`);
       await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
       for (const name of figs) {
@@ -247,6 +247,18 @@ for (const [width, height, scale] of [[1920, 1080, 1], [1280, 720, 1.5]] as cons
         expect(r.caption, `step ${n}: ${name} caption shown`).toBeGreaterThan(10);
       }
       if (width === 1920) await page.screenshot({ path: `${shots}/presenter-figures-${n}.png` });
+    }
+    // The Predict prompts with their answers shown, and step 4 with the whole lookup revealed: nothing scrolls.
+    for (const [n, press] of [[2, 'Show me'], [7, 'Show me'], [4, 'Lerp']] as const) {
+      await page.goto(`/#lesson/${n}`);
+      await expect(page.locator('#lesson-counter')).toHaveText(`Step ${n} of 10`);
+      await page.getByRole('button', { name: press, exact: true }).click();
+      if (n !== 4) await expect(page.locator('#lesson-text')).toContainText('The answer');
+      const over = await page.evaluate(() => {
+        const panel = document.querySelector<HTMLElement>('.lesson')!, table = document.getElementById('table-scroll')!;
+        return { panel: panel.scrollHeight - panel.clientHeight, page: document.documentElement.scrollHeight - innerHeight, table: table.offsetParent ? table.scrollHeight - table.clientHeight : 0 };
+      });
+      expect(over, `step ${n} after ${press}`).toEqual({ panel: 0, page: 0, table: 0 });
     }
     await context.close();
   });

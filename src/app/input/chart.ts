@@ -5,6 +5,7 @@
  */
 import { CHART_PAD, chartN } from '../derive/figures.js';
 import { byId, type AppContext } from './context.js';
+import { drag } from './gesture.js';
 
 const uiScale = () => parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
 
@@ -30,29 +31,11 @@ export function mountChart(ctx: AppContext, prefix: '' | 'lens-'): void {
 
   wrap.addEventListener('pointerdown', (e) => {
     if (e.button !== 0) return;
-    e.preventDefault();
     handle.focus({ preventScroll: true });
     // (the drawing's x is from the canvas's content box, inside its border)
     const at = (x: number) => chartN(x - canvas.getBoundingClientRect().left - canvas.clientLeft, canvas.clientWidth, CHART_PAD(uiScale()));
-    store.dispatch({ type: 'dragBegin', target: `chart:${prefix || 'lesson'}` });
-    let last = -1;
-    const move = (m: PointerEvent) => {
-      if (m.pointerId !== e.pointerId) return;
-      const n = at(m.clientX);
-      if (n === last) return;
-      last = n;
-      store.dispatch({ type: 'dragMove', edit: { type: 'samplesPerSegment', value: n } });
-    };
-    const end = (u: PointerEvent) => {
-      if (u.pointerId !== e.pointerId) return;
-      window.removeEventListener('pointermove', move);
-      window.removeEventListener('pointerup', end);
-      window.removeEventListener('pointercancel', end);
-      store.dispatch(u.type === 'pointercancel' ? { type: 'dragCancel' } : { type: 'dragCommit' });
-    };
-    move(e);
-    window.addEventListener('pointermove', move);
-    window.addEventListener('pointerup', end);
-    window.addEventListener('pointercancel', end);
+    const x0 = e.clientX;
+    // A drag is one Undo step; a click (or a tap) sets the count under it.
+    drag(ctx, wrap, e, `chart:${prefix || 'lesson'}`, (dx) => ({ type: 'samplesPerSegment', value: at(x0 + dx) }), () => set(at(x0)));
   });
 }

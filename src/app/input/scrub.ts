@@ -5,6 +5,7 @@
  */
 import type { Edit } from '../update/actions.js';
 import type { AppContext } from './context.js';
+import { drag } from './gesture.js';
 
 /** Pixels of drag across a scrubbed number's whole range. */
 const RANGE_PX = 320;
@@ -47,30 +48,9 @@ export function mountScrubs(ctx: AppContext, container: HTMLElement, resolve: (i
   container.addEventListener('pointerdown', (e) => {
     const el = (e.target as HTMLElement).closest<HTMLElement>('[data-scrub]');
     if (!el || e.button !== 0) return;
-    e.preventDefault();
     el.focus({ preventScroll: true });
     const r = rangeOf(el);
-    const x0 = e.clientX;
-    let last = r.value;
-    store.dispatch({ type: 'dragBegin', target: `scrub:${r.id}` });
-    // The sentence is redrawn as the value changes, so the drag listens on the window, not on the element.
-    const move = (m: PointerEvent) => {
-      if (m.pointerId !== e.pointerId) return;
-      const v = snap(r, r.value + ((m.clientX - x0) / RANGE_PX) * (r.max - r.min));
-      if (v === last) return;
-      last = v;
-      const a = resolve(r.id, v);
-      if (a) store.dispatch({ type: 'dragMove', edit: a });
-    };
-    const end = (u: PointerEvent) => {
-      if (u.pointerId !== e.pointerId) return;
-      window.removeEventListener('pointermove', move);
-      window.removeEventListener('pointerup', end);
-      window.removeEventListener('pointercancel', end);
-      store.dispatch(u.type === 'pointercancel' ? { type: 'dragCancel' } : { type: 'dragCommit' });
-    };
-    window.addEventListener('pointermove', move);
-    window.addEventListener('pointerup', end);
-    window.addEventListener('pointercancel', end);
+    // (the sentence is patched in place as the value changes, so the element keeps the pointer: see lessonPanel.ts)
+    drag(ctx, el, e, `scrub:${r.id}`, (dx) => resolve(r.id, snap(r, r.value + (dx / RANGE_PX) * (r.max - r.min))));
   });
 }

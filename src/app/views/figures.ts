@@ -299,3 +299,14 @@ export function renderUnrolledCaption(el: HTMLElement, u: Unrolled, reveal: numb
   if (u.watson !== null) parts.push(' Watson (green) is at s = ', output('unrolled-watson', fmt(u.watson, 3)), '.');
   el.replaceChildren(...parts);
 }
+
+/**
+ * The accuracy lens's error chart: a copy of the lesson's figure, its ids prefixed "lens-" (one markup for
+ * both). Made once at start-up, before the app looks its elements up.
+ */
+export function makeLensChart(): void {
+  if (document.getElementById('lens-chart-figure')) return;
+  const copy = document.getElementById('chart-figure')!.cloneNode(true) as HTMLElement;
+  for (const el of [copy, ...copy.querySelectorAll<HTMLElement>('[id]')]) el.id = `lens-${el.id}`;
+  document.getElementById('lens-panel')!.append(copy);
+}
