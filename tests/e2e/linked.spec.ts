@@ -94,3 +94,15 @@ test('a lookup step, a row number in the lesson and a chord on the curve mark th
   await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 2, to: 3, from: 'curve' });
   await expect(page.locator('#sample-table tr[data-row="3"]')).toHaveAttribute('aria-selected', 'true');
 });
+
+test('on a touch screen a tap on a Sample table row marks it and its sample, as focus does', async ({ browser }) => {
+  const context = await browser.newContext({ hasTouch: true, viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await openFresh(page);
+  await page.locator('#sample-table tr[data-row="3"]').tap();
+  await expect(page.locator('#sample-table tr[data-row="3"]')).toHaveAttribute('aria-selected', 'true');
+  await expect.poll(() => page.evaluate(() => window.__arcpace!.vm()!.scene.hover)).toBe(3);
+  await page.locator('#lookup-steps li').first().tap();
+  await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 11, to: 12, from: 'lookup' });
+  await context.close();
+});
