@@ -17,7 +17,7 @@ import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
 import { COLORS, measured } from './views/canvas.js';
 import { setHidden } from './views/dom.js';
-import { drawChart, drawMagnifier, drawUnrolled, magnifierScale, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
+import { drawChart, drawMagnifier, drawUnrolled, fadeCanvas, magnifierScale, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
 
 export interface Roots {
   curve: HTMLCanvasElement;
@@ -181,9 +181,12 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     const f = vm.figures;
     if (f.magnifier) {
       const m = f.magnifier.m;
-      setHidden(roots.magnifier, !m);
       const [w, h] = sizes[0]!;
-      if (m && stale(roots.magnifier, [m, ui])) drawMagnifier(roots.magnifier, m, ui);
+      // Paused (a drag): the last picture, faded once, in the canvas itself (an opacity on the element made
+      // it a layer of its own, composited every frame: 2.4 ms a frame of a drag on 200 keyframes).
+      if (m ? stale(roots.magnifier, [m, ui]) : stale(roots.magnifier, ['paused', ui])) {
+        if (m) drawMagnifier(roots.magnifier, m, ui); else fadeCanvas(roots.magnifier);
+      }
       renderMagnifierCaption(document.getElementById('magnifier-caption')!, m, m && f.curveScale > 0 ? magnifierScale(m, w, h, ui) / f.curveScale : 0, !vm.lesson);
     }
     if (f.unrolled) {

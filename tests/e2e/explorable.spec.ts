@@ -156,6 +156,17 @@ test('the Magnifier in steps 5 to 7 and beside the Lookup panel: the three point
   expect(figBox.y).toBeGreaterThanOrEqual(lookupBox.y - 1);
   expect(figBox.y + figBox.height).toBeLessThanOrEqual(lookupBox.y + lookupBox.height + 1);
   await page.screenshot({ path: `${shots}/magnifier-lookup.png` });
+  // During a keyframe drag it keeps its last picture and says so; at the drag's end it follows the new curve.
+  const before = await fig.locator('output[data-k="magnifier-m1"]').textContent();
+  await page.evaluate(() => {
+    const a = window.__arcpace!;
+    a.dispatch({ type: 'dragBegin', target: 'key:1' });
+    a.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: 1, point: [3, 0.5] } });
+  });
+  await expect(fig.locator('figcaption')).toHaveText('The Magnifier follows when the drag ends.');
+  await page.evaluate(() => window.__arcpace!.dispatch({ type: 'dragCommit' }));
+  await expect(fig.locator('output[data-k="magnifier-m1"]')).toBeVisible();
+  await expect(fig.locator('output[data-k="magnifier-m1"]')).not.toHaveText(before!);
 });
 
 test('Error against samples per segment: in steps 6 and 7 and the lens; its n marked, moved by keys, a click, a drag and a finger; a table for screen readers', async ({ browser }) => {

@@ -60,7 +60,7 @@ export function magnifierOf(d: Derived, s: number): Magnifier {
   const radius = Math.max(1.8 * spread, L * 1e-3, 1e-12);
   // The curve across the window: five radii of arc on each side of s (a wide figure shows more than one).
   const span = L > 0 ? (5 * radius) / L : 0;
-  const COUNT = 161;
+  const COUNT = 81;
   const curve = new Float64Array(2 * COUNT);
   const p = [0, 0];
   for (let k = 0; k < COUNT; k++) {

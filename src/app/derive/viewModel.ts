@@ -470,10 +470,11 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     samplesLegend: lessonV?.table ? printedSamplesLegend(d, lessonV.table) : 'samples',
     lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
     figures: {
-      // (m is null during a drag of a long curve under a table method, where the exact point would take a second
-      // path build a frame: the figure says it follows when the drag ends)
+      // m is null while a keyframe is dragged outside the lesson: beside the Lookup panel the figure keeps its last
+      // picture, dimmed, and says it follows when the drag ends (drawing it every frame cost the slow-in-bends
+      // drag on the lecture's curve 1.5 ms a frame, past the frame's 16.7); in the lesson it follows live.
       magnifier: !lessonV || lessonV.figures.includes('magnifier')
-        ? { m: state.gesture && d.path.method !== 'exact' && d.curve.segmentCount > 200 ? null : magnifierOf(d, lookupS) } : null,
+        ? { m: state.gesture && state.gesture.target !== 'pan' && !lessonV ? null : magnifierOf(d, lookupS) } : null,
       chart: lessonV?.figures.includes('chart') ? errorChartOf(d.curve) : null,
       lensChart: L ? errorChartOf(d.curve) : null,
       n: doc.samplesPerSegment,

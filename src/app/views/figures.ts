@@ -4,7 +4,7 @@
  */
 import { CHART_COUNTS, CHART_PAD, chartX, type ErrorChart, type Magnifier, type Unrolled } from '../derive/figures.js';
 import { fmt, fmtPoint, plain, sci } from '../derive/format.js';
-import { COLORS, surface } from './canvas.js';
+import { COLORS, measured, surface } from './canvas.js';
 import { setAttr, setHidden, setText } from './dom.js';
 
 const q = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -108,11 +108,12 @@ function output(k: string, v: string): HTMLOutputElement {
 
 /** The Magnifier's caption: the zoom, and each method's distance from the exact point in curve units. */
 export function renderMagnifierCaption(el: HTMLElement, m: Magnifier | null, zoom: number, compact: boolean): void {
-  const key = m ? `${m.s}|${m.d1}|${m.d2}|${zoom.toFixed(1)}|${m.rows[0]}|${compact}` : 'paused';
+  const dist = (d: number) => (d === 0 ? '0' : d < 5e-5 ? sci(d) : fmt(d, 4));
+  // Keyed by what it says, not by the numbers behind it: a drag changes the DOM only when the text changes.
+  const key = m ? `${plain(m.s, 4)}|${dist(m.d1)}|${dist(m.d2)}|${zoomText(zoom)}|${m.rows[0]}|${m.samplesPerSegment}|${compact}` : 'paused';
   if (el.dataset.key === key) return;
   el.dataset.key = key;
   if (!m) { el.replaceChildren('The Magnifier follows when the drag ends.'); return; }
-  const dist = (d: number) => (d === 0 ? '0' : d < 5e-5 ? sci(d) : fmt(d, 4));
   const near = Math.max(m.d1, m.d2) < 1e-12 * Math.max(1, Math.abs(m.exact[0]) + Math.abs(m.exact[1]));
   // Beside the Lookup panel, one line: the zoom and the two distances.
   if (compact && !near) {
@@ -309,4 +310,15 @@ export function makeLensChart(): void {
   const copy = document.getElementById('chart-figure')!.cloneNode(true) as HTMLElement;
   for (const el of [copy, ...copy.querySelectorAll<HTMLElement>('[id]')]) el.id = `lens-${el.id}`;
   document.getElementById('lens-panel')!.append(copy);
+}
+
+/** Fades what a canvas shows (its last picture, kept while it cannot follow), without redrawing it. */
+export function fadeCanvas(canvas: HTMLCanvasElement): void {
+  const ctx = canvas.getContext('2d')!;
+  ctx.save();
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.65)';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.restore();
+  measured.delete(canvas);
 }
