@@ -348,6 +348,11 @@ test('step 4: the Unrolled curve, a ruler of arc length with a tick per row; the
   await page.getByRole('button', { name: 'Lerp', exact: true }).focus();
   await page.keyboard.press('Enter');
   await expect(fig.locator('output[data-k="unrolled-point"]')).toHaveText('(4.2039, 1.2519)');
+  // Or Method 2: t′ from the rows' t (0.25 and 0.50 of segment 2), the curve there, as step 6 gives it on the real table.
+  await page.getByRole('button', { name: 'Evaluate at t′', exact: true }).click();
+  await expect(fig.locator('output[data-k="unrolled-t-prime"]')).toHaveText('0.3169');
+  await expect(fig.locator('output[data-k="unrolled-spline"]')).toHaveText('(4.2060, 1.2545)');
+  await expect(fig.locator('output[data-k="unrolled-point"]')).toHaveCount(0);
   // Watson: not on the ruler until the playback starts; then his s, as the app moves him.
   await expect(fig.locator('output[data-k="unrolled-watson"]')).toHaveCount(0);
   await page.evaluate(() => window.__arcpace!.clock.manual(true));

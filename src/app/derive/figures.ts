@@ -7,7 +7,7 @@
  *    ripple, each by the definition the rest of the app uses (lens.ts, speed.ts).
  * Memoized by curve (the chart) and by derived state and s (the magnifier).
  */
-import { arcLengthPath, locate, pointAtLerp, pointAtSpline, type Curve, type SampleTable } from 'arcpace';
+import { arcLengthPath, locate, paramAt, pointAtLerp, pointAtSpline, type Curve, type SampleTable } from 'arcpace';
 import type { Derived } from './derive.js';
 import { maxErrorOf } from './lens.js';
 import { exactPath } from './reference.js';
@@ -156,14 +156,17 @@ export interface Unrolled {
   normalized: ArrayLike<number>;
   /** Where each segment starts on the ruler (normalized), with its keyframe's name. */
   keys: { name: string; s: number }[];
-  /** The lookup: s, the rows around it, its fraction between them and the lerped point (Method 1). */
-  lookup: { s: number; i: number; f: number; v0: number; v1: number; point: [number, number] };
+  /**
+   * The lookup: s, the rows around it, its fraction between them, the lerped point (Method 1), and Method 2's
+   * t′ (the rows' t lerped, on its segment) and the curve's point there.
+   */
+  lookup: { s: number; i: number; f: number; v0: number; v1: number; point: [number, number]; t0: number; t1: number; tPrime: { segment: number; t: number }; spline: [number, number] };
   /** The speed-controlled Watson's s now, or null when the playback is at its start and stopped. */
   watson: number | null;
 }
 
 /** The ruler for the shown table (its normalized column: the lecture's printed one, or the table's own). */
-export function unrolledOf(table: SampleTable, normalized: readonly number[] | null, s: number, watson: number | null, letter: string): Unrolled {
+export function unrolledOf(curve: Curve, table: SampleTable, normalized: readonly number[] | null, s: number, watson: number | null, letter: string): Unrolled {
   const norm: ArrayLike<number> = normalized ?? table.normalized;
   const keys: Unrolled['keys'] = [];
   for (let r = 0; r < table.rows; r++) {
@@ -175,5 +178,8 @@ export function unrolledOf(table: SampleTable, normalized: readonly number[] | n
   const v0 = norm[i]!, v1 = norm[i + 1]!;
   const f = v1 > v0 ? (s - v0) / (v1 - v0) : 0;
   const p = pointAtLerp(table, s);
-  return { total: table.totalLength, arc: table.arcLength, normalized: norm, keys, lookup: { s, i, f, v0, v1, point: [p[0]!, p[1]!] }, watson };
+  const tPrime = paramAt(table, s);
+  const q = curve.point(tPrime.segment, tPrime.t);
+  const t0 = table.t[i]!, t1 = table.t[i + 1]! + (table.segment[i + 1]! - table.segment[i]!);
+  return { total: table.totalLength, arc: table.arcLength, normalized: norm, keys, lookup: { s, i, f, v0, v1, point: [p[0]!, p[1]!], t0, t1, tPrime, spline: [q[0]!, q[1]!] }, watson };
 }

@@ -405,7 +405,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   // table marks the two rows once the first step is shown), Watson's s once the playback has started.
   const reveal = state.lesson?.reveal ?? 0;
   const unrolled = lessonV?.figures.includes('unrolled')
-    ? unrolledOf(table.table, table.normalized, doc.lookup ?? 0.7, session.playing || time > 0 ? d.controlled.sAt(playT) : null, letter) : null;
+    ? unrolledOf(d.curve, table.table, table.normalized, doc.lookup ?? 0.7, session.playing || time > 0 ? d.controlled.sAt(playT) : null, letter) : null;
   if (unrolled && reveal >= 1) table.highlight = unrolled.lookup.i;
   const marked = rowOnPlots(d, table.table, table.normalized, table.hover);
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);

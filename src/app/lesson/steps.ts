@@ -493,7 +493,7 @@ export const STEPS: readonly LessonStep[] = [
       return [{
         kind: 'buttons', label: `Look up s = ${s} on the ruler`,
         buttons: [
-          ...['Find the rows', 'Inverse lerp', 'Lerp'].map((label, k): LessonButton => ({ label, action: { type: 'lessonReveal', stage: k + 1 }, pressed: reveal === k + 1 })),
+          ...['Find the rows', 'Inverse lerp', 'Lerp', 'Evaluate at t′'].map((label, k): LessonButton => ({ label, action: { type: 'lessonReveal', stage: k + 1 }, pressed: reveal === k + 1 })),
           { label: ctx.playing ? 'Pause Watson' : 'Play Watson', id: 'lesson-unrolled-play', action: { type: 'togglePlay' } },
         ],
       }];

@@ -35,7 +35,7 @@ export interface LessonState {
   saved: Kept;
   /** The step's "Predict" prompt: the choice made (null: none yet) and whether the answer is shown. */
   predict?: { choice: number | null; shown: boolean };
-  /** How many of the lookup's steps the Unrolled curve shows (0: none; 1 the rows, 2 the inverse lerp, 3 the lerp). */
+  /** The lookup's steps the Unrolled curve shows (0: none; 1 the rows, 2 the inverse lerp, then 3 Method 1's lerp or 4 Method 2's evaluation at t′). */
   reveal?: number;
 }
 

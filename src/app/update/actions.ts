@@ -89,7 +89,7 @@ export type LessonAction =
   | { type: 'lessonRows'; rows: number }
   /** The Predict prompt: a choice, or the answer shown (with the playhead put at the asked time, paused). */
   | { type: 'lessonPredict'; choice: number | null; shown: boolean; time?: number }
-  /** The Unrolled curve: how many of the lookup's steps to show on it (0 … 3). */
+  /** The Unrolled curve: which of the lookup's steps to show on it (0 none; 1 rows, 2 inverse lerp, 3 lerp, 4 evaluate at t′). */
   | { type: 'lessonReveal'; stage: number };
 
 export type Action = Edit | ViewAction | GestureAction | SessionAction | LessonAction | { type: 'undo' } | { type: 'redo' };

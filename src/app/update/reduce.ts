@@ -198,7 +198,7 @@ function apply(state: AppState, action: Action): AppState {
     }
     case 'lessonReveal': {
       if (!state.lesson) return state;
-      const reveal = Math.max(0, Math.min(3, action.stage));
+      const reveal = Math.max(0, Math.min(4, action.stage));
       return reveal === (state.lesson.reveal ?? 0) ? state : { ...state, lesson: { ...state.lesson, reveal } };
     }
     case 'lessonRows': {

@@ -256,9 +256,11 @@ export function drawUnrolled(canvas: HTMLCanvasElement, u: Unrolled, reveal: num
   for (const k of u.keys) { const w = ctx.measureText(k.name).width; ctx.fillText(k.name, Math.min(width - w - 2, Math.max(2, X(k.s) - w / 2)), y - 10 * ui); }
   ctx.font = `${10 * ui}px system-ui, sans-serif`;
   ctx.fillStyle = COLORS.muted;
+  // Below: the arc length at the ends, and the normalized value where each inner keyframe is.
   ctx.fillText('0', X(0) - 3 * ui, y + 18 * ui);
   const end = `${fmt(u.total, 4)} (s = 1)`, we = ctx.measureText(end).width;
   ctx.fillText(end, width - we - 2, y + 18 * ui);
+  for (const k of u.keys.slice(1, -1)) { const label = fmt(k.s, 3), w = ctx.measureText(label).width; ctx.fillText(label, X(k.s) - w / 2, y + 18 * ui); }
   const L = u.lookup;
   if (reveal >= 1) {
     // The two rows around s, and s.
@@ -296,7 +298,12 @@ export function renderUnrolledCaption(el: HTMLElement, u: Unrolled, reveal: numb
   const parts: (string | HTMLElement)[] = [`The curve laid straight: a tick per row at its arc length, 0 to ${fmt(u.total, 4)} (normalized 0 to 1), the keyframes where the segments meet.`];
   if (reveal >= 1) parts.push(` s = ${s} lies between rows `, output('unrolled-rows', `${L.i} and ${L.i + 1}`), ` (${fmt(L.v0, 4)} and ${fmt(L.v1, 4)}).`);
   if (reveal >= 2) parts.push(` Inverse lerp: f = (${s} − ${fmt(L.v0, 4)}) / (${fmt(L.v1, 4)} − ${fmt(L.v0, 4)}) = `, output('unrolled-f', fmt(L.f, 4)), '.');
-  if (reveal >= 3) parts.push(` Lerp: p = (1 − f)·s${L.i} + f·s${L.i + 1} = `, output('unrolled-point', fmtPoint(L.point, 4)), '.');
+  // Then Method 1 (lerp the samples) or Method 2 (lerp the t values, evaluate the curve there).
+  if (reveal === 3) parts.push(` Lerp (Method 1): p = (1 − f)·s${L.i} + f·s${L.i + 1} = `, output('unrolled-point', fmtPoint(L.point, 4)), '.');
+  if (reveal === 4) {
+    parts.push(` Evaluate (Method 2): t′ = (1 − f)·${fmt(L.t0, 4)} + f·${fmt(L.t1, 4)} = `, output('unrolled-t-prime', fmt(L.tPrime.t, 4)), ` on segment ${L.tPrime.segment}; the curve there is `,
+      output('unrolled-spline', fmtPoint(L.spline, 4)), '.');
+  }
   if (u.watson !== null) parts.push(' Watson (green) is at s = ', output('unrolled-watson', fmt(u.watson, 3)), '.');
   el.replaceChildren(...parts);
 }
