@@ -17,7 +17,7 @@ import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
 import { COLORS, measured } from './views/canvas.js';
 import { setHidden } from './views/dom.js';
-import { drawChart, drawMagnifier, drawUnrolled, fadeCanvas, magnifierScale, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
+import { drawChart, drawMagnifier, drawUnrolled, fadeCanvas, magnifierScale, pauseChart, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
 
 export interface Roots {
   curve: HTMLCanvasElement;
@@ -193,7 +193,14 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
       if (stale(roots.unrolled, [f.unrolled.total, f.unrolled.lookup.s, f.unrolled.lookup.i, f.unrolled.normalized, f.unrolled.watson, f.reveal, ui])) drawUnrolled(roots.unrolled, f.unrolled, f.reveal, ui);
       renderUnrolledCaption(document.getElementById('unrolled-caption')!, f.unrolled, f.reveal);
     }
-    for (const [prefix, chart, canvas, size] of [['', f.chart, roots.chart, sizes[1]!], ['lens-', f.lensChart, roots.lensChart, sizes[2]!]] as const) {
+    const charts = [['', f.chart, roots.chart, sizes[1]!, f.show.includes('chart')], ['lens-', f.lensChart, roots.lensChart, sizes[2]!, vm.lens !== null]] as const;
+    for (const [prefix, chart, canvas, size, shown] of charts) {
+      if (shown && f.chartPaused) {
+        // During a drag: the last picture, faded, and a line that says the chart follows when the drag ends.
+        pauseChart(prefix);
+        if (stale(canvas, ['paused', ui])) fadeCanvas(canvas);
+        continue;
+      }
       renderChart(prefix, chart, f.n, ui, size[0]);
       if (chart && stale(canvas, [chart, f.n, ui])) drawChart(canvas, chart, f.n, ui);
     }

@@ -91,7 +91,7 @@ test('step 8: t1 and t2 in the vMax formula are sliders, t1 never past t2; step 
   expect((await appState(page)).doc.profile.t1).toBe(0.74);
   await page.screenshot({ path: `${shots}/scrub-step-8.png` });
   await page.goto('/#lesson/10');
-  const lat = page.getByRole('slider', { name: 'Max lateral acceleration' }).first();
+  const lat = page.getByRole('slider', { name: 'Max lateral acceleration' });
   const before = await val(page, 'plan-duration').textContent();
   const scrub = page.locator('#lesson-text [role="slider"][data-scrub="maxLateral"]');
   await expect(scrub).toHaveAttribute('aria-valuenow', '0.5');
@@ -233,6 +233,27 @@ test('Error against samples per segment: in steps 6 and 7 and the lens; its n ma
   const lensFig = page.getByRole('region', { name: 'Accuracy lens figures' }).getByRole('figure', { name: 'Error against samples per segment' });
   await expect(lensFig).toBeVisible();
   await expect(lensFig.getByRole('table').locator('tbody tr')).toHaveCount(7);
+  // A drag of a keyframe changes the curve every frame: the chart keeps its picture and says it follows after.
+  await page.evaluate(() => {
+    const a = window.__arcpace!;
+    a.dispatch({ type: 'dragBegin', target: 'key:2' });
+    a.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: 2, point: [4, 1.5] } });
+  });
+  await expect(page.locator('#lens-chart-now')).toHaveText('The chart follows when the drag ends.');
+  await page.evaluate(() => window.__arcpace!.dispatch({ type: 'dragCommit' }));
+  await expect(page.locator('#lens-chart-now')).toContainText('per segment');
+  // Past the chart's 64 (the lens allows more): said so, and the keys that would raise it leave it alone.
+  await page.evaluate(() => window.__arcpace!.dispatch({ type: 'samplesPerSegment', value: 100 }));
+  await expect(page.locator('#lens-chart-now')).toHaveText('100 per segment: beyond the counts measured here (1 … 64).');
+  const lensN = lensFig.getByRole('slider', { name: 'Current n on the error chart' });
+  await expect(lensN).toHaveAttribute('aria-valuenow', '64');
+  await lensN.focus();
+  await page.keyboard.press('ArrowRight');
+  expect((await appState(page)).doc.samplesPerSegment).toBe(100);
+  // Down from there, into the chart's range: its top, 64.
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => (await appState(page)).doc.samplesPerSegment).toBe(64);
+  await expect(page.locator('#lens-chart-now')).toContainText('At 64 per segment');
   await context.close();
 });
 
@@ -291,6 +312,8 @@ test('Predict in steps 2 and 7: pick where Watson will be, then Show me puts the
   await predict.getByRole('button', { name: 'Show me' }).focus();
   await page.keyboard.press('Enter');
   await expect(page.locator('#lesson-text')).toContainText('The answer: at p1');
+  // The keyboard stays on the prompt (Show me became Ask again), not on Next: Enter again would leave the step.
+  await expect(page.locator('#lesson-predict-again')).toBeFocused();
   const s = await appState(page);
   expect(s.session.time).toBe(1.5);
   expect(s.session.playing).toBe(false);

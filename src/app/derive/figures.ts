@@ -100,6 +100,9 @@ export interface ErrorChart {
 
 const charts = new WeakMap<Curve, ErrorChart>();
 
+/** Whether the chart of this curve is made already (a drag shows it only then). */
+export const hasErrorChart = (curve: Curve): boolean => charts.has(curve);
+
 export function errorChartOf(curve: Curve): ErrorChart {
   const known = charts.get(curve);
   if (known) return known;
@@ -166,14 +169,19 @@ export interface Unrolled {
 }
 
 /** The ruler for the shown table (its normalized column: the lecture's printed one, or the table's own). */
-export function unrolledOf(curve: Curve, table: SampleTable, normalized: readonly number[] | null, s: number, watson: number | null, letter: string): Unrolled {
+/**
+ * `nameOf(c)`: the name of the keyframe where segment c starts (c = the segment count: where the last ends; p0
+ * again on a closed curve, b3c on a Bézier chain, '' where no keyframe is there).
+ */
+export function unrolledOf(curve: Curve, table: SampleTable, normalized: readonly number[] | null, s: number, watson: number | null, nameOf: (segment: number) => string): Unrolled {
   const norm: ArrayLike<number> = normalized ?? table.normalized;
   const keys: Unrolled['keys'] = [];
+  let last = -1;
   for (let r = 0; r < table.rows; r++) {
     const seg = table.segment[r]!;
-    if (table.t[r] === 0 && (keys.length === 0 || keys[keys.length - 1]!.name !== `${letter}${seg}`)) keys.push({ name: `${letter}${seg}`, s: norm[r]! });
+    if (table.t[r] === 0 && seg !== last) { keys.push({ name: nameOf(seg), s: norm[r]! }); last = seg; }
   }
-  keys.push({ name: `${letter}${table.segment[table.rows - 1]! + 1}`, s: 1 });
+  keys.push({ name: nameOf(table.segment[table.rows - 1]! + 1), s: 1 });
   const { index: i } = locate(table, s);
   const v0 = norm[i]!, v1 = norm[i + 1]!;
   const f = v1 > v0 ? (s - v0) / (v1 - v0) : 0;

@@ -13,7 +13,7 @@ import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
 import { exactPath } from './reference.js';
-import { errorChartOf, magnifierOf, unrolledOf, type ErrorChart, type Magnifier, type Unrolled } from './figures.js';
+import { errorChartOf, hasErrorChart, magnifierOf, unrolledOf, type ErrorChart, type Magnifier, type Unrolled } from './figures.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
 
@@ -157,6 +157,8 @@ export interface ViewModel {
    */
   figures: {
     magnifier: { m: Magnifier | null } | null; chart: ErrorChart | null; lensChart: ErrorChart | null; n: number; curveScale: number; show: string;
+    /** A drag is changing the curve and its chart is not made yet: the charts keep their last picture and say so. */
+    chartPaused: boolean;
     /** The Unrolled curve (step 4), and how many of the lookup's steps it shows. */
     unrolled: Unrolled | null; reveal: number;
   };
@@ -401,11 +403,13 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   table.hover = session.hover && session.hover.row < table.table.rows ? session.hover.row : null;
   table.hoverTo = table.hover !== null && session.hover!.to !== undefined && session.hover!.to < table.table.rows ? session.hover!.to : null;
   table.hoverFollow = session.hover?.from === 'curve';
+  const chartPaused = !!state.gesture && !hasErrorChart(d.curve);
   // The Unrolled curve (step 4): the shown table straightened, the lookup of s revealed step by step (and the
   // table marks the two rows once the first step is shown), Watson's s once the playback has started.
   const reveal = state.lesson?.reveal ?? 0;
   const unrolled = lessonV?.figures.includes('unrolled')
-    ? unrolledOf(d.curve, table.table, table.normalized, doc.lookup ?? 0.7, session.playing || time > 0 ? d.controlled.sAt(playT) : null, letter) : null;
+    ? unrolledOf(d.curve, table.table, table.normalized, doc.lookup ?? 0.7, session.playing || time > 0 ? d.controlled.sAt(playT) : null,
+      (c) => (doc.curve.type === 'bezier' ? `b${3 * c}` : doc.curve.type === 'graph' ? '' : doc.curve.closed && c === d.curve.segmentCount ? `${letter}0` : `${letter}${c}`)) : null;
   if (unrolled && reveal >= 1) table.highlight = unrolled.lookup.i;
   const marked = rowOnPlots(d, table.table, table.normalized, table.hover);
   const shownRows = Math.min(table.table.rows, table.limit ?? Infinity);
@@ -475,8 +479,10 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
       // drag on the lecture's curve 1.5 ms a frame, past the frame's 16.7); in the lesson it follows live.
       magnifier: !lessonV || lessonV.figures.includes('magnifier')
         ? { m: state.gesture && state.gesture.target !== 'pan' && !lessonV ? null : magnifierOf(d, lookupS) } : null,
-      chart: lessonV?.figures.includes('chart') ? errorChartOf(d.curve) : null,
-      lensChart: L ? errorChartOf(d.curve) : null,
+      // (a chart builds 14 tables: 8 ms on the lecture's curve, 110-160 ms on 2,000 keyframes; not every frame of a drag)
+      chart: lessonV?.figures.includes('chart') && !chartPaused ? errorChartOf(d.curve) : null,
+      lensChart: L && !chartPaused ? errorChartOf(d.curve) : null,
+      chartPaused,
       n: doc.samplesPerSegment,
       curveScale: frame.scale,
       show: lessonV ? lessonV.figures : 'magnifier',

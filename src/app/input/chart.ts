@@ -26,6 +26,8 @@ export function mountChart(ctx: AppContext, prefix: '' | 'lens-'): void {
     }[e.key];
     if (to === undefined) return;
     e.preventDefault();
+    // The chart spans 1 … 64; a larger count (the lens allows more) is left alone by the keys that would raise it.
+    if (to > n && n >= 64) return;
     set(Math.max(1, Math.min(64, to)));
   });
 

@@ -90,4 +90,5 @@ export function mountLinkedRows(ctx: AppContext, body: HTMLTableSectionElement, 
 }
 
 /** The numbers in a lesson step's text that are rows of the Sample table (data-k keys of lessonView's steps). */
-const ROW_NUMBERS = ['row', 'rows', 'printed-rows', 'real-rows'].map((k) => `output[data-k="${k}"]`).join(', ');
+// ('real-rows' in step 5 counts the real table's rows, not the printed table on show: not linked)
+const ROW_NUMBERS = ['row', 'rows', 'printed-rows'].map((k) => `output[data-k="${k}"]`).join(', ');

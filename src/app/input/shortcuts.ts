@@ -39,6 +39,8 @@ export function mountShortcuts(ctx: AppContext): void {
 const FOCUS_NEXT: Record<string, string> = {
   'lesson-next': 'lesson-prev', 'lesson-prev': 'lesson-next', 'lesson-leave': 'lesson-toggle', 'lesson-toggle': 'lesson-toggle',
   undo: 'redo', redo: 'undo',
+  // The lesson's buttons that replace themselves: Show me becomes Ask again and back; Play Watson, Pause Watson.
+  'lesson-predict-show': 'lesson-predict-again', 'lesson-predict-again': 'lesson-predict-show', 'lesson-unrolled-play': 'lesson-unrolled-play',
 };
 
 /**

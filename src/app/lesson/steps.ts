@@ -312,7 +312,8 @@ const throughKeys = (d: Derived) => ['catmullRom', 'centripetal', 'chordal', 'he
 export function segmentWisePrediction(d: Derived): Prediction | null {
   const N = d.curve.segmentCount, L = d.path.length;
   if (N < 2 || !(L > 0)) return null;
-  const T = d.duration / N;
+  // (1.2 s of 6 s with 5 segments is 0.99999… of a segment in doubles: a hair later, so he is drawn at p1)
+  const T = d.segmentWise.paramAt(d.duration / N).segment >= 1 ? d.duration / N : (d.duration / N) * (1 + 1e-12);
   const end = throughKeys(d) ? 'p1' : 'the end of segment 0';
   const share = d.segmentStarts[1]!;
   const where = Math.abs(share - 1 / N) < 5e-5 ? [`, so ${end} is also 1/${N} of the way along.`]
@@ -338,7 +339,7 @@ export function controlledPrediction(d: Derived): Prediction | null {
   const { segment: c, t } = d.segmentWise.paramAt(T);
   const segS = d.path.sAt(c, t);
   const segAt = d.curve.point(c, t);
-  const segWhere = t === 0 && throughKeys(d) ? `at p${c}` : `half-way through segment ${c}`;
+  const segWhere = t === 0 ? (throughKeys(d) ? `at p${c}` : `at the start of segment ${c}`) : `at t = ${fmt(t, 2)} of segment ${c}`;
   const method = d.doc.method === 'exact' ? '' : ` (where ${d.doc.method === 'lerp' ? 'Method 1' : 'Method 2'} draws him)`;
   return {
     question: `at ${fmt(T, 2)} s, half the time, where will the speed-controlled Watson be?`,
@@ -753,7 +754,7 @@ export const STEPS: readonly LessonStep[] = [
       const atTop = d.path.length / p.speed;
       const blocks: Block[] = [
         { p: ['A car, a camera dolly or a robot cannot take a bend at full speed: its lateral acceleration v²κ must stay under a limit, a_lat = ',
-          S('lateral-scrub', fmt(p.maxLateral, 2), { id: 'maxLateral', label: 'Max lateral acceleration', min: 0.05, max: 3, step: 0.05, value: p.maxLateral }), ' units/s² here. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
+          S('lateral-scrub', fmt(p.maxLateral, 2), { id: 'maxLateral', label: 'Lateral limit a_lat, in the text', min: 0.05, max: 3, step: 0.05, value: p.maxLateral }), ' units/s² here. With exact arc length and curvature the fastest motion under the limits can be planned (as in robot trajectory planning):'] },
         {
           caption: 'the plan, in w = v² (a steady acceleration a makes w grow by 2·a per unit of distance: a straight line)',
           lines: [

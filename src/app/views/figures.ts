@@ -193,6 +193,11 @@ export function drawChart(canvas: HTMLCanvasElement, chart: ErrorChart, n: numbe
 
 const pct = (v: number) => `${fmt(100 * v, v >= 0.001 ? 2 : 4)} %`;
 
+/** A chart a drag is changing: its figure stays, with a line that says when it follows. */
+export function pauseChart(prefix: '' | 'lens-'): void {
+  setText(q(`${prefix}chart-now`), 'The chart follows when the drag ends.');
+}
+
 /** The figure's caption line for the current count, its slider's state and the data table for screen readers. */
 export function renderChart(prefix: '' | 'lens-', chart: ErrorChart | null, n: number, ui: number, width: number): void {
   const fig = q(`${prefix}chart-figure`);
@@ -203,12 +208,15 @@ export function renderChart(prefix: '' | 'lens-', chart: ErrorChart | null, n: n
   const x = chartX(n, width, pad);
   const place = `translateX(${Math.round(x)}px)`;
   if (handle.style.transform !== place) handle.style.transform = place;
-  setAttr(handle, 'aria-valuenow', String(n));
+  // (past 64, which the chart does not measure, the slider stands at its end and says the count)
+  setAttr(handle, 'aria-valuenow', String(Math.min(n, 64)));
   setAttr(handle, 'aria-valuetext', `${n} samples per segment`);
   const i = chart.n.indexOf(n);
+  const top = chart.n[chart.n.length - 1]!;
   const now = i >= 0
     ? `At ${n} per segment: chords ${pct(chart.shortfall[i]!)} short, Method 1 up to ${sci(chart.method1[i]!)} off, Method 2 ripple ${pct(chart.ripple[i]!)}.`
-    : `${n} per segment (between the counts measured; drag onto 1, 2, 4 … 64 to read them).`;
+    : n > top ? `${n} per segment: beyond the counts measured here (1 … ${top}).`
+      : `${n} per segment (between the counts measured; drag onto 1, 2, 4 … ${top} to read them).`;
   setText(q(`${prefix}chart-now`), now);
   const body = q<HTMLTableElement>(`${prefix}chart-table`).tBodies[0]!;
   const key = `${chart.length}|${chart.n.join(',')}|${chart.method1.join(',')}`;

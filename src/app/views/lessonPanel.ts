@@ -181,6 +181,7 @@ function renderControls(container: HTMLElement, view: LessonView): void {
       return;
     }
     const group = el.classList.contains('lesson-buttons') ? el : el.querySelector<HTMLElement>('.lesson-buttons')!;
+    setAttr(group, 'aria-label', c.label);
     if (c.prompt) setText(el.querySelector('.lesson-prompt')!, c.prompt);
     c.buttons.forEach((b, j) => {
       const button = group.children[j] as HTMLButtonElement;

@@ -80,7 +80,7 @@ describe('the Unrolled curve', () => {
   const curve = catmullRom(LECTURE);
   const table = buildSampleTable(curve, { samplesPerSegment: 4, segmentEnds: false });
   it('is the table on a ruler: its total, a tick per row at its normalized arc length, the keyframes where the segments start', () => {
-    const u = unrolledOf(curve, table, null, 0.7, null, 'p');
+    const u = unrolledOf(curve, table, null, 0.7, null, (c) => `p${c}`);
     expect(u.total).toBe(table.totalLength);
     expect(Array.from(u.normalized)).toEqual(Array.from(table.normalized));
     expect(u.keys.map((k) => k.name)).toEqual(['p0', 'p1', 'p2', 'p3', 'p4']);
@@ -88,7 +88,7 @@ describe('the Unrolled curve', () => {
   });
   it('looks s up as Method 1 does: the rows around it, the inverse lerp and the lerped point', () => {
     for (const s of [0, 0.31, 0.7, 1]) {
-      const u = unrolledOf(curve, table, null, s, 0.25, 'p');
+      const u = unrolledOf(curve, table, null, s, 0.25, (c) => `p${c}`);
       const { index, fraction } = locate(table, s);
       expect(u.lookup.i).toBe(index);
       expect(u.lookup.f).toBeCloseTo(fraction, 12);

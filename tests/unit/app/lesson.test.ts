@@ -403,6 +403,12 @@ describe('Predict (issue 21): the answers are computed for the curve on screen',
     // Four equal chords: p1 is 1/4 of the way along too.
     const { d: even } = stepState(2, (doc) => { doc.curve = { ...doc.curve, type: 'polyline' }; doc.keyframes = [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0]]; });
     expect(partsOf(segmentWisePrediction(even)!.answer)).toContain('so p1 is also 1/4 of the way along');
+    // Five segments: 1.2 s of 6 s is 0.99999… of a segment in doubles; Show me's time puts him at p1 still.
+    const { d: five } = stepState(2, (doc) => { doc.keyframes = [...doc.keyframes, [6.5, 1.1]]; doc.tangents = [...doc.tangents, [1, 0]]; doc.profile = { ...doc.profile, times: [0, 0.2, 0.4, 0.6, 0.8, 1] }; });
+    const p5 = segmentWisePrediction(five)!;
+    expect(five.curve.segmentCount).toBe(5);
+    expect(five.segmentWise.paramAt(p5.time).segment).toBe(1);
+    expect(p5.question).toContain('at 1.20 s (1/5 of the 6.0 s)');
     // One segment: nothing to predict about keyframes.
     const { d: one } = stepState(2, (doc) => { doc.keyframes = doc.keyframes.slice(0, 2); doc.profile = { ...doc.profile, times: [0, 1] }; });
     expect(segmentWisePrediction(one)).toBe(null);
