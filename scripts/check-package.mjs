@@ -42,8 +42,9 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // pointAtDistance / tangentAtDistance (+0.3 kB in the typical import), closestPoint's follower. These
 // budgets are those figures with a little headroom, so that the check catches growth from here on; they are
 // not the 16 / 8 kB that issue 11 asked for. 38.0 / 12.75 kB after issue 16's updateCurvatureLimited (+1.7 kB:
-// the plan's pieces packed per segment and reused after an edit; not in the typical import).
-const BUDGET_CORE = 39000; // the whole core
+// the plan's pieces packed per segment and reused after an edit; not in the typical import). 39.4 kB after
+// issue 20's offset, offsetCusps, channel and frames' roll (+1.4 kB, tree-shaken out of the typical import).
+const BUDGET_CORE = 40000; // the whole core
 const BUDGET_TYPICAL = 13000; // the typical import below
 const BUDGET_EASE = 1000;
 const BUDGET_THREE = 2000; // arcpace/three's own code (issue 19)
@@ -52,7 +53,7 @@ const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];
 const OPTIONAL = {
   closestPoint: 'geometry/closestPoint.js', frames: 'geometry/frames.js', bounds: 'geometry/bounds.js',
   spacedPoints: 'geometry/spacedPoints.js', svgPath: 'curves/svgPath.js', svgPaths: 'curves/svgPath.js',
-  serialize: 'serialize.js', deserialize: 'serialize.js',
+  serialize: 'serialize.js', deserialize: 'serialize.js', offset: 'geometry/offset.js', offsetCusps: 'geometry/offset.js', channel: 'channel.js',
 };
 
 const checks = [];

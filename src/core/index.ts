@@ -20,6 +20,8 @@ export { arcLengthPath, updateArcLengthPath, type ArcLengthPath, type ArcLengthP
 export { arcLengthBetween } from './arclength/measure.js';
 export { closestPoint, type ClosestPoint, type ClosestPointOptions } from './geometry/closestPoint.js';
 export { frames, type Frame, type FramesOptions } from './geometry/frames.js';
+export { offset, offsetCusps, type OffsetCurve } from './geometry/offset.js';
+export { channel, type Channel, type ChannelKey, type ChannelOptions } from './channel.js';
 export { bounds, type Bounds } from './geometry/bounds.js';
 export { deserialize, serialize, type SerializedCurve, type SerializedPath } from './serialize.js';
 export { spacedPoints } from './geometry/spacedPoints.js';

@@ -46,6 +46,12 @@ export interface Frame {
 export interface FramesOptions {
   /** For a 3-D curve: the direction the first normal leans towards (made perpendicular to the tangent). */
   up?: PointLike;
+  /**
+   * For a 3-D curve: a roll (bank) in radians that turns each frame about its tangent, from the normal towards
+   * the binormal: a number, a function of s, or a channel (its valueAt(s)). On a closed curve, a roll whose
+   * values at s = 0 and s = 1 differ (other than by whole turns) makes a seam there.
+   */
+  roll?: number | ((s: number) => number) | { valueAt(s: number): number };
 }
 
 /** Steps of the double reflection: at least STEPS a segment, halved until the tangent turns by at most TURN. */
@@ -84,6 +90,22 @@ export function frames(path: ArcLengthPath, count: number, options?: FramesOptio
     if (list.length !== 3) throw new RangeError(`${fn}: options.up must have 3 coordinates, got ${list.length}`);
     up = [0, 1, 2].map((k) => checkFinite(fn, `options.up[${k}]`, list[k]));
     if (!(Math.max(...up.map(Math.abs)) > 0)) throw new RangeError(`${fn}: options.up must not be the zero vector`);
+  }
+
+  let roll: ((s: number) => number) | null = null;
+  if (opts.roll !== undefined) {
+    if (dim !== 3) throw new RangeError(`${fn}: options.roll is for 3-D curves (a 2-D frame has no axis to roll about but the plane's)`);
+    const r = opts.roll as FramesOptions['roll'];
+    const read = typeof r === 'number' ? () => checkFinite(fn, 'options.roll', r)
+      : typeof r === 'function' ? r
+        : r && typeof r === 'object' && typeof r.valueAt === 'function' ? (s: number) => r.valueAt(s)
+          : typeError(fn, 'options.roll must be a number, a function of s or a channel', r);
+    read(0);
+    roll = (s: number) => {
+      const a = read(s);
+      if (typeof a !== 'number' || !Number.isFinite(a)) throw new RangeError(`${fn}: options.roll at s = ${s} must be a finite number of radians, got ${String(a)}`);
+      return a;
+    };
   }
 
   const lerp = path.method === 'lerp';
@@ -164,6 +186,16 @@ export function frames(path: ArcLengthPath, count: number, options?: FramesOptio
     frame(target, x, t, r);
   }
   if (curve.closed) spreadTwist(out, r0, t0);
+  if (roll) {
+    // Each frame turned about its tangent by the roll there: n cos a + b sin a, and b again t × n.
+    for (const f of out) {
+      const a = roll(f.s);
+      if (a === 0) continue;
+      const c = Math.cos(a), sn = Math.sin(a), b = f.binormal!;
+      f.normal = f.normal.map((v, k) => c * v + sn * b[k]!);
+      f.binormal = cross(f.tangent, f.normal);
+    }
+  }
   return out;
 }
 
