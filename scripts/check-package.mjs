@@ -43,9 +43,10 @@ const reportPath = reportArg > 0 ? resolve(process.argv[reportArg + 1] ?? 'repor
 // budgets are those figures with a little headroom, so that the check catches growth from here on; they are
 // not the 16 / 8 kB that issue 11 asked for. 38.0 / 12.75 kB after issue 16's updateCurvatureLimited (+1.7 kB:
 // the plan's pieces packed per segment and reused after an edit; not in the typical import). 39.4 kB after
-// issue 20's offset, offsetCusps, channel and frames' roll (+1.4 kB, tree-shaken out of the typical import).
-const BUDGET_CORE = 40000; // the whole core
-const BUDGET_TYPICAL = 13000; // the typical import below
+// issue 20's offset, offsetCusps, channel and frames' roll (+1.4 kB, tree-shaken out of the typical import);
+// 40.4 / 13.8 kB with motion's markers and crossings (+1.0 kB in the typical import: every motion has them).
+const BUDGET_CORE = 41000; // the whole core
+const BUDGET_TYPICAL = 14000; // the typical import below
 const BUDGET_EASE = 1000;
 const BUDGET_THREE = 2000; // arcpace/three's own code (issue 19)
 const TYPICAL = ['catmullRom', 'arcLengthPath', 'motion', 'parabolicEase'];

@@ -36,3 +36,4 @@ export { checkProfile, type ProfileCheck } from './profiles/checkProfile.js';
 
 export { curvatureLimited, updateCurvatureLimited, type CurvatureLimitedOptions, type CurvatureLimitedPlan } from './plans/curvatureLimited.js';
 export { motion, segmentWiseMotion, type Loop, type Motion, type MotionOptions, type SegmentWiseMotionOptions, type TimedProfile } from './motion.js';
+export type { Crossing, Marker } from './crossings.js';

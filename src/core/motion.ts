@@ -16,6 +16,7 @@ import type { MutablePoint, SegmentParam, SpeedProfile } from './types.js';
 import { segmentWise, segmentWiseParam } from './curves/segmentWise.js';
 import { speedOf } from './arclength/quadrature.js';
 import { checkFinite, checkOptions, rangeError, show, typeError } from './validate.js';
+import { checkMarkers, crossingsOf, type Crossing, type Marker } from './crossings.js';
 
 /** How time beyond the duration is played: held at the end (false), from the start again, or back and forth. */
 export type Loop = false | 'repeat' | 'pingpong';
@@ -35,6 +36,11 @@ export interface Motion {
   distanceAt(time: number): number;
   /** d(distanceAt)/d(time), in the curve's units per second: negative on a ping-pong's way back. */
   speedAt(time: number): number;
+  /**
+   * What the traveller passed in (t0, t1], in time order: keyframes, markers, a loop's restart, a ping-pong's
+   * turn, the end; each with its time and s, solved (a game loop asks with the last time and the current one).
+   */
+  crossings(t0: number, t1: number): Crossing[];
 }
 
 /** A SpeedProfile that carries its own duration in seconds and the path it was made for (a plan). */
@@ -45,6 +51,8 @@ export interface TimedProfile extends SpeedProfile {
 
 interface MotionCommon {
   path: ArcLengthPath;
+  /** Named places to be told about (crossings): each at normalized arc length s or a distance along the path. */
+  markers?: readonly Marker[];
   /** false (default): hold at the end; true or 'repeat': start again; 'pingpong': out and back. */
   loop?: boolean | 'repeat' | 'pingpong';
 }
@@ -57,6 +65,7 @@ export type MotionOptions =
 
 export interface SegmentWiseMotionOptions {
   path: ArcLengthPath;
+  markers?: readonly Marker[];
   duration: number;
   loop?: boolean | 'repeat' | 'pingpong';
 }
@@ -102,11 +111,15 @@ function clock(fn: string, duration: number, loop: Loop) {
 
 /** The Motion, from where the traveller is at `time` (s, named for the query's errors) and how fast it goes. */
 function playback(
-  path: ArcLengthPath, duration: number, loop: Loop,
+  fn: string, path: ArcLengthPath, duration: number, loop: Loop, markers: unknown, sOfU: (u: number) => number,
   s: (name: string, time: number) => number, pointAt: Motion['pointAt'], paramAt: Motion['paramAt'], speedAt: Motion['speedAt'],
 ): Motion {
+  // The keyframes where segments start and end (a closed curve's last is its first again).
+  const curve = path.curve, n = curve.segmentCount;
+  const keyframes = Array.from({ length: n + 1 }, (_, k) => ({ index: curve.closed && k === n ? 0 : k, s: path.segmentStarts[k]! }));
+  const crossings = crossingsOf(fn, duration, loop, sOfU, keyframes, checkMarkers(fn, path, markers));
   return {
-    duration, loop, pointAt, paramAt, speedAt,
+    duration, loop, pointAt, paramAt, speedAt, crossings,
     sAt: (time) => s('sAt', time),
     distanceAt: (time) => s('distanceAt', time) * path.length,
   };
@@ -142,15 +155,15 @@ export function motion(options: MotionOptions): Motion {
   const loop = checkLoop(fn, opts.loop);
   const { unit, back } = clock(fn, duration, loop);
   const p = profile;
-  const s = (name: string, time: number): number => {
-    const u = unit(name, time);
+  const sOfU = (u: number): number => {
     if (!p) return u;
     const d = p.distance(u);
-    if (d !== d) throw new RangeError(`${fn}: the profile returned NaN at time ${time}`);
+    if (d !== d) throw new RangeError(`${fn}: the profile returned NaN at normalized time ${u}`);
     return d < 0 ? 0 : d > 1 ? 1 : d;
   };
+  const s = (name: string, time: number): number => sOfU(unit(name, time));
   return playback(
-    path, duration, loop, s,
+    fn, path, duration, loop, opts.markers, sOfU, s,
     (time, out) => path.pointAt(s('pointAt', time), out),
     (time) => path.paramAt(s('paramAt', time)),
     (time) => {
@@ -178,7 +191,8 @@ export function segmentWiseMotion(options: SegmentWiseMotionOptions): Motion {
   const speed = speedOf(curve);
   const param = (name: string, time: number): SegmentParam => segmentWiseParam(curve, unit(name, time));
   return playback(
-    path, duration, loop,
+    fn, path, duration, loop, opts.markers,
+    (u) => { const q = segmentWiseParam(curve, u); return path.sAt(q.segment, q.t); },
     (name, time) => {
       const p = param(name, time);
       return path.sAt(p.segment, p.t);

@@ -1,0 +1,116 @@
+/**
+ * Events a motion passes between two times (issue 20): keyframes, named markers, the loop's restarts, a
+ * ping-pong's turns and the end, each with its time and s, solved rather than sampled. A game loop asks once a
+ * frame, with the last time and the current one: crossings(t0, t1) gives what happened in (t0, t1], in order.
+ *
+ * The playback is cut into legs of one duration each, in which normalized time u runs linearly from 0 to 1
+ * (or back, on a ping-pong's way home). In each leg, s(u) − target is scanned at 256 steps of u and every
+ * change of sign (or arrival at zero) is refined by bisection to the last bit of u, so a profile that goes
+ * back (a custom profile with a dip) reports each pass.
+ */
+import type { ArcLengthPath } from './arclength/path.js';
+import { checkFinite, checkList, rangeError, typeError } from './validate.js';
+
+export type Crossing =
+  | { kind: 'keyframe'; index: number; time: number; s: number }
+  | { kind: 'marker'; name: string; time: number; s: number }
+  | { kind: 'loop' | 'turn' | 'end'; time: number; s: number };
+
+export interface Marker { name: string; s?: number; distance?: number }
+
+/** The motion's loop (motion.ts's Loop, written here so that the two modules do not import each other). */
+type Loop = false | 'repeat' | 'pingpong';
+
+/** The markers' s, checked: each { s } in [0, 1] or { distance } along the path, with a name. */
+export function checkMarkers(fn: string, path: ArcLengthPath, markers: unknown): { name: string; s: number }[] {
+  if (markers === undefined) return [];
+  const list = checkList(fn, 'options.markers', markers, 'an array of { s or distance, name }') as ArrayLike<Record<string, unknown> | undefined>;
+  const out: { name: string; s: number }[] = [];
+  for (let i = 0; i < list.length; i++) {
+    const m = list[i], at = `options.markers[${i}]`;
+    if (!m || typeof m !== 'object') typeError(fn, `${at} must be { s or distance, name }`, m);
+    if (typeof m.name !== 'string') typeError(fn, `${at}.name must be a text`, m.name);
+    let s: number;
+    if (m.s !== undefined) {
+      s = checkFinite(fn, `${at}.s`, m.s);
+      if (s < 0 || s > 1) rangeError(fn, `${at}.s must be from 0 to 1`, s);
+    } else if (m.distance !== undefined) {
+      const d = checkFinite(fn, `${at}.distance`, m.distance);
+      if (d < 0 || d > path.length) rangeError(fn, `${at}.distance must be from 0 to the path's length ${path.length}`, d);
+      s = path.length > 0 ? Math.min(1, d / path.length) : 0;
+    } else return typeError(fn, `${at} must have s or distance`, m);
+    out.push({ name: m.name, s });
+  }
+  return out;
+}
+
+/** Most legs (durations) one call may span: a span of thousands of loops is not a frame's. */
+const MAX_LEGS = 10000;
+const STEPS = 256;
+
+/**
+ * The crossings function of a motion: `sOfU(u)` is s at normalized time u of a leg (the profile's distance,
+ * clamped to [0, 1]), `targets` the keyframes' and markers' s.
+ */
+export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: number) => number,
+  keyframes: readonly { index: number; s: number }[], markers: readonly { name: string; s: number }[]) {
+  return (t0: number, t1: number): Crossing[] => {
+    const name = `${fn}.crossings`;
+    checkFinite(name, 't0', t0);
+    checkFinite(name, 't1', t1);
+    if (t1 < t0) rangeError(name, `t1 must not come before t0 (${t0})`, t1);
+    if (!(duration > 0) || t1 === t0) return [];
+    const out: Crossing[] = [];
+    const first = loop ? Math.floor(t0 / duration) : 0, last = loop ? Math.floor(t1 / duration) : 0;
+    if (last - first > MAX_LEGS) rangeError(name, `t0 … t1 spans more than ${MAX_LEGS} durations; ask for a shorter span`, t1 - t0);
+    const targets: { s: number; make: (time: number) => Crossing }[] = [];
+    for (const k of keyframes) targets.push({ s: k.s, make: (time) => ({ kind: 'keyframe', index: k.index, time, s: k.s }) });
+    for (const m of markers) targets.push({ s: m.s, make: (time) => ({ kind: 'marker', name: m.name, time, s: m.s }) });
+    for (let leg = first; leg <= last; leg++) {
+      const start = leg * duration;
+      const backward = loop === 'pingpong' && ((leg % 2) + 2) % 2 === 1;
+      // u at a time of this leg, and the time of a u.
+      const uOf = (time: number) => { const f = (time - start) / duration; return backward ? 1 - f : f; };
+      const timeOf = (u: number) => start + (backward ? 1 - u : u) * duration;
+      // The part of (t0, t1] in this leg (a held motion's only leg is [0, duration]).
+      const a = Math.max(t0, start), b = Math.min(t1, start + duration);
+      if (!(b > a) && !(b === a && b === t1 && a > t0)) continue;
+      const ua = uOf(a), ub = uOf(b);
+      const lo = Math.min(ua, ub), hi = Math.max(ua, ub);
+      for (const target of targets) {
+        const f = (u: number) => sOfU(u) - target.s;
+        const root = (x: number, y: number, fx: number): number => {
+          // Bisection on [x, y] with f(x) of one sign and f(y) of the other (or zero): to the last bit.
+          for (let i = 0; i < 80; i++) {
+            const m = 0.5 * (x + y);
+            if (m === x || m === y) break;
+            const fm = f(m);
+            if (fm === 0 || (fm > 0) !== (fx > 0)) y = m; else { x = m; fx = fm; }
+          }
+          return y;
+        };
+        let px = lo, pf = f(lo);
+        if (pf === 0) out.push(target.make(timeOf(lo)));
+        for (let i = 1; i <= STEPS; i++) {
+          const x = lo + ((hi - lo) * i) / STEPS, fx = f(x);
+          if (fx === 0 && pf !== 0) out.push(target.make(timeOf(x === hi ? hi : root(px, x, pf))));
+          else if (fx !== 0 && pf !== 0 && (fx > 0) !== (pf > 0)) out.push(target.make(timeOf(root(px, x, pf))));
+          px = x; pf = fx;
+        }
+      }
+      // The end of the leg: the end of a held motion, a loop's restart, a ping-pong's turn.
+      const end = start + duration;
+      if (end > t0 && end <= t1) {
+        if (!loop) out.push({ kind: 'end', time: end, s: sOfU(1) });
+        else if (loop === 'repeat') out.push({ kind: 'loop', time: end, s: sOfU(0) });
+        else out.push({ kind: 'turn', time: end, s: sOfU(backward ? 0 : 1) });
+      }
+    }
+    // In time order; at one time, the places before the loop's own events; each event once.
+    const rank = (c: Crossing) => (c.kind === 'keyframe' || c.kind === 'marker' ? 0 : 1);
+    out.sort((x, y) => x.time - y.time || rank(x) - rank(y));
+    return out.filter((c, i) => c.time > t0 && c.time <= t1 && !out.slice(0, i).some((d) => d.kind === c.kind
+      && (d.kind === 'keyframe' ? d.index === (c as { index: number }).index : d.kind === 'marker' ? d.name === (c as { name: string }).name : true)
+      && Math.abs(d.time - c.time) <= 1e-12 * Math.max(1, Math.abs(c.time))));
+  };
+}
