@@ -109,8 +109,8 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     if (stale(roots.profile, [p.plot, p.frame, p.playhead, ui, p.hover?.t, p.hover?.s])) drawProfile(roots.profile, p.plot, p.frame, p.playhead, ui, p.hover);
     renderHandles(roots.profileHandles, p.handles, false);
     if (stale(roots.velocity, [p.plot, p.playhead, ui])) drawVelocity(roots.velocity, p.plot, p.playhead, ui);
-    if (stale(roots.speedPlot, [sp.series, sp.playhead, ui, sp.show.segment, sp.show.speed, sp.seconds, sp.hover?.segment, sp.hover?.speed])) {
-      drawSpeedPlot(roots.speedPlot, sp.series, sp.playhead, ui, sp.show, sp.seconds, sp.hover);
+    if (stale(roots.speedPlot, [sp.series, sp.playhead, ui, sp.show.segment, sp.show.speed, sp.seconds, sp.hover?.segment, sp.hover?.speed, sp.ticks])) {
+      drawSpeedPlot(roots.speedPlot, sp.series, sp.playhead, ui, sp.show, sp.seconds, sp.hover, sp.ticks);
     }
     renderProfileText(vm);
     renderLookup(vm);

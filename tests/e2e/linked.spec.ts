@@ -106,3 +106,25 @@ test('on a touch screen a tap on a Sample table row marks it and its sample, as 
   await expect.poll(async () => (await appState(page)).session.hover).toEqual({ row: 11, to: 12, from: 'lookup' });
   await context.close();
 });
+
+test('the speed plot ticks when the speed-controlled Watson passes each keyframe (motion.crossings), where he is then', async ({ page }) => {
+  await openFresh(page);
+  const ticks = await page.evaluate(() => window.__arcpace!.vm()!.speedPlot.ticks);
+  expect(ticks.map((t) => t.label)).toEqual(['p1', 'p2', 'p3']);
+  // At each tick's time the speed-controlled Watson is on that keyframe's segment start: segment k, t = 0.
+  for (const [k, t] of ticks.entries()) {
+    const at = await page.evaluate((x) => { const a = window.__arcpace!; const d = a.vm()!.derived; return d.controlled.paramAt(x * d.duration); }, t.x);
+    expect(at.segment === k + 1 ? at.t : 1 - at.t).toBeLessThan(1e-9);
+  }
+  for (let i = 1; i < ticks.length; i++) expect(ticks[i]!.x).toBeGreaterThan(ticks[i - 1]!.x);
+  // Drawn: green ink where the first tick is, at the top of the plot.
+  const green = await page.locator('#speed-plot').evaluate((c: HTMLCanvasElement, x) => {
+    const ctx = c.getContext('2d')!, dpr = c.width / c.clientWidth, ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15;
+    const left = 40 * ui, px = left + x * (c.clientWidth - left - 10);
+    const d = ctx.getImageData(Math.round((px - 1) * dpr), Math.round(10 * dpr), Math.round(3 * dpr), Math.round(5 * dpr)).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i]! < 40 && d[i + 1]! > 120 && d[i + 2]! > 90 && d[i + 2]! < 150) n++;
+    return n;
+  }, ticks[0]!.x);
+  expect(green).toBeGreaterThan(0);
+});

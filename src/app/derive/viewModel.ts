@@ -145,7 +145,11 @@ export interface ViewModel {
   limitLegend: { lo: string; hi: string; ramp: string } | null;
   /** `show`: the lines drawn (a lesson step that has not met the speed-controlled Watson shows only the segment-wise one). */
   /** `hover`: the marked row's times (0 … 1 of the playback): the segment-wise Watson's, the speed-controlled one's (null: never there). */
-  speedPlot: { series: SpeedSeries; playhead: number; segmentWise: string; controlled: string; show: { segment: boolean; speed: boolean }; seconds: number; hover: { segment: number; speed: number | null } | null };
+  speedPlot: {
+    series: SpeedSeries; playhead: number; segmentWise: string; controlled: string; show: { segment: boolean; speed: boolean }; seconds: number; hover: { segment: number; speed: number | null } | null;
+    /** When the speed-controlled Watson passes each inner keyframe (0 … 1 of the playback; motion.crossings), where they can be told apart. */
+    ticks: { x: number; label: string }[];
+  };
   /** `hover`: the marked row's s, and when the profile reaches it. */
   profile: { frame: PlotFrame; plot: ProfilePlot; playhead: number; handles: Handle[]; formula: string; warnings: string[]; hover: { t: number; s: number } | null };
   /** `rows`: the two rows the first four steps read (linked with the table). */
@@ -326,6 +330,22 @@ function keyHandle(k: readonly number[], i: number, frame: Frame, editable: bool
   return { name, x, y, kind: 'key', index: i, title, selected, disabled: !editable, cls: editable ? '' : 'fixed' };
 }
 
+/** Keyframe crossings drawn as ticks on the speed plot: up to this many inner keyframes (more cannot be told apart). */
+export const TICK_KEYS = 64;
+const tickMemo = new WeakMap<object, { x: number; label: string }[]>();
+
+/** When the speed-controlled Watson passes each inner keyframe in one playback, from the core's crossings. */
+export function keyframeTicks(d: Derived, letter: string): { x: number; label: string }[] {
+  const known = tickMemo.get(d.controlled);
+  if (known) return known;
+  const n = d.curve.segmentCount, dur = d.duration;
+  const ticks = n - 1 > TICK_KEYS || !(dur > 0) ? [] : d.controlled.crossings(0, dur)
+    .filter((c) => c.kind === 'keyframe' && c.index > 0 && c.index < n && c.time < dur)
+    .map((c) => ({ x: c.time / dur, label: `${letter}${(c as { index: number }).index}` }));
+  tickMemo.set(d.controlled, ticks);
+  return ticks;
+}
+
 /** The first normalized time at which the profile reaches s (a scan of 256 steps, then bisection), or null if it never does. */
 export function timeAtS(distance: (t: number) => number, s: number): number | null {
   const n = 256;
@@ -503,7 +523,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     },
     // The legend's low end is step 10's number (lowestLimit), at its digits: not the least of the 600 colour samples.
     limitLegend: scene.limits ? { lo: fmt(lowestLimit(d) ?? scene.limits.lo, 4), hi: fmt(scene.limits.hi, 3), ramp: rampOf() } : null,
-    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration, hover: marked.speed },
+    speedPlot: { series: speedSeries(d), playhead: tf, ...speedCaption(d), show: { segment: drawn.segment || !drawn.speed, speed: drawn.speed }, seconds: d.duration, hover: marked.speed, ticks: drawn.speed ? keyframeTicks(d, letter) : [] },
     profile: { frame: pf, plot: profilePlot(d), playhead: tf, handles: profileHandles, formula: formula(d, tf), warnings: d.check.problems, hover: marked.profile },
     lookup: {
       // Written for people: a pick's s (0.5574567407521672) at 6 decimals; the document keeps it whole.

@@ -109,7 +109,7 @@ export function drawVelocity(canvas: HTMLCanvasElement, plot: ProfilePlot, time:
 /** `show`: which Watsons' lines to draw (and scale the axis for). */
 /** `hover`: a row of the Sample table marked at the times (0 … 1 of the playback) each Watson passes it. */
 export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, time: number, ui: number, show = { segment: true, speed: true }, seconds?: number,
-  hover: { segment: number; speed: number | null } | null = null): void {
+  hover: { segment: number; speed: number | null } | null = null, ticks: readonly { x: number; label: string }[] = []): void {
   const { ctx, width, height } = surface(canvas);
   let hi = 0;
   const drawn = [show.segment ? series.segmentWise : [], show.speed ? series.controlled : [], show.speed ? series.limit ?? [] : []];
@@ -126,6 +126,19 @@ export function drawSpeedPlot(canvas: HTMLCanvasElement, series: SpeedSeries, ti
     ctx.restore();
   }
   if (show.speed) line(ctx, f, series.controlled, COLORS.wspd, 2 * ui);
+  if (show.speed && ticks.length) {
+    // When the speed-controlled Watson passes each keyframe: a tick down from the top, named, in his colour.
+    ctx.strokeStyle = COLORS.wspd;
+    ctx.fillStyle = COLORS.wspd;
+    ctx.lineWidth = 1.5 * ui;
+    ctx.font = `600 ${10 * ui}px system-ui, sans-serif`;
+    const room = ticks.length > 1 ? Math.min(...ticks.slice(1).map((t, i) => f.x(t.x) - f.x(ticks[i]!.x))) : Infinity;
+    for (const t of ticks) {
+      const x = f.x(t.x);
+      ctx.beginPath(); ctx.moveTo(x, f.y(f.hi)); ctx.lineTo(x, f.y(f.hi) + 7 * ui); ctx.stroke();
+      if (room >= 18 * ui) ctx.fillText(t.label, x + 2 * ui, f.y(f.hi) + 16 * ui);
+    }
+  }
   playhead(ctx, f, time, ui);
   if (hover) {
     const marks = [...(show.segment ? [[hover.segment, COLORS.wseg] as const] : []), ...(show.speed && hover.speed !== null ? [[hover.speed, COLORS.wspd] as const] : [])];
