@@ -11,7 +11,7 @@ import { drawCurve, paint, type Sprites } from './views/curveCanvas.js';
 import { renderHandles } from './views/handles.js';
 import { renderLesson } from './views/lessonPanel.js';
 import {
-  renderBar, renderControls, renderPresenter, renderKeyframes, type KeyframeRoots, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
+  renderBar, renderControls, renderPresenter, renderKeyframes, type KeyframeRoots, renderLanes, renderLens, renderLookup, renderMessage, renderPlayback, renderProfileText,
 } from './views/panels.js';
 import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
@@ -101,6 +101,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
     renderMessage(vm);
     renderControls(vm);
     renderLens(vm);
+    renderLanes(vm);
     drawCurve(roots.curve, { frame: vm.frame, scene: vm.scene, sprites, ui });
     renderHandles(roots.handles, vm.handles, vm.dense);
     // A plot whose inputs are the last frame's is left as it is (a drag on the uniform profile changes the

@@ -128,3 +128,32 @@ test('the speed plot ticks when the speed-controlled Watson passes each keyframe
   }, ticks[0]!.x);
   expect(green).toBeGreaterThan(0);
 });
+
+test('Lanes: a pair at ±d drawn beside the curve, with their own lengths (left + right = twice the curve\'s, where they do not fold)', async ({ page }) => {
+  await openFresh(page);
+  await expect(page.locator('#lanes-legend')).toBeHidden();
+  await page.getByLabel('Lanes', { exact: true }).check();
+  await expect(page.locator('#lanes-legend')).toBeVisible();
+  await expect(page.getByLabel('Lane half-width')).toHaveValue('0.1');
+  const read = async () => Object.fromEntries(await Promise.all(['lane-left', 'lane-right', 'lane-curve'].map(async (id) => [id, Number(await page.locator(`#${id}`).textContent())])));
+  const a = await read();
+  // On a curve that turns by Δθ overall, the left lane is L − dΔθ and the right L + dΔθ: their mean is L.
+  expect((a['lane-left'] + a['lane-right']) / 2).toBeCloseTo(a['lane-curve'], 3);
+  expect(a['lane-left']).toBeLessThan(a['lane-curve']);
+  expect(a['lane-right']).toBeGreaterThan(a['lane-curve']);
+  // Drawn: the dashed lanes' colour beside the curve.
+  expect(await page.evaluate(() => window.__arcpace!.vm()!.scene.lanes!.left.length)).toBeGreaterThan(20);
+  // A wider pair: twice the difference from the curve.
+  await page.getByLabel('Lane half-width').fill('0.2');
+  await page.getByLabel('Lane half-width').press('Enter');
+  await expect(page.locator('#lanes-width')).toHaveText('0.2');
+  const b = await read();
+  expect(b['lane-curve'] - b['lane-left']).toBeCloseTo(2 * (a['lane-curve'] - a['lane-left']), 3);
+  // A width of 0 is not a lane pair: kept as it was.
+  await page.getByLabel('Lane half-width').fill('0');
+  await page.getByLabel('Lane half-width').press('Enter');
+  expect((await appState(page)).session.lanes).toBe(0.2);
+  await page.getByLabel('Lanes', { exact: true }).uncheck();
+  await expect(page.locator('#lanes-legend')).toBeHidden();
+  expect(await page.evaluate(() => window.__arcpace!.vm()!.scene.lanes)).toBe(null);
+});

@@ -57,6 +57,8 @@ export interface CurveScene {
   labels: Label[];
   sprites: Sprite[];
   lens: { points: Float64Array; colors: string[] } | null;
+  /** The lane pair's points (left and right), when the user asked for them. */
+  lanes: { left: Float64Array; right: Float64Array } | null;
   /** Slow in bends: the curve coloured by its speed limit (dark: slow), and the limit's range. */
   limits: { points: Float64Array; colors: string[]; lo: number; hi: number } | null;
   /**
@@ -174,11 +176,12 @@ export interface SceneInput {
   /** The hovered row of that table, if any. */
   hover?: number | null;
   hoverTo?: number | null;
+  lanes?: { left: Float64Array; right: Float64Array } | null;
   /** A keyframe drag in progress: the document when it began (the same object while it lasts). */
   drag?: { start: { keyframes: readonly (readonly number[])[]; tangents: readonly (readonly number[])[] } } | null;
 }
 
-export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null, hoverTo = null, drag = null }: SceneInput): CurveScene {
+export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, table: shownTable, hover = null, hoverTo = null, lanes = null, drag = null }: SceneInput): CurveScene {
   const ov: CurveOverlay = overlay ?? { rows: null, chords: false, watsons: 'both', lookup: true, ticks: true };
   const { points, steps } = curvePoints(d);
   const table = shownTable ?? d.table;
@@ -221,6 +224,7 @@ export function curveScene({ d, frame, time, lookupS, pickedS, overlay, lens, ta
     labels: labelsOf(d),
     sprites,
     lens,
+    lanes,
     limits: limitsOf(d),
     moving: drag ? movingOf(d, drag) : null,
   };

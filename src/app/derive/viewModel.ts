@@ -13,6 +13,7 @@ import { curveFrame, plotFrame, type Frame, type PlotFrame } from './frame.js';
 import { lens, samplesNeeded, VIRIDIS, type Lens } from './lens.js';
 import { alike, chordFacts, controlledFacts, lowestLimit, segmentWiseFacts } from './facts.js';
 import { exactPath } from './reference.js';
+import { lanesOf, type Lanes } from './lanes.js';
 import { errorChartOf, hasErrorChart, magnifierOf, unrolledOf, type ErrorChart, type Magnifier, type Unrolled } from './figures.js';
 import { curveScene, type CurveScene } from './scene.js';
 import { controlledBackward, controlledSpeed, plannedSpeed, segmentWiseSpeed, speedSeries, type SpeedSeries } from './speed.js';
@@ -139,6 +140,8 @@ export interface ViewModel {
   /** What the dots on the curve are: the table's samples, or the lecture's printed ones (and how far off the curve). */
   samplesLegend: string;
   lens: LensView | null;
+  /** The lane pair's readout: on, its half-width, and the lanes' lengths beside the curve's (or why not). */
+  lanes: { on: boolean; width: string; text: string; left: string; right: string; curve: string } | null;
   playback: { playing: boolean; time: number; duration: number; timeText: string; durationText: string; loop: boolean; durationFixed: boolean };
   readouts: { seg: { segment: string; t: string; speed: string }; spd: { segment: string; t: string; s: string; speed: string; planned: string; backward: boolean; limit: string | null } };
   /** Slow in bends: the limit's range for the curve's colours (their legend). */
@@ -330,6 +333,19 @@ function keyHandle(k: readonly number[], i: number, frame: Frame, editable: bool
   return { name, x, y, kind: 'key', index: i, title, selected, disabled: !editable, cls: editable ? '' : 'fixed' };
 }
 
+/** What the lanes' readout says: their lengths beside the curve's, and where they fold. */
+function lanesView(d: Derived, lanes: Lanes | null, width: number | null): ViewModel['lanes'] {
+  if (width === null) return null;
+  const w = String(Number(width.toPrecision(6)));
+  if (!lanes) return { on: true, width: w, text: 'Lanes are drawn for plane curves only.', left: '', right: '', curve: '' };
+  const L = lanes.lengths;
+  if (!L) return { on: true, width: w, text: 'Lane lengths follow when the drag ends.', left: '', right: '', curve: '' };
+  const fold = (side: string, n: number) => (n ? `the ${side} lane folds at ${n} cusp${n === 1 ? '' : 's'} (it lies farther in than the bend's radius)` : '');
+  const folds = [fold('left', L.leftFolds), fold('right', L.rightFolds)].filter(Boolean).join('; ');
+  const exact = d.path.method === 'exact' ? d.path.length : exactPath(d.curve).length;
+  return { on: true, width: w, text: folds ? `${folds[0]!.toUpperCase()}${folds.slice(1)}.` : '', left: fmt(L.left, 4), right: fmt(L.right, 4), curve: fmt(exact, 4) };
+}
+
 /** Keyframe crossings drawn as ticks on the speed plot: up to this many inner keyframes (more cannot be told apart). */
 export const TICK_KEYS = 64;
 const tickMemo = new WeakMap<object, { x: number; label: string }[]>();
@@ -378,9 +394,12 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
   const L = session.lens.on && !lessonV ? lens(d) : null;
   const shownTable = lessonV?.table ?? d.table;
   const overlay = lessonV?.overlay ?? null;
+  // The lane pair (when asked for): measured but during a drag of a long curve (offset paths of their own).
+  const lanes = session.lanes !== null && !lessonV ? lanesOf(d.curve, session.lanes, !(state.gesture && d.curve.segmentCount > 200)) : null;
   const scene = curveScene({
     d, frame, time, lookupS, pickedS: session.picked?.s ?? null, overlay,
     lens: L ? { points: L.points, colors: L.colors } : null, table: lessonV?.table ?? null, hover: session.hover?.row ?? null, hoverTo: session.hover?.to ?? null,
+    lanes: lanes ? { left: lanes.left, right: lanes.right } : null,
     drag: state.gesture && state.gesture.target !== 'pan' ? state.gesture : null,
   });
   const editable = doc.curve.type !== 'graph';
@@ -493,6 +512,7 @@ export function viewModel(state: AppState, d: Derived, lessonV: LessonView | nul
     legend: drawn,
     samplesLegend: lessonV?.table ? printedSamplesLegend(d, lessonV.table) : 'samples',
     lens: L ? lensView(d, L, session.lens.eps, !!state.gesture) : null,
+    lanes: lanesView(d, lanes, session.lanes),
     figures: {
       // m is null while a keyframe is dragged outside the lesson: beside the Lookup panel the figure keeps its last
       // picture, dimmed, and says it follows when the drag ends (drawing it every frame cost the slow-in-bends

@@ -6,6 +6,7 @@
 import type { CurveType, Ends, Method, ProfileKind } from '../model/doc.js';
 import type { PresetName } from '../model/presets.js';
 import type { Action, NumberField } from '../update/actions.js';
+import { defaultLaneWidth } from '../derive/lanes.js';
 import { byId, type AppContext } from './context.js';
 
 type Field = HTMLInputElement & HTMLSelectElement;
@@ -75,6 +76,9 @@ export function mountControls(ctx: AppContext): void {
   on('undo', 'click', () => ({ type: 'undo' }));
   on('redo', 'click', () => ({ type: 'redo' }));
   on('lens', 'change', (el) => ({ type: 'lens', on: el.checked }));
+  // The lane pair: on at a fortieth of the curve's length (one significant digit), or the width typed.
+  on('lanes', 'change', (el) => ({ type: 'lanes', width: el.checked ? defaultLaneWidth(ctx.derive(store.getState().doc).path.length) : null }));
+  on('lane-width', 'change', (el) => (Number(el.value) > 0 ? { type: 'lanes', width: Number(el.value) } : null));
   field('lens-eps', 'lensEps');
   on('lens-apply', 'click', (el) => (Number(el.dataset.n) > 0 ? { type: 'samplesPerSegment', value: Number(el.dataset.n) } : null));
   on('message-close', 'click', () => ({ type: 'dismissMessage' }));

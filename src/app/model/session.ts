@@ -67,11 +67,12 @@ export interface Session {
   /** The point picked on the curve (click or Enter): its normalized arc length. */
   picked: { s: number } | null;
   /**
-   * The Sample table's row under the pointer or focus, marked in the table and on the curve (linked
-   * highlighting), and whether the curve asked (then the table scrolls it into view).
+   * The Sample table's rows under the pointer or focus (row … to; to is row when left out), marked in the
+   * table and on the curve (linked highlighting), and who asked (the curve: then the table scrolls to them).
    */
-  /** Rows row … to (to: row when left out) linked between the table, the curve and the lookup's steps. */
   hover: { row: number; to?: number; from: 'table' | 'curve' | 'lookup' } | null;
+  /** A lane pair drawn beside the curve: its half-width in curve units (offsets ±width), or null for none. */
+  lanes: number | null;
 }
 
 export interface AppState {
@@ -98,6 +99,7 @@ export function initialSession(): Session {
     presenter: false,
     picked: null,
     hover: null,
+    lanes: null,
   };
 }
 

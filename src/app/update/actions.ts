@@ -69,6 +69,8 @@ export type SessionAction =
   | { type: 'restart' }
   | { type: 'select'; index: number | null }
   | { type: 'lens'; on: boolean }
+  /** The lane pair beside the curve: its half-width (> 0), or null to take it away. */
+  | { type: 'lanes'; width: number | null }
   | { type: 'message'; text: string; tone: MessageTone; offer?: Message['offer'] }
   /** Hides the message (only message `id`, when given: a timer must not hide a newer one). */
   | { type: 'dismissMessage'; id?: number }

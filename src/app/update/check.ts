@@ -90,6 +90,7 @@ const SHAPES: { readonly [K in Action['type']]: Readonly<Record<string, Check>> 
   restart: {},
   select: { index: orNull(number) },
   lens: { on: boolean },
+  lanes: { width: orNull(number) },
   message: { text: string, tone: oneOf(['error', 'ok', 'info']), offer: optional(oneOf(['exportJson', 'takeOtherTab', 'undo', 'downloadRecord'])) },
   dismissMessage: { id: optional(number) },
   saveFailed: { error: string },
@@ -110,7 +111,7 @@ const SHAPES: { readonly [K in Action['type']]: Readonly<Record<string, Check>> 
 
 /** What a drag's move may carry: the document's edits (the type Edit) and the view's changes (not history, playback or the lesson). */
 const DRAGGABLE: ReadonlySet<string> = new Set(Object.keys(SHAPES).filter((t) => !['dragBegin', 'dragMove', 'dragCommit', 'dragCancel', 'tick', 'seek', 'play',
-  'pause', 'togglePlay', 'restart', 'select', 'lens', 'message', 'dismissMessage', 'saveFailed', 'saved', 'otherTabSaved', 'takeOtherTab', 'presenter',
+  'pause', 'togglePlay', 'restart', 'select', 'lens', 'lanes', 'message', 'dismissMessage', 'saveFailed', 'saved', 'otherTabSaved', 'takeOtherTab', 'presenter',
   'pick', 'hoverRow', 'openStep', 'closeLesson', 'lessonRows', 'lessonPredict', 'lessonReveal', 'undo', 'redo'].includes(t)));
 
 function shapeError(a: Record<string, unknown>, whose = 'its'): string | null {

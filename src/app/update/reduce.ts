@@ -140,6 +140,10 @@ function apply(state: AppState, action: Action): AppState {
       const selected = i !== null && Number.isInteger(i) && i >= 0 && i < state.doc.keyframes.length ? i : null;
       return selected === session.selected ? state : withSession(state, { ...session, selected });
     }
+    case 'lanes': {
+      const width = action.width === null ? null : Number.isFinite(action.width) && action.width > 0 && action.width < 1e150 ? action.width : session.lanes;
+      return width === session.lanes ? state : withSession(state, { ...session, lanes: width });
+    }
     case 'lens':
       return action.on === session.lens.on ? state : withSession(state, { ...session, lens: { ...session.lens, on: action.on } });
     case 'message':

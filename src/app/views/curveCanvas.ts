@@ -121,6 +121,23 @@ export function paint(ctx: CanvasRenderingContext2D, width: number, height: numb
     }
   }
 
+  if (scene.lanes) {
+    // The lane pair: dashed, in the segments' first colour, a fainter right lane.
+    ctx.save();
+    ctx.lineWidth = 1.5 * ui;
+    ctx.setLineDash([7 * ui, 4 * ui]);
+    for (const [pts, alpha] of [[scene.lanes.left, 0.9], [scene.lanes.right, 0.55]] as const) {
+      ctx.strokeStyle = `rgba(0, 114, 178, ${alpha})`;
+      ctx.beginPath();
+      for (let i = 0; i < pts.length; i += 2) {
+        const x = ox + pts[i]! * sc, y = oy - pts[i + 1]! * sc;
+        if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+      }
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
   // Ticks at equal arc length, across the curve.
   ctx.strokeStyle = '#3a4350';
   ctx.lineWidth = 1.5 * ui;

@@ -154,6 +154,22 @@ export function renderLookup(vm: ViewModel): void {
   });
 }
 
+/** The lane pair's controls and its readout under the canvas. */
+export function renderLanes(vm: ViewModel): void {
+  const l = vm.lanes;
+  setChecked(q<HTMLInputElement>('lanes'), !!l);
+  const width = q<HTMLInputElement>('lane-width');
+  setDisabled(width, !l);
+  setValue(width, l ? l.width : '');
+  setHidden(q('lanes-legend'), !l);
+  if (!l) return;
+  setText(q('lanes-width'), l.width);
+  setText(q('lane-left'), l.left || '…');
+  setText(q('lane-right'), l.right || '…');
+  setText(q('lane-curve'), l.curve || '…');
+  setText(q('lanes-note'), l.text);
+}
+
 export function renderLens(vm: ViewModel): void {
   const L = vm.lens;
   setHidden(q('lens-panel'), !L);

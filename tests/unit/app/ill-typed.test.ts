@@ -59,6 +59,7 @@ const GOOD: Action[] = [
   { type: 'restart' },
   { type: 'select', index: 2 },
   { type: 'lens', on: true },
+  { type: 'lanes', width: 0.1 },
   { type: 'message', text: 'hello', tone: 'info' },
   { type: 'dismissMessage' },
   { type: 'saveFailed', error: 'full' },
@@ -92,7 +93,7 @@ function refused(state: AppState, next: AppState, label: string): void {
 describe('ill-typed actions are refused, never half applied', () => {
   it('every well-typed action passes the check', () => {
     const types = new Set(GOOD.map((a) => a.type));
-    expect(types.size).toBe(58);
+    expect(types.size).toBe(59);
     for (const a of GOOD) expect(actionError(a), a.type).toBe(null);
   });
 

@@ -274,7 +274,7 @@ describe('persistence while the app runs', () => {
   }
   const initialStateOf = () => ({ ...withStart() });
   const withStart = () => ({ doc: lecture(), past: [], future: [], gesture: null, lesson: null, session: { ...baseSession() } });
-  const baseSession = () => ({ time: 0, playing: false, selected: null, lens: { on: false, eps: 1e-3 }, message: null, seq: 1, persistence: { saveError: null, otherTab: null, record: null }, presenter: false, picked: null, hover: null });
+  const baseSession = () => ({ time: 0, playing: false, selected: null, lens: { on: false, eps: 1e-3 }, message: null, seq: 1, persistence: { saveError: null, otherTab: null, record: null }, presenter: false, picked: null, hover: null, lanes: null });
 
   it('saves each committed edit, says at once when a save fails, and retries at the next edit', () => {
     const kv = memoryKV();
