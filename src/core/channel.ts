@@ -6,7 +6,7 @@
  * Usable for roll (radians), lane width, speed multipliers, anything a number per place.
  */
 import type { ArcLengthPath } from './arclength/path.js';
-import { monotoneProfile } from './profiles/customProfile.js';
+import { lastAtOrBefore, monotoneProfile } from './profiles/customProfile.js';
 import { checkBetween, checkChoice, checkFinite, checkList, checkOptions, rangeError, typeError } from './validate.js';
 
 export type ChannelKey = { s: number; value: number } | { distance: number; value: number };
@@ -61,15 +61,6 @@ export function channel(keys: ArrayLike<ChannelKey>, options?: ChannelOptions): 
     ss[i] = s; vs[i] = value;
     copy.push({ s, value });
   }
-  // The last key at or before s (binary search).
-  const before = (s: number): number => {
-    let lo = 0, hi = n - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (ss[mid]! <= s) lo = mid; else hi = mid - 1;
-    }
-    return lo;
-  };
   const smooth = interpolation === 'smooth' && n > 1 ? monotoneProfile(fn, 'keys', copy.map((k) => [k.s, k.value] as const)) : null;
   return {
     interpolation,
@@ -79,7 +70,7 @@ export function channel(keys: ArrayLike<ChannelKey>, options?: ChannelOptions): 
       if (n === 1 || s <= ss[0]!) return vs[0]!;
       if (s >= ss[n - 1]!) return vs[n - 1]!;
       if (smooth) return smooth.distance(s);
-      const i = before(s);
+      const i = lastAtOrBefore(ss, s);
       if (interpolation === 'step') return vs[i]!;
       const u = (s - ss[i]!) / (ss[i + 1]! - ss[i]!);
       return vs[i]! + u * (vs[i + 1]! - vs[i]!);

@@ -105,6 +105,13 @@ test('step 8: t1 and t2 in the vMax formula are sliders, t1 never past t2; step 
   await expect(page.locator('#lesson-lateral')).toHaveValue('0.55');
 });
 
+/** Starts a drag of keyframe `index` and moves it to `point` (the drag stays open until dragCommit). */
+const dragKeyframe = (page: Page, index: number, point: [number, number]) => page.evaluate(([i, p]) => {
+  const a = window.__arcpace!;
+  a.dispatch({ type: 'dragBegin', target: `key:${i}` });
+  a.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: i, point: p } });
+}, [index, point] as const);
+
 /** The colours a canvas has, counted (pixels of each exact colour). */
 async function inkOf(page: Page, selector: string, colors: Record<string, [number, number, number]>): Promise<Record<string, number>> {
   return page.locator(selector).evaluate((c: HTMLCanvasElement, want) => {
@@ -158,11 +165,7 @@ test('the Magnifier in steps 5 to 7 and beside the Lookup panel: the three point
   await page.screenshot({ path: `${shots}/magnifier-lookup.png` });
   // During a keyframe drag it keeps its last picture and says so; at the drag's end it follows the new curve.
   const before = await fig.locator('output[data-k="magnifier-m1"]').textContent();
-  await page.evaluate(() => {
-    const a = window.__arcpace!;
-    a.dispatch({ type: 'dragBegin', target: 'key:1' });
-    a.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: 1, point: [3, 0.5] } });
-  });
+  await dragKeyframe(page, 1, [3, 0.5]);
   await expect(fig.locator('figcaption')).toHaveText('The Magnifier follows when the drag ends.');
   await page.evaluate(() => window.__arcpace!.dispatch({ type: 'dragCommit' }));
   await expect(fig.locator('output[data-k="magnifier-m1"]')).toBeVisible();
@@ -234,11 +237,7 @@ test('Error against samples per segment: in steps 6 and 7 and the lens; its n ma
   await expect(lensFig).toBeVisible();
   await expect(lensFig.getByRole('table').locator('tbody tr')).toHaveCount(7);
   // A drag of a keyframe changes the curve every frame: the chart keeps its picture and says it follows after.
-  await page.evaluate(() => {
-    const a = window.__arcpace!;
-    a.dispatch({ type: 'dragBegin', target: 'key:2' });
-    a.dispatch({ type: 'dragMove', edit: { type: 'moveKeyframe', index: 2, point: [4, 1.5] } });
-  });
+  await dragKeyframe(page, 2, [4, 1.5]);
   await expect(page.locator('#lens-chart-now')).toHaveText('The chart follows when the drag ends.');
   await page.evaluate(() => window.__arcpace!.dispatch({ type: 'dragCommit' }));
   await expect(page.locator('#lens-chart-now')).toContainText('per segment');

@@ -54,15 +54,8 @@ export function monotoneProfile(fn: string, name: string, handles: ArrayLike<Pro
     copy.push({ t, s });
   }
   const m = tangents(xs, ys);
-  const locate = (t: number): number => {
-    // Last handle index i with xs[i] ≤ t (binary search), so equal times resolve to the later handle.
-    let lo = 0, hi = n - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (xs[mid]! <= t) lo = mid; else hi = mid - 1;
-    }
-    return lo;
-  };
+  // (equal times resolve to the later handle)
+  const locate = (t: number): number => lastAtOrBefore(xs, t);
   return {
     kind: 'custom',
     handles: copy,
@@ -87,6 +80,16 @@ export function monotoneProfile(fn: string, name: string, handles: ArrayLike<Pro
       return ((6 * u2 - 6 * u) * ys[i]! + (-6 * u2 + 6 * u) * ys[i + 1]!) / h + (3 * u2 - 4 * u + 1) * m[i]! + (3 * u2 - 2 * u) * m[i + 1]!;
     },
   };
+}
+
+/** The last index i with xs[i] ≤ x (binary search; 0 when x comes before xs[0]); xs in increasing order. */
+export function lastAtOrBefore(xs: ArrayLike<number>, x: number): number {
+  let lo = 0, hi = xs.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (xs[mid]! <= x) lo = mid; else hi = mid - 1;
+  }
+  return lo;
 }
 
 /** Fritsch–Carlson tangents, for each run a … b of handles between jumps. */
