@@ -17,6 +17,7 @@ import { drawProfile, drawSpeedPlot, drawVelocity } from './views/plots.js';
 import { renderTable, type TableRoots } from './views/sampleTable.js';
 import { COLORS, measured } from './views/canvas.js';
 import { setHidden } from './views/dom.js';
+import { uiScale } from './platform/scale.js';
 import { drawChart, drawMagnifier, drawUnrolled, fadeCanvas, magnifierScale, pauseChart, renderChart, renderMagnifierCaption, renderUnrolledCaption } from './views/figures.js';
 
 export interface Roots {
@@ -88,7 +89,7 @@ export function createRenderer(roots: Roots, derive: DeriveFn, sprites: Sprites,
       return { width: roots.curve.clientWidth, height: roots.curve.clientHeight };
     });
     // Strokes, marks and text on the canvases scale with the page's text (presenter mode, large screens).
-    const ui = parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
+    const ui = uiScale();
     // Every size this frame reads, read now, before it writes (see canvas.ts's `measured`).
     const figureCanvases = [roots.magnifier, roots.chart, roots.lensChart, roots.unrolled];
     for (const c of [roots.curve, roots.profile, roots.velocity, roots.speedPlot, ...figureCanvases]) measured.set(c, [c.clientWidth, c.clientHeight]);

@@ -50,10 +50,31 @@ const STEPS = 256;
 
 /**
  * The crossings function of a motion: `sOfU(u)` is s at normalized time u of a leg (the profile's distance,
- * clamped to [0, 1]), `targets` the keyframes' and markers' s.
+ * clamped to [0, 1]); `keyframes()` the keyframes' s (asked for at the first call, not when the motion is
+ * made: an editor makes a motion a frame).
  */
 export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: number) => number,
-  keyframes: readonly { index: number; s: number }[], markers: readonly { name: string; s: number }[]) {
+  keyframes: () => readonly { index: number; s: number }[], markers: readonly { name: string; s: number }[]) {
+  type Target = { s: number; make: (time: number) => Crossing };
+  const sorted: { list?: Target[] } = {};
+  /** The places, in order of s (made once). */
+  const places = (): Target[] => {
+    if (sorted.list) return sorted.list;
+    const list: Target[] = [];
+    for (const k of keyframes()) list.push({ s: k.s, make: (time) => ({ kind: 'keyframe', index: k.index, time, s: k.s }) });
+    for (const m of markers) list.push({ s: m.s, make: (time) => ({ kind: 'marker', name: m.name, time, s: m.s }) });
+    return (sorted.list = list.sort((x, y) => x.s - y.s));
+  };
+  /** The first place whose s is above v (or, with `orEqual`, at or above it). */
+  const firstAbove = (list: Target[], v: number, orEqual: boolean): number => {
+    let lo = 0, hi = list.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (list[mid]!.s > v || (orEqual && list[mid]!.s === v)) hi = mid; else lo = mid + 1;
+    }
+    return lo;
+  };
+  const xs = new Float64Array(STEPS + 1), ss = new Float64Array(STEPS + 1);
   return (t0: number, t1: number): Crossing[] => {
     const name = `${fn}.crossings`;
     checkFinite(name, 't0', t0);
@@ -63,9 +84,7 @@ export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: 
     const out: Crossing[] = [];
     const first = loop ? Math.floor(t0 / duration) : 0, last = loop ? Math.floor(t1 / duration) : 0;
     if (last - first > MAX_LEGS) rangeError(name, `t0 … t1 spans more than ${MAX_LEGS} durations; ask for a shorter span`, t1 - t0);
-    const targets: { s: number; make: (time: number) => Crossing }[] = [];
-    for (const k of keyframes) targets.push({ s: k.s, make: (time) => ({ kind: 'keyframe', index: k.index, time, s: k.s }) });
-    for (const m of markers) targets.push({ s: m.s, make: (time) => ({ kind: 'marker', name: m.name, time, s: m.s }) });
+    const targets = places();
     for (let leg = first; leg <= last; leg++) {
       const start = leg * duration;
       const backward = loop === 'pingpong' && ((leg % 2) + 2) % 2 === 1;
@@ -77,25 +96,30 @@ export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: 
       if (!(b > a) && !(b === a && b === t1 && a > t0)) continue;
       const ua = uOf(a), ub = uOf(b);
       const lo = Math.min(ua, ub), hi = Math.max(ua, ub);
-      for (const target of targets) {
-        const f = (u: number) => sOfU(u) - target.s;
-        const root = (x: number, y: number, fx: number): number => {
-          // Bisection on [x, y] with f(x) of one sign and f(y) of the other (or zero): to the last bit.
-          for (let i = 0; i < 80; i++) {
-            const m = 0.5 * (x + y);
-            if (m === x || m === y) break;
-            const fm = f(m);
-            if (fm === 0 || (fm > 0) !== (fx > 0)) y = m; else { x = m; fx = fm; }
-          }
-          return y;
-        };
-        let px = lo, pf = f(lo);
-        if (pf === 0) out.push(target.make(timeOf(lo)));
-        for (let i = 1; i <= STEPS; i++) {
-          const x = lo + ((hi - lo) * i) / STEPS, fx = f(x);
-          if (fx === 0 && pf !== 0) out.push(target.make(timeOf(x === hi ? hi : root(px, x, pf))));
-          else if (fx !== 0 && pf !== 0 && (fx > 0) !== (pf > 0)) out.push(target.make(timeOf(root(px, x, pf))));
-          px = x; pf = fx;
+      // s at the scan's steps, once for all the places.
+      for (let i = 0; i <= STEPS; i++) { xs[i] = i === STEPS ? hi : lo + ((hi - lo) * i) / STEPS; ss[i] = sOfU(xs[i]!); }
+      // Bisection on [x, y], s − target of one sign at x and of the other (or zero) at y: to the last bit.
+      const root = (target: number, x: number, y: number): number => {
+        const above = sOfU(x) > target;
+        for (let i = 0; i < 80; i++) {
+          const m = 0.5 * (x + y);
+          if (m === x || m === y) break;
+          const fm = sOfU(m) - target;
+          if (fm === 0 || (fm > 0) !== above) y = m; else x = m;
+        }
+        return y;
+      };
+      // At the start, the places s is at; then, step by step, those it reaches or passes: s strictly between
+      // the two steps' values, or at the second (the first's were counted a step before).
+      for (let j = firstAbove(targets, ss[0]!, true); j < targets.length && targets[j]!.s === ss[0]; j++) out.push(targets[j]!.make(timeOf(lo)));
+      for (let i = 1; i <= STEPS; i++) {
+        const sa = ss[i - 1]!, sb = ss[i]!;
+        if (sa === sb) continue;
+        const from = sb > sa ? firstAbove(targets, sa, false) : firstAbove(targets, sb, true);
+        for (let j = from; j < targets.length; j++) {
+          const t = targets[j]!.s;
+          if (sb > sa ? t > sb : t >= sa) break;
+          out.push(targets[j]!.make(timeOf(t === sb && i === STEPS ? xs[i]! : root(t, xs[i - 1]!, xs[i]!))));
         }
       }
       // The end of the leg: the end of a held motion, a loop's restart, a ping-pong's turn.
@@ -106,11 +130,20 @@ export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: 
         else out.push({ kind: 'turn', time: end, s: sOfU(backward ? 0 : 1) });
       }
     }
-    // In time order; at one time, the places before the loop's own events; each event once.
+    // In time order; at one time, the places before the loop's own events; each event once (one arriving at a
+    // leg's end and leaving at the next's start is one).
     const rank = (c: Crossing) => (c.kind === 'keyframe' || c.kind === 'marker' ? 0 : 1);
     out.sort((x, y) => x.time - y.time || rank(x) - rank(y));
-    return out.filter((c, i) => c.time > t0 && c.time <= t1 && !out.slice(0, i).some((d) => d.kind === c.kind
-      && (d.kind === 'keyframe' ? d.index === (c as { index: number }).index : d.kind === 'marker' ? d.name === (c as { name: string }).name : true)
-      && Math.abs(d.time - c.time) <= 1e-12 * Math.max(1, Math.abs(c.time))));
+    const same = (c: Crossing, d: Crossing) => c.kind === d.kind
+      && (c.kind === 'keyframe' ? c.index === (d as { index: number }).index : c.kind === 'marker' ? c.name === (d as { name: string }).name : true);
+    const kept: Crossing[] = [];
+    for (const c of out) {
+      if (!(c.time > t0 && c.time <= t1)) continue;
+      const eps = 1e-12 * Math.max(1, Math.abs(c.time));
+      let dup = false;
+      for (let k = kept.length - 1; k >= 0 && c.time - kept[k]!.time <= eps; k--) if (same(c, kept[k]!)) { dup = true; break; }
+      if (!dup) kept.push(c);
+    }
+    return kept;
   };
 }

@@ -116,7 +116,8 @@ function playback(
 ): Motion {
   // The keyframes where segments start and end (a closed curve's last is its first again).
   const curve = path.curve, n = curve.segmentCount;
-  const keyframes = Array.from({ length: n + 1 }, (_, k) => ({ index: curve.closed && k === n ? 0 : k, s: path.segmentStarts[k]! }));
+  // (segmentStarts is a fresh array at each read: read once)
+  const keyframes = () => Array.from(path.segmentStarts, (s, k) => ({ index: curve.closed && k === n ? 0 : k, s }));
   const crossings = crossingsOf(fn, duration, loop, sOfU, keyframes, checkMarkers(fn, path, markers));
   return {
     duration, loop, pointAt, paramAt, speedAt, crossings,

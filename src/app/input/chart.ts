@@ -6,8 +6,8 @@
 import { CHART_PAD, chartN } from '../derive/figures.js';
 import { byId, type AppContext } from './context.js';
 import { drag } from './gesture.js';
+import { uiScale } from '../platform/scale.js';
 
-const uiScale = () => parseFloat(getComputedStyle(document.documentElement).fontSize) / 15 || 1;
 
 export function mountChart(ctx: AppContext, prefix: '' | 'lens-'): void {
   const { store } = ctx;

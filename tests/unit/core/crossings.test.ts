@@ -79,6 +79,17 @@ describe('motion.crossings', () => {
     const c = motion({ path: ring, speed: 1 }).crossings(0, ring.length);
     expect(c.filter((x) => x.kind === 'keyframe').map((x) => (x as { index: number }).index)).toEqual([1, 2, 3, 0]);
   });
+  it('on 2,000 keyframes, every keyframe once and in order, at the time the profile reaches it, frame by frame too', () => {
+    const keys = Array.from({ length: 2001 }, (_, i) => [i, Math.sin(i / 7)] as [number, number]);
+    const long = arcLengthPath(catmullRom(keys));
+    const run = motion({ path: long, profile: ease, duration: 10 });
+    const all = run.crossings(0, 10).filter((c) => c.kind === 'keyframe');
+    expect(all.map((c) => (c as { index: number }).index)).toEqual(Array.from({ length: 2000 }, (_, i) => i + 1));
+    for (const c of all) expect(Math.abs(ease.distance(c.time / 10) - c.s)).toBeLessThan(1e-12);
+    const framed = [];
+    for (let i = 0; i < 600; i++) framed.push(...run.crossings((i * 10) / 600, ((i + 1) * 10) / 600).filter((c) => c.kind === 'keyframe'));
+    expect(framed.map((c) => (c as { index: number }).index)).toEqual(all.map((c) => (c as { index: number }).index));
+  });
   it('refuses bad times and markers by name', () => {
     expect(() => m.crossings(2, 1)).toThrow(/motion.crossings: t1 must not come before t0/);
     expect(() => m.crossings(Number.NaN, 1)).toThrow(/motion.crossings: t0/);
