@@ -55,95 +55,82 @@ const STEPS = 256;
  */
 export function crossingsOf(fn: string, duration: number, loop: Loop, sOfU: (u: number) => number,
   keyframes: () => readonly { index: number; s: number }[], markers: readonly { name: string; s: number }[]) {
-  type Target = { s: number; make: (time: number) => Crossing };
-  const sorted: { list?: Target[] } = {};
-  /** The places, in order of s (made once). */
-  const places = (): Target[] => {
-    if (sorted.list) return sorted.list;
-    const list: Target[] = [];
-    for (const k of keyframes()) list.push({ s: k.s, make: (time) => ({ kind: 'keyframe', index: k.index, time, s: k.s }) });
-    for (const m of markers) list.push({ s: m.s, make: (time) => ({ kind: 'marker', name: m.name, time, s: m.s }) });
-    return (sorted.list = list.sort((x, y) => x.s - y.s));
-  };
-  /** The first place whose s is above v (or, with `orEqual`, at or above it). */
-  const firstAbove = (list: Target[], v: number, orEqual: boolean): number => {
-    let lo = 0, hi = list.length;
-    while (lo < hi) {
-      const mid = (lo + hi) >> 1;
-      if (list[mid]!.s > v || (orEqual && list[mid]!.s === v)) hi = mid; else lo = mid + 1;
-    }
-    return lo;
-  };
-  const xs = new Float64Array(STEPS + 1), ss = new Float64Array(STEPS + 1);
+  /** The places, in order of s (made at the first call), each the event it makes but its time. */
+  const made: { places?: (Omit<Crossing, 'time'> & { s: number; key: string })[] } = {};
+  const places = () => (made.places ??= [
+    ...keyframes().map((k) => ({ kind: 'keyframe' as const, index: k.index, s: k.s, key: `k${k.index}` })),
+    ...markers.map((m) => ({ kind: 'marker' as const, name: m.name, s: m.s, key: `m${m.name}` })),
+  ].sort((x, y) => x.s - y.s));
+  const ss = new Float64Array(STEPS + 1);
   return (t0: number, t1: number): Crossing[] => {
     const name = `${fn}.crossings`;
     checkFinite(name, 't0', t0);
     checkFinite(name, 't1', t1);
     if (t1 < t0) rangeError(name, `t1 must not come before t0 (${t0})`, t1);
     if (!(duration > 0) || t1 === t0) return [];
-    const out: Crossing[] = [];
+    const out: (Crossing & { key?: string })[] = [];
     const first = loop ? Math.floor(t0 / duration) : 0, last = loop ? Math.floor(t1 / duration) : 0;
     if (last - first > MAX_LEGS) rangeError(name, `t0 … t1 spans more than ${MAX_LEGS} durations; ask for a shorter span`, t1 - t0);
     const targets = places();
+    /** The first place with s above v, or at or above it when `at`. */
+    const above = (v: number, at: boolean): number => {
+      let lo = 0, hi = targets.length;
+      while (lo < hi) { const mid = (lo + hi) >> 1; if (targets[mid]!.s > v || (at && targets[mid]!.s === v)) hi = mid; else lo = mid + 1; }
+      return lo;
+    };
     for (let leg = first; leg <= last; leg++) {
       const start = leg * duration;
       const backward = loop === 'pingpong' && ((leg % 2) + 2) % 2 === 1;
-      // u at a time of this leg, and the time of a u.
-      const uOf = (time: number) => { const f = (time - start) / duration; return backward ? 1 - f : f; };
+      // u of a time of this leg, and the time of a u.
+      const uOf = (time: number) => (backward ? 1 - (time - start) / duration : (time - start) / duration);
       const timeOf = (u: number) => start + (backward ? 1 - u : u) * duration;
       // The part of (t0, t1] in this leg (a held motion's only leg is [0, duration]).
       const a = Math.max(t0, start), b = Math.min(t1, start + duration);
       if (!(b > a) && !(b === a && b === t1 && a > t0)) continue;
-      const ua = uOf(a), ub = uOf(b);
-      const lo = Math.min(ua, ub), hi = Math.max(ua, ub);
+      const lo = Math.min(uOf(a), uOf(b)), hi = Math.max(uOf(a), uOf(b));
+      const x = (i: number) => (i === STEPS ? hi : lo + ((hi - lo) * i) / STEPS);
       // s at the scan's steps, once for all the places.
-      for (let i = 0; i <= STEPS; i++) { xs[i] = i === STEPS ? hi : lo + ((hi - lo) * i) / STEPS; ss[i] = sOfU(xs[i]!); }
-      // Bisection on [x, y], s − target of one sign at x and of the other (or zero) at y: to the last bit.
-      const root = (target: number, x: number, y: number): number => {
-        const above = sOfU(x) > target;
+      for (let i = 0; i <= STEPS; i++) ss[i] = sOfU(x(i));
+      /** Bisection on [p, q], s − target of one sign at p and of the other (or zero) at q: to the last bit. */
+      const root = (target: number, p: number, q: number): number => {
+        const up = sOfU(p) > target;
         for (let i = 0; i < 80; i++) {
-          const m = 0.5 * (x + y);
-          if (m === x || m === y) break;
+          const m = 0.5 * (p + q);
+          if (m === p || m === q) break;
           const fm = sOfU(m) - target;
-          if (fm === 0 || (fm > 0) !== above) y = m; else x = m;
+          if (fm === 0 || (fm > 0) !== up) q = m; else p = m;
         }
-        return y;
+        return q;
       };
       // At the start, the places s is at; then, step by step, those it reaches or passes: s strictly between
       // the two steps' values, or at the second (the first's were counted a step before).
-      for (let j = firstAbove(targets, ss[0]!, true); j < targets.length && targets[j]!.s === ss[0]; j++) out.push(targets[j]!.make(timeOf(lo)));
+      for (let j = above(ss[0]!, true); j < targets.length && targets[j]!.s === ss[0]; j++) out.push({ ...targets[j]!, time: timeOf(lo) } as Crossing);
       for (let i = 1; i <= STEPS; i++) {
         const sa = ss[i - 1]!, sb = ss[i]!;
         if (sa === sb) continue;
-        const from = sb > sa ? firstAbove(targets, sa, false) : firstAbove(targets, sb, true);
-        for (let j = from; j < targets.length; j++) {
+        for (let j = sb > sa ? above(sa, false) : above(sb, true); j < targets.length; j++) {
           const t = targets[j]!.s;
           if (sb > sa ? t > sb : t >= sa) break;
-          out.push(targets[j]!.make(timeOf(t === sb && i === STEPS ? xs[i]! : root(t, xs[i - 1]!, xs[i]!))));
+          out.push({ ...targets[j]!, time: timeOf(t === sb && i === STEPS ? hi : root(t, x(i - 1), x(i))) } as Crossing);
         }
       }
       // The end of the leg: the end of a held motion, a loop's restart, a ping-pong's turn.
       const end = start + duration;
-      if (end > t0 && end <= t1) {
-        if (!loop) out.push({ kind: 'end', time: end, s: sOfU(1) });
-        else if (loop === 'repeat') out.push({ kind: 'loop', time: end, s: sOfU(0) });
-        else out.push({ kind: 'turn', time: end, s: sOfU(backward ? 0 : 1) });
-      }
+      if (end > t0 && end <= t1) out.push({ kind: !loop ? 'end' : loop === 'repeat' ? 'loop' : 'turn', time: end, s: sOfU(loop === 'repeat' || backward ? 0 : 1) });
     }
     // In time order; at one time, the places before the loop's own events; each event once (one arriving at a
     // leg's end and leaving at the next's start is one).
     const rank = (c: Crossing) => (c.kind === 'keyframe' || c.kind === 'marker' ? 0 : 1);
-    out.sort((x, y) => x.time - y.time || rank(x) - rank(y));
-    const same = (c: Crossing, d: Crossing) => c.kind === d.kind
-      && (c.kind === 'keyframe' ? c.index === (d as { index: number }).index : c.kind === 'marker' ? c.name === (d as { name: string }).name : true);
-    const kept: Crossing[] = [];
+    out.sort((p, q) => p.time - q.time || rank(p) - rank(q));
+    const kept: (Crossing & { key?: string })[] = [];
     for (const c of out) {
       if (!(c.time > t0 && c.time <= t1)) continue;
-      const eps = 1e-12 * Math.max(1, Math.abs(c.time));
-      let dup = false;
-      for (let k = kept.length - 1; k >= 0 && c.time - kept[k]!.time <= eps; k--) if (same(c, kept[k]!)) { dup = true; break; }
-      if (!dup) kept.push(c);
+      const key = c.key ?? c.kind, eps = 1e-12 * Math.max(1, Math.abs(c.time));
+      let k = kept.length - 1;
+      while (k >= 0 && c.time - kept[k]!.time <= eps && (kept[k]!.key ?? kept[k]!.kind) !== key) k--;
+      if (k < 0 || c.time - kept[k]!.time > eps) kept.push(c);
     }
-    return kept;
+    // (the places' sort key stays out of what is returned)
+    return kept.map(({ key: _, ...c }) => c as Crossing);
   };
 }
